@@ -8,9 +8,11 @@
 #   make asan       unit tests under AddressSanitizer + UBSan
 #   make paper      figures, tables and the PDF
 #
-# Layout: every src/*.c is part of the library; every tests/test_*.c is one Check
+# Layout: every src/LAYER/*.c (base, fluid, ib, valve, cardio) is part of the
+# library; src/prog/*.c is the program; every tests/test_*.c is one Check
 # program; every verify/*.c except harness.c is a verification program (bench_*.c
 # are benchmarks, run by `make bench` only). New files need no Makefile edit.
+# tools/layers.sh checks the dependency rule between the layers (make test).
 
 BUILD   ?= build
 BIN     ?= bin
@@ -28,7 +30,8 @@ LDLIBS  = -lumfpack -lamd -lsuitesparseconfig -lfftw3_omp -lfftw3 -lconfig \
 LDFLAGS = -fopenmp $(SAN)
 CHECK_LIBS = $(shell pkg-config --libs check 2>/dev/null)
 
-LIB_SRC  = $(wildcard src/*.c)
+LAYERS   = base fluid ib valve cardio
+LIB_SRC  = $(foreach d,$(LAYERS),$(wildcard src/$(d)/*.c))
 LIB_OBJ  = $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 LIB      = $(BUILD)/libibvalve.a
 PROG_SRC = $(wildcard src/prog/*.c)
@@ -46,10 +49,10 @@ all: $(BIN)/ibvalve
 
 deps: $(DEPS_OK)
 $(DEPS_OK):
-	@sh src/deps.sh build plot
+	@sh tools/deps.sh build plot
 	@mkdir -p $(BUILD) && touch $@
 $(TDEPS_OK):
-	@sh src/deps.sh build test plot
+	@sh tools/deps.sh build test plot
 	@mkdir -p $(BUILD) && touch $@
 
 $(BUILD)/obj/%.o: src/%.c | $(DEPS_OK)
@@ -78,6 +81,7 @@ run: $(BIN)/ibvalve
 	@echo "wrote $(BUILD)/run/valve.h5 and $(BUILD)/run/valve.png"
 
 test: $(TESTS) $(BIN)/ibvalve
+	@sh tools/layers.sh src
 	@sh tests/run_tests.sh $(TESTS)
 	@sh tests/cli.sh $(BIN)/ibvalve
 
@@ -91,7 +95,7 @@ asan:
 	$(MAKE) BUILD=build-asan BIN=build-asan/bin OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" test
 
 paper: $(BIN)/ibvalve
-	@sh src/deps.sh paper
+	@sh tools/deps.sh paper
 	@sh paper/make_paper.sh
 
 clean:

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "check_main.h"
-#include "circulation.h"
+#include "cardio/circulation.h"
 
 /* With constant Q the backward-Euler fixed point is P_wk = Q R_d exactly,
  * and P_ao = Q (R_d + R_p). */

@@ -10,11 +10,11 @@
 #include <string.h>
 
 #include "check_main.h"
-#include "constitutive.h"
-#include "design.h"
-#include "equilibrium.h"
-#include "newton.h"
-#include "open_config.h"
+#include "valve/constitutive.h"
+#include "valve/design.h"
+#include "valve/equilibrium.h"
+#include "valve/newton.h"
+#include "valve/open_config.h"
 
 /* g(L) and dg/dL of every law: dg against the centred difference
  * (g(L+h) - g(L-h))/2h, whose error is O(h^2 g'''). */

@@ -8,11 +8,11 @@
 #include <string.h>
 
 #include "check_main.h"
-#include "design.h"
-#include "equilibrium.h"
-#include "h5io.h"
-#include "newton.h"
-#include "scene.h"
+#include "valve/design.h"
+#include "valve/equilibrium.h"
+#include "valve/h5io.h"
+#include "valve/newton.h"
+#include "cardio/scene.h"
 
 static ibv_leaflet make_leaflet(int N) {
   ibv_design_params p;

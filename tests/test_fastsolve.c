@@ -10,7 +10,7 @@
 #include <stdlib.h>
 
 #include "check_main.h"
-#include "fastsolve.h"
+#include "fluid/fastsolve.h"
 
 static double urand(unsigned *s) {
   *s = *s * 1103515245u + 12345u;

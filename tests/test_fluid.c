@@ -11,7 +11,7 @@
 #include <stdlib.h>
 
 #include "check_main.h"
-#include "fluid.h"
+#include "fluid/fluid.h"
 
 static double urand(unsigned *s) {
   *s = *s * 1103515245u + 12345u;

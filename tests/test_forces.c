@@ -9,7 +9,7 @@
 #include <stdlib.h>
 
 #include "check_main.h"
-#include "forces.h"
+#include "ib/forces.h"
 
 static double urand(unsigned *state) {
   *state = *state * 1664525u + 1013904223u;

@@ -13,8 +13,8 @@
 #include <string.h>
 
 #include "check_main.h"
-#include "ibstep.h"
-#include "shapes.h"
+#include "ib/ibstep.h"
+#include "ib/shapes.h"
 
 #define PI 3.14159265358979323846
 

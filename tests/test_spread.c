@@ -19,7 +19,7 @@
 #include <string.h>
 
 #include "check_main.h"
-#include "spread.h"
+#include "ib/spread.h"
 
 static double urand(unsigned *state) {
   *state = *state * 1664525u + 1013904223u;

@@ -9,7 +9,7 @@
 #include <hdf5.h>
 
 #include "check_main.h"
-#include "structure.h"
+#include "ib/structure.h"
 
 static void path_in_tmp(char *buf, size_t n, const char *name) {
   mkdir(ibv_test_tmpdir(), 0777);

@@ -8,9 +8,9 @@
 #include <string.h>
 
 #include "check_main.h"
-#include "h5io.h"
-#include "valve.h"
-#include "valve_structure.h"
+#include "valve/h5io.h"
+#include "valve/valve.h"
+#include "valve/valve_structure.h"
 
 static double dist(const double *a, const double *b) {
   return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));

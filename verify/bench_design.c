@@ -12,10 +12,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "design.h"
+#include "valve/design.h"
 #include "harness.h"
-#include "h5io.h"
-#include "valve.h"
+#include "valve/h5io.h"
+#include "valve/valve.h"
 
 int main(void) {
   ibv_keep_freed_memory(); /* the factorisations reuse freed memory (ibv.h) */

@@ -16,8 +16,8 @@
 #include <stdlib.h>
 #include <sys/resource.h>
 
-#include "fastsolve.h"
-#include "fluid.h"
+#include "fluid/fastsolve.h"
+#include "fluid/fluid.h"
 #include "harness.h"
 
 static int bench(int N, int steps, int threads) {

@@ -22,9 +22,9 @@
 #include <stdlib.h>
 
 #include "harness.h"
-#include "ibstep.h"
-#include "shapes.h"
-#include "spread.h"
+#include "ib/ibstep.h"
+#include "ib/shapes.h"
+#include "ib/spread.h"
 
 static double urand(unsigned *s) {
   *s = *s * 1664525u + 1013904223u;

@@ -24,7 +24,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "circulation.h"
+#include "cardio/circulation.h"
 #include "harness.h"
 
 static double decay_error(ibv_load load, double dt, double t_end) {

@@ -37,7 +37,7 @@
  * compared with the re-computation (split counts are rounding-sensitive and
  * only reported).
  *
- * Case design-tuning. The automatic tuning (src/tuning.h) must recover the
+ * Case design-tuning. The automatic tuning (src/valve/tuning.h) must recover the
  * standard valve's parameters (a_free_edge = 91.6, b = 24, a_annulus held at
  * 36) from its own loaded free edge and height, starting from (75, 30), to
  * relative 1e-3 (the targets are met to 1e-6 cm); and it must produce the
@@ -55,11 +55,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "constitutive.h"
-#include "equilibrium.h"
+#include "valve/constitutive.h"
+#include "valve/equilibrium.h"
 #include "harness.h"
-#include "tuning.h"
-#include "valve.h"
+#include "valve/tuning.h"
+#include "valve/valve.h"
 
 /* ---- reference numbers (model_reference_numbers.txt); 0 = not given ---- */
 typedef struct reference {

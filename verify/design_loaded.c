@@ -7,7 +7,7 @@
  *
  * the paper's equilibrium PDE with its decreasing-tension law, discretised by
  * centred differences on [0,1] x [0,1/6] with the annulus and commissures
- * fixed and a tension-free free edge (src/equilibrium.h). We check three
+ * fixed and a tension-free free edge (src/valve/equilibrium.h). We check three
  * things.
  *
  * Case design-jacobian. Newton's method is only quadratic if the Jacobian
@@ -33,8 +33,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "design.h"
-#include "equilibrium.h"
+#include "valve/design.h"
+#include "valve/equilibrium.h"
 #include "harness.h"
 
 /* Reference numbers (model_reference_numbers.txt). 0 = not given. */

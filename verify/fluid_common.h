@@ -11,7 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "fluid.h"
+#include "fluid/fluid.h"
 #include "harness.h"
 
 typedef void (*fc_exact_fn)(const double x[3], double t, double u[3], double *p, void *ctx);

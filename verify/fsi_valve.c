@@ -28,11 +28,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "fsi.h"
-#include "h5io.h"
+#include "cardio/fsi.h"
+#include "valve/h5io.h"
 #include "harness.h"
-#include "structure.h"
-#include "valve.h"
+#include "ib/structure.h"
+#include "valve/valve.h"
 
 typedef struct run_result {
   double q_tail;    /* mean |Q| over the last 0.02 s, ml/s */

@@ -35,8 +35,8 @@
 
 #include "harness.h"
 #include "ibcase.h"
-#include "ibstep.h"
-#include "shapes.h"
+#include "ib/ibstep.h"
+#include "ib/shapes.h"
 
 typedef struct result {
   double leak, leak_rel, umax, disp, wall;

@@ -16,8 +16,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "fluid.h"
-#include "ibv.h"
+#include "fluid/fluid.h"
+#include "base/ibv.h"
 
 #define IBC_PI 3.14159265358979323846
 

@@ -25,8 +25,8 @@
 #include <stdlib.h>
 
 #include "harness.h"
-#include "kernel.h"
-#include "spread.h"
+#include "ib/kernel.h"
+#include "ib/spread.h"
 
 static double urand(unsigned *s) {
   *s = *s * 1664525u + 1013904223u;

@@ -36,11 +36,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "forces.h"
+#include "ib/forces.h"
 #include "harness.h"
 #include "ibcase.h"
-#include "ibstep.h"
-#include "shapes.h"
+#include "ib/ibstep.h"
+#include "ib/shapes.h"
 
 typedef struct sphere {
   double c[3], R;

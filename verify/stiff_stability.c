@@ -38,8 +38,8 @@
 
 #include "harness.h"
 #include "ibcase.h"
-#include "ibstep.h"
-#include "shapes.h"
+#include "ib/ibstep.h"
+#include "ib/shapes.h"
 
 enum { NSTEPS = 150 };
 

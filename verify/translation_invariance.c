@@ -32,8 +32,8 @@
 
 #include "harness.h"
 #include "ibcase.h"
-#include "ibstep.h"
-#include "shapes.h"
+#include "ib/ibstep.h"
+#include "ib/shapes.h"
 
 enum { NTH = 120, NZ = 8 };
 

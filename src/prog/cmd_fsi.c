@@ -16,9 +16,9 @@
 #include <string.h>
 
 #include "commands.h"
-#include "fsi.h"
-#include "scene.h"
-#include "structure.h"
+#include "cardio/fsi.h"
+#include "cardio/scene.h"
+#include "ib/structure.h"
 
 static void usage_fsi(FILE *out) {
   fprintf(out,
@@ -30,7 +30,7 @@ static void usage_fsi(FILE *out) {
           "the paper's coarse setup: 48x48x96 cells on [-2.25,2.25]^2 x [-4,5], dt 2.4e-5, IB_5,\n"
           "normal load, one beat (t_end 0.8 s).\n"
           "\n"
-          "  SCENE              scene file with an fsi group (see src/scene.h)\n"
+          "  SCENE              scene file with an fsi group (see src/cardio/scene.h)\n"
           "  --structure FILE   design file with /structure (from `ibvalve design`); without\n"
           "                     one the drive runs an empty channel\n"
           "  --nx N             cells across x and y (the box has N x N x 2N)\n"

@@ -15,13 +15,13 @@
 #include <sys/stat.h>
 
 #include "commands.h"
-#include "constitutive.h"
-#include "design.h"
-#include "equilibrium.h"
-#include "h5io.h"
-#include "scene.h"
-#include "tuning.h"
-#include "valve.h"
+#include "valve/constitutive.h"
+#include "valve/design.h"
+#include "valve/equilibrium.h"
+#include "valve/h5io.h"
+#include "cardio/scene.h"
+#include "valve/tuning.h"
+#include "valve/valve.h"
 
 static void usage_main(FILE *out) {
   fprintf(out,

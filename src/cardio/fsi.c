@@ -1,0 +1,176 @@
+/* fsi.c -- the cardiac simulation loop of fsi.h. */
+#include "cardio/fsi.h"
+
+#include <hdf5.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fluid/fluid.h"
+#include "base/grid.h"
+#include "ib/ibstep.h"
+#include "ib/kernel.h"
+
+struct ibv_fsi {
+  ibv_fsi_params p;
+  ibv_grid grid;
+  ibv_fluid *fluid;
+  ibv_ib *ib;              /* NULL without a structure */
+  const ibv_structure *s;
+  ibv_kernel kernel;
+  ibv_rcr rcr;
+  ibv_fourier lv;          /* mmHg */
+  double height;           /* box height H, cm */
+  ibv_fsi_state st;
+};
+
+void ibv_fsi_params_default(ibv_fsi_params *p) {
+  memset(p, 0, sizeof *p);
+  p->nx = 48;
+  p->half_width = 2.25;
+  p->z_lo = -4.0;
+  p->dt = 2.4e-5;
+  p->rho = 1.0;
+  p->mu = 0.04;
+  p->load = IBV_LOAD_NORMAL;
+  strcpy(p->kernel, "IB_5");
+  p->straightener = 1;
+  p->meter_radius = 1.25;
+  p->meter_z = 0.0;
+  p->threads = 2;
+  p->fft_estimate = 0;
+  p->wisdom_path = NULL;
+}
+
+void ibv_fsi_free(ibv_fsi *f) {
+  if (!f) return;
+  ibv_ib_free(f->ib);
+  ibv_fluid_free(f->fluid);
+  ibv_fourier_free(&f->lv);
+  free(f);
+}
+
+int ibv_fsi_create(ibv_fsi **out, const ibv_fsi_params *p, const ibv_structure *s, ibv_err *err) {
+  *out = NULL;
+  if (p->nx < 4) return ibv_fail(err, IBV_EINPUT, "fsi: nx = %d, expected >= 4", p->nx);
+  if (!(p->dt > 0)) return ibv_fail(err, IBV_EINPUT, "fsi: dt = %g, expected > 0", p->dt);
+  if (!(p->half_width > 0)) return ibv_fail(err, IBV_EINPUT, "fsi: half_width = %g, expected > 0", p->half_width);
+  ibv_fsi *f = calloc(1, sizeof *f);
+  if (!f) return ibv_fail(err, IBV_ENOMEM, "fsi: out of memory");
+  f->p = *p;
+  f->s = s;
+  double L = p->half_width, h = 2 * L / p->nx;
+  int n[3] = {p->nx, p->nx, 2 * p->nx}, periodic[3] = {0, 0, 1};
+  double lo[3] = {-L, -L, p->z_lo};
+  f->height = 4 * L;
+  int rc = ibv_grid_init(&f->grid, n, h, lo, periodic, err);
+  if (!rc) rc = ibv_kernel_from_name(p->kernel, &f->kernel, err);
+  if (!rc) {
+    ibv_fluid_params fp;
+    ibv_fluid_params_default(&fp);
+    fp.rho = p->rho;
+    fp.mu = p->mu;
+    fp.straightener = p->straightener;
+    fp.meter = 1;
+    fp.meter_centre[0] = 0; fp.meter_centre[1] = 0; fp.meter_centre[2] = p->meter_z;
+    fp.meter_radius = p->meter_radius;
+    fp.threads = p->threads;
+    fp.fft_estimate = p->fft_estimate;
+    fp.wisdom_path = p->wisdom_path;
+    rc = ibv_fluid_create(&f->fluid, &f->grid, &fp, err);
+  }
+  if (!rc && s) rc = ibv_ib_create(&f->ib, f->fluid, s, &f->kernel, err);
+  if (!rc) rc = ibv_fourier_lv_pressure(&f->lv, p->load, 600, -1, err);
+  if (rc) { ibv_fsi_free(f); return rc; }
+  ibv_rcr_preset(&f->rcr, p->load);
+  f->st.P_ao = f->rcr.P_ao;
+  f->st.P_wk = f->rcr.P_wk;
+  f->st.P_lv = ibv_fourier_eval(&f->lv, 0, 599) * IBV_MMHG;
+  *out = f;
+  return IBV_OK;
+}
+
+int ibv_fsi_step(ibv_fsi *f, ibv_err *err) {
+  double dt = f->p.dt, t = f->st.t;
+  /* the drive: ventricular pressure at t^n against last step's aortic pressure */
+  double P_lv = ibv_fourier_eval(&f->lv, t, 599) * IBV_MMHG;
+  double body[3] = {0, 0, (P_lv - f->rcr.P_ao) / f->height};
+  int rc;
+  if (f->ib) {
+    rc = ibv_ib_step(f->ib, dt, body, err);
+    f->st.cfl = ibv_ib_last_cfl(f->ib);
+  } else {
+    ibv_fluid_forcing forcing = {{body[0], body[1], body[2]}, {NULL, NULL, NULL}};
+    rc = ibv_fluid_step(f->fluid, dt, &forcing, err);
+    double umax = 0;
+    for (int c = 0; c < 3 && !rc; c++) {
+      const double *u = ibv_fluid_velocity(f->fluid, c);
+      for (size_t q = 0; q < ibv_grid_size(&f->grid, c); q++) umax = fmax(umax, fabs(u[q]));
+    }
+    f->st.cfl = umax * dt / f->grid.h;
+  }
+  if (rc) return rc;
+  double Q = ibv_fluid_flux(f->fluid);
+  if (!isfinite(Q))
+    return ibv_fail(err, IBV_EBLOWUP, "fsi: step %ld, t = %.6g s: the valve flux is not finite", f->st.step + 1, t + dt);
+  ibv_rcr_step(&f->rcr, Q, dt);
+  f->st.step++;
+  f->st.t = t + dt;
+  f->st.P_lv = P_lv;
+  f->st.P_ao = f->rcr.P_ao;
+  f->st.P_wk = f->rcr.P_wk;
+  f->st.Q = Q;
+  return IBV_OK;
+}
+
+void ibv_fsi_state_get(const ibv_fsi *f, ibv_fsi_state *st) { *st = f->st; }
+
+const double *ibv_fsi_positions(const ibv_fsi *f) { return f->ib ? ibv_ib_positions(f->ib) : NULL; }
+
+static int attr_double(hid_t obj, const char *name, double v) {
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT);
+  herr_t st = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  if (a >= 0) H5Aclose(a);
+  H5Sclose(sp);
+  return st < 0;
+}
+
+int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err) {
+  char tmp[4096];
+  if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
+    return ibv_fail(err, IBV_EINPUT, "%s: path too long", path);
+  int fail = 0;
+  H5E_BEGIN_TRY {
+    hid_t file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t g = file < 0 ? -1 : H5Gcreate2(file, "fsi", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    fail = g < 0;
+    if (!fail && f->ib) {
+      hsize_t dims[2] = {f->s->n, 3};
+      hid_t sp = H5Screate_simple(2, dims, NULL);
+      hid_t ds = H5Dcreate2(g, "X", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      fail |= ds < 0 || H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, ibv_ib_positions(f->ib)) < 0;
+      if (ds >= 0) H5Dclose(ds);
+      H5Sclose(sp);
+    }
+    if (!fail) {
+      fail |= attr_double(g, "step", (double)f->st.step);
+      fail |= attr_double(g, "t_s", f->st.t);
+      fail |= attr_double(g, "P_ao_dyn_cm2", f->st.P_ao);
+      fail |= attr_double(g, "P_wk_dyn_cm2", f->st.P_wk);
+      fail |= attr_double(g, "Q_ml_s", f->st.Q);
+    }
+    if (g >= 0) H5Gclose(g);
+    if (file >= 0 && H5Fclose(file) < 0) fail = 1;
+  } H5E_END_TRY;
+  if (fail) {
+    remove(tmp);
+    return ibv_fail(err, IBV_EIO, "%s: cannot write the snapshot", tmp);
+  }
+  if (rename(tmp, path) != 0) {
+    remove(tmp);
+    return ibv_fail(err, IBV_EIO, "%s: cannot rename %s into place", path, tmp);
+  }
+  return IBV_OK;
+}

@@ -1,0 +1,70 @@
+/* fsi.h -- the model valve in fluid: one cardiac simulation (paper,
+ * "Fluid-structure interaction"; SPEC B1-B8).
+ *
+ * The box is [-L, L]^2 x [z_lo, z_lo + 4L] (L = 2.25 cm), no-slip walls in x
+ * and y, periodic in z, with nx x nx x 2nx cells. Each time step t^n -> t^n + dt:
+ *
+ *   P_lv = ventricular pressure series at t^n (circulation.h, a_0 + 599 pairs)
+ *   f_z  = (P_lv - P_ao) / H,  H = 4L            the periodic-domain drive (SPEC B4:
+ *                                                 the authors' sign; equivalent to a
+ *                                                 pressure jump P_lv - P_ao)
+ *   fluid + structure: the explicit midpoint IB step (ibstep.h) with f_z, the
+ *                      start-up clamp and flow straightener (fluid.h)
+ *   Q    = flux through the disk r < R_meter in the plane z = z_meter (ml/s)
+ *   Windkessel step with Q: P_wk, P_ao (backward Euler, SPEC B6)
+ *
+ * P_ao is the Windkessel's outlet pressure from the end of the previous step.
+ * Without a structure the same loop drives an empty channel. Units CGS;
+ * pressures in dyn/cm^2 inside, mmHg in the reports. */
+#ifndef IBV_FSI_H
+#define IBV_FSI_H
+#include "cardio/circulation.h"
+#include "ib/structure.h"
+
+typedef struct ibv_fsi_params {
+  int nx;               /* cells across x and y (48 coarse, 96 fine); nz = 2 nx */
+  double half_width;    /* L, cm (2.25) */
+  double z_lo;          /* bottom of the box, cm (-4.0, the authors' runs) */
+  double dt;            /* s */
+  double rho, mu;       /* g/cm^3, poise (1, 0.04) */
+  ibv_load load;        /* Windkessel and ventricular pressure (normal) */
+  char kernel[16];      /* IB kernel name (IB_5) */
+  int straightener;     /* 1: start-up clamp and bottom straightener (1) */
+  double meter_radius;  /* cm (1.25) */
+  double meter_z;       /* cm (0) */
+  int threads;          /* OpenMP and FFTW threads (2) */
+  int fft_estimate;     /* 1: quick FFTW planning (tests) */
+  const char *wisdom_path; /* FFTW wisdom cache, or NULL */
+} ibv_fsi_params;
+
+void ibv_fsi_params_default(ibv_fsi_params *p);
+
+typedef struct ibv_fsi ibv_fsi;
+
+/* The state a report or a data file needs. */
+typedef struct ibv_fsi_state {
+  long step;
+  double t;                 /* s */
+  double P_lv, P_ao, P_wk;  /* dyn/cm^2 */
+  double Q;                 /* ml/s, + toward the aorta */
+  double cfl;               /* max|u| dt / h of the last step */
+} ibv_fsi_state;
+
+/* A simulation at rest at t = 0 with P_ao = P_wk at the load's initial
+ * pressure. s (may be NULL: no structure) is borrowed and must outlive it. */
+int ibv_fsi_create(ibv_fsi **out, const ibv_fsi_params *p, const ibv_structure *s, ibv_err *err);
+
+/* One step. On IBV_EBLOWUP the structure keeps its last good positions. */
+int ibv_fsi_step(ibv_fsi *f, ibv_err *err);
+
+void ibv_fsi_state_get(const ibv_fsi *f, ibv_fsi_state *st);
+
+/* Marker positions X^n (n x 3), NULL without a structure. */
+const double *ibv_fsi_positions(const ibv_fsi *f);
+
+/* Write /fsi/X (n, 3) and the attributes step, t_s, P_ao_dyn_cm2,
+ * P_wk_dyn_cm2, Q_ml_s into path (temporary name, then renamed). */
+int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err);
+
+void ibv_fsi_free(ibv_fsi *f);
+#endif

@@ -1,0 +1,75 @@
+/* fastsolve.h -- direct solves of (alpha I + beta L) x = b on the staggered grid by FFTW
+ * real-to-real transforms, for the pressure and for each velocity component.
+ *
+ * L is the standard 7-point (second-order) Laplacian of one field of grid.h,
+ *   (L x)_i = sum_a (x_{i-e_a} - 2 x_i + x_{i+e_a}) / h^2,
+ * with the neighbours beyond the box given, axis by axis, by the field's staggering:
+ *
+ *   axis kind        field on that axis          value beyond the end    transform pair (FFTW)
+ *   periodic         any                         wraps around            R2HC / HC2R      (norm n)
+ *   wall, NEU        pressure (cell centres)     x_{-1} = x_0            REDFT10/REDFT01  (norm 2n)
+ *                                                (zero normal gradient: D G of the MAC grid)
+ *   wall, DIR_CELL   velocity tangent to the     x_{-1} = -x_0           RODFT10/RODFT01  (norm 2n)
+ *                    wall (cell centres)         (zero at the wall by reflection)
+ *   wall, DIR_FACE   velocity normal to the wall x_0 = x_n = 0 stored    RODFT00 on the n-1 interior
+ *                    (its own faces)             wall faces              faces            (norm 2n)
+ *
+ * In every case the transform's basis functions are exact eigenvectors of the 1-D
+ * difference operator, with eigenvalues -4 sin^2(theta_k / 2) / h^2:
+ *   periodic  theta_k = 2 pi min(k, n-k) / n   (halfcomplex order, k = 0..n-1)
+ *   NEU       theta_k = pi k / n               (k = 0..n-1, cos(theta_k (i+1/2)))
+ *   DIR_CELL  theta_k = pi (k+1) / n           (k = 0..n-1, sin(theta_k (i+1/2)))
+ *   DIR_FACE  theta_k = pi (k+1) / n           (k = 0..n-2, sin(theta_k i), i = 1..n-1)
+ * so one forward 3-D transform, a division by alpha + beta * (sum of eigenvalues) and one
+ * backward transform solve the system exactly (to round-off). When alpha = 0 and the field has
+ * a constant null vector (pressure on any box, or velocity on a fully periodic box) the
+ * zero-eigenvalue mode is set to 0: the solution is the one with zero mean, and b's mean is
+ * ignored (the compatible right-hand side has zero mean).
+ *
+ * A solver is planned once (FFTW_MEASURE unless opts say ESTIMATE) for one grid and one
+ * field; alpha and beta are given at each solve, so a change of time step costs nothing.
+ * FFTW wisdom is read from and written to opts->wisdom_path when one is given, so a second
+ * run does not measure again. FFTW's planner keeps its own process-wide state (wisdom,
+ * thread count); create and free solvers from one thread at a time.
+ *
+ * Indexing and units follow grid.h (x fastest; h in cm, L in 1/cm^2). The wall faces of a
+ * DIR_FACE field are neither read by solve nor written with anything but 0. */
+#ifndef IBV_FASTSOLVE_H
+#define IBV_FASTSOLVE_H
+#include "base/grid.h"
+
+typedef struct ibv_fastsolve ibv_fastsolve;
+
+typedef struct ibv_fastsolve_opts {
+  int threads;             /* FFTW threads (>= 1) */
+  int estimate;            /* 1: FFTW_ESTIMATE (fast planning, for tests); 0: FFTW_MEASURE */
+  const char *wisdom_path; /* NULL or a file for FFTW wisdom (read if present, written after planning) */
+} ibv_fastsolve_opts;
+
+/* Defaults: 2 threads, FFTW_MEASURE, no wisdom file. */
+void ibv_fastsolve_opts_default(ibv_fastsolve_opts *o);
+
+/* Plan the solver for component c (0, 1, 2: velocity faces; IBV_CELL: pressure). */
+int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
+                         const ibv_fastsolve_opts *opts, ibv_err *err);
+
+/* x = (alpha I + beta L)^{-1} b. b and x are stored fields of component c (grid.h layout);
+ * they may be the same array. Fails (IBV_ESOLVE) if the operator is singular other than by
+ * the constant null vector described above. */
+int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const double *b, double *x,
+                        ibv_err *err);
+
+/* y = (alpha I + beta L) x with the same boundary rules (walls of y set to 0). x != y.
+ * threads: OpenMP threads (grids under 65536 points use 1). */
+void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, const double *x,
+                         double *y, int threads);
+
+/* 1 when (alpha = 0) solves drop a constant null vector for this grid and component. */
+int ibv_fastsolve_singular(const ibv_grid *g, int c);
+
+/* Run the solver's forward and backward transforms once each on its work array (no
+ * scaling): the FFT-only cost of one solve, for benchmarks. */
+void ibv_fastsolve_transforms_only(ibv_fastsolve *fs);
+
+void ibv_fastsolve_free(ibv_fastsolve *fs);
+#endif

@@ -1,0 +1,115 @@
+/* fluid.h -- incompressible Navier-Stokes on the staggered grid of grid.h.
+ *
+ *   rho (du/dt + (u . grad) u) = -grad p + mu Lap u + f,    div u = 0,
+ *
+ * no-slip walls on the non-periodic axes, u = 0 at t = 0 unless the caller sets it.
+ * One step t^n -> t^{n+1} = t^n + dt (second order in dt and h):
+ *
+ *   1. N^n = (u^n . grad) u^n at each face (upwind-biased third order, or centred).
+ *   2. For each component, Crank-Nicolson viscosity, Adams-Bashforth-2 convection:
+ *        (I - nu dt/2 L) u* = u^n + dt [ nu/2 L u^n - ((1 + r/2) N^n - (r/2) N^{n-1})
+ *                                        + (f^{n+1/2} - G p^{n-1/2}) / rho ],
+ *      solved directly (fastsolve.h), nu = mu / rho, r = dt / (previous dt) (r = 1: the
+ *      familiar 3/2, -1/2), u* = 0 on the walls.
+ *   3. Projection: (dt/rho) L phi = D u*,  u^{n+1} = u* - (dt/rho) G phi, so D u^{n+1} = 0 to
+ *      round-off (D G = L exactly on the MAC grid, with zero normal gradient at walls).
+ *   4. Incremental pressure with the rotational correction of Brown, Cortez & Minion (2001):
+ *        p^{n+1/2} = p^{n-1/2} + phi - (mu/2) D u*.
+ * The first step has no N^{n-1}: it is taken twice, first with N^0 (a predictor giving
+ * u~^1, p~^{1/2}), then again from u^0 with N((u^0 + u~^1)/2) and the pressure p~^{1/2}, the
+ * explicit midpoint rule, so the start is second order too.
+ *
+ * Forcing f (dyn/cm^3) is the sum of what is switched on:
+ *   - forcing->body[3]: a uniform body force, evaluated by the caller at t^{n+1/2}
+ *     (the pressure-difference drive of SPEC B4 is body[2] = (P_lv - P_ao) / H);
+ *   - forcing->face[c]: any field on the faces of component c (the IB force), at t^{n+1/2};
+ *   - the start-up clamp and flow straightener of SPEC B5 (params.straightener), from u^n:
+ *       0 < t^n < clamp_time:  f = -k u, k = (1 - t^n / clamp_time) 0.25 rho / dt, all faces;
+ *       t^n >= clamp_time:     f = -w(z) eta (u - u_goal), eta = 0.25 rho / dt, on faces whose
+ *                              lower-index z coordinate z_lo + k h is below z_lo + height;
+ *                              w(z) = (1 + cos(pi (z - z_c) / (height/2))) / 2, z_c = z_lo +
+ *                              height/2; u_goal = (0, 0, Q / A), Q the last metered flux,
+ *                              A the box's cross-section (without a meter Q is the flux
+ *                              through the bottom layer of w-faces, so u_goal is the mean w);
+ *                              nothing at t^n = 0.
+ * Flux meter (SPEC B7, params.meter): Q = integral of w over the disk of radius R centred at
+ * (x_c, y_c) in the plane z = z_m (linear interpolation between the two w-face layers around
+ * z_m, exact-area weights of each cell's part inside the disk), measured after each step.
+ *
+ * Time levels: after a step, velocity() holds u^{n+1} and pressure() holds p^{n+1/2}.
+ * Units CGS: rho g/cm^3, mu g/(cm s) (poise), u cm/s, p dyn/cm^2, t s. */
+#ifndef IBV_FLUID_H
+#define IBV_FLUID_H
+#include "base/grid.h"
+
+typedef struct ibv_fluid ibv_fluid;
+
+enum ibv_convection {
+  IBV_CONV_UPWIND3 = 0, /* upwind-biased third-order differences, advective form (default) */
+  IBV_CONV_CENTRED = 1, /* second-order centred differences, advective form */
+  IBV_CONV_NONE = 2     /* Stokes flow: no convection term */
+};
+
+typedef struct ibv_fluid_params {
+  double rho;               /* density, g/cm^3 */
+  double mu;                /* dynamic viscosity, poise */
+  int convection;           /* enum ibv_convection */
+  int straightener;         /* 1: SPEC B5 start-up clamp and bottom flow straightener */
+  double straightener_height; /* cm, thickness of the straightener slab above z_lo (0.2) */
+  double clamp_time;        /* s, duration of the start-up clamp (0.01) */
+  int meter;                /* 1: measure the flux through a disk after every step */
+  double meter_centre[3];   /* cm, (x_c, y_c, z_m) of the disk */
+  double meter_radius;      /* cm */
+  int threads;              /* OpenMP and FFTW threads (2; grids under 65536 cells use 1) */
+  int fft_estimate;         /* 1: FFTW_ESTIMATE planning (tests); 0: FFTW_MEASURE */
+  const char *wisdom_path;  /* NULL or FFTW wisdom cache file */
+} ibv_fluid_params;
+
+typedef struct ibv_fluid_forcing {
+  double body[3];           /* uniform body force at t^{n+1/2}, dyn/cm^3 */
+  const double *face[3];    /* NULL or a face field of component c at t^{n+1/2}, dyn/cm^3 */
+} ibv_fluid_forcing;
+
+/* rho = 1, mu = 0.04, upwind convection, no straightener, no meter, 2 threads,
+ * FFTW_MEASURE, no wisdom file; straightener_height 0.2, clamp_time 0.01, meter at
+ * (0, 0, 0) with radius 1.25 (the paper's values) once switched on. */
+void ibv_fluid_params_default(ibv_fluid_params *p);
+
+/* A fluid at rest (u = 0, p = 0, t = 0) on grid g. */
+int ibv_fluid_create(ibv_fluid **out, const ibv_grid *g, const ibv_fluid_params *p, ibv_err *err);
+
+/* Advance by dt (s) with the given forcing (NULL: none). */
+int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, ibv_err *err);
+
+/* Project the stored velocity onto discretely divergence-free fields (for initial data). */
+int ibv_fluid_project(ibv_fluid *fl, ibv_err *err);
+
+/* A consistent initial pressure: solve L p = D (f - rho N(u) + mu L u) for the stored u and the
+ * given forcing, so that the first step starts from the pressure that balances the forces
+ * (optional; the predictor of the first step corrects a zero start too). */
+int ibv_fluid_init_pressure(ibv_fluid *fl, const ibv_fluid_forcing *forcing, ibv_err *err);
+
+/* Fields, grid.h layout; the caller may write them between steps (initial data). Writing
+ * velocity after the first step restarts the AB2 history (call ibv_fluid_restart). */
+double *ibv_fluid_velocity(ibv_fluid *fl, int c);
+double *ibv_fluid_pressure(ibv_fluid *fl);
+const ibv_grid *ibv_fluid_grid(const ibv_fluid *fl);
+double ibv_fluid_time(const ibv_fluid *fl);
+void ibv_fluid_set_time(ibv_fluid *fl, double t);
+/* Forget N^{n-1}: the next step starts like the first one. */
+void ibv_fluid_restart(ibv_fluid *fl);
+
+/* Last metered flux Q (cm^3/s, +z positive); 0 before the first step or without a meter. */
+double ibv_fluid_flux(const ibv_fluid *fl);
+/* Flux of the stored w through a disk (x_c, y_c, z_m, R), computed now. */
+double ibv_fluid_disk_flux(const ibv_fluid *fl, const double centre[3], double radius);
+
+/* max |D u| over cells (1/s) and the kinetic energy rho/2 sum |u|^2 h^3 (erg). */
+double ibv_fluid_max_divergence(const ibv_fluid *fl);
+double ibv_fluid_kinetic_energy(const ibv_fluid *fl);
+
+/* Bytes held by the fluid's arrays (fields, work arrays, FFTW work arrays). */
+size_t ibv_fluid_bytes(const ibv_fluid *fl);
+
+void ibv_fluid_free(ibv_fluid *fl);
+#endif

@@ -1,0 +1,203 @@
+/* ibstep.c -- explicit midpoint IB step and blow-up guard (ibstep.h). */
+#include "ib/ibstep.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ib/forces.h"
+#include "ib/spread.h"
+
+struct ibv_ib {
+  ibv_fluid *fl;            /* borrowed */
+  const ibv_structure *s;   /* borrowed */
+  ibv_kernel k;
+  size_t n;                 /* markers */
+  double *X, *Xh, *Xn;      /* X^n, X^{n+1/2}, X^{n+1} (n x 3) */
+  double *U, *F;            /* marker velocity and force (n x 3) */
+  double *un[3];            /* copy of u^n */
+  double *f[3];             /* spread force density */
+  double *uavg[3];          /* (u^n + u^{n+1})/2 */
+  long step;
+  double cfl;
+};
+
+void ibv_ib_free(ibv_ib *ib) {
+  if (!ib) return;
+  free(ib->X);
+  free(ib->Xh);
+  free(ib->Xn);
+  free(ib->U);
+  free(ib->F);
+  for (int c = 0; c < 3; c++) {
+    free(ib->un[c]);
+    free(ib->f[c]);
+    free(ib->uavg[c]);
+  }
+  free(ib);
+}
+
+int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv_kernel *k,
+                  ibv_err *err) {
+  *out = NULL;
+  if (!fl || !s || !k) return ibv_fail(err, IBV_EINPUT, "ib: null argument");
+  int st = ibv_structure_check(s, err);
+  if (st) return st;
+  ibv_ib *ib = calloc(1, sizeof *ib);
+  if (!ib) return ibv_fail(err, IBV_ENOMEM, "ib: out of memory");
+  ib->fl = fl;
+  ib->s = s;
+  ib->k = *k;
+  ib->n = s->n;
+  size_t b = (3 * s->n + 1) * sizeof(double);
+  ib->X = malloc(b);
+  ib->Xh = malloc(b);
+  ib->Xn = malloc(b);
+  ib->U = malloc(b);
+  ib->F = malloc(b);
+  int ok = ib->X && ib->Xh && ib->Xn && ib->U && ib->F;
+  const ibv_grid *g = ibv_fluid_grid(fl);
+  for (int c = 0; c < 3; c++) {
+    size_t m = ibv_grid_size(g, c);
+    ib->un[c] = malloc(m * sizeof(double));
+    ib->f[c] = malloc(m * sizeof(double));
+    ib->uavg[c] = malloc(m * sizeof(double));
+    ok = ok && ib->un[c] && ib->f[c] && ib->uavg[c];
+  }
+  if (!ok) {
+    ibv_ib_free(ib);
+    return ibv_fail(err, IBV_ENOMEM, "ib: out of memory for %zu markers", s->n);
+  }
+  memcpy(ib->X, s->X, 3 * s->n * sizeof(double));
+  *out = ib;
+  return IBV_OK;
+}
+
+double *ibv_ib_positions(ibv_ib *ib) { return ib->X; }
+long ibv_ib_steps(const ibv_ib *ib) { return ib->step; }
+double ibv_ib_last_cfl(const ibv_ib *ib) { return ib->cfl; }
+
+double ibv_ib_energy(const ibv_ib *ib) {
+  double E = 0.0;
+  /* F is scratch between steps */
+  ibv_structure_forces(ib->s, ib->X, IBV_FORCE_ALL, ib->F, &E, NULL);
+  return E;
+}
+
+/* Largest |u| over the stored faces; *where gets "component c at (i,j,k)";
+ * returns NaN (and its place) as soon as a value is not finite. */
+static double max_speed(const ibv_grid *g, double *const u[3], int *wc, int wijk[3]) {
+  double big = 0.0;
+  *wc = -1;
+  for (int c = 0; c < 3; c++) {
+    size_t m = ibv_grid_size(g, c);
+    for (size_t q = 0; q < m; q++) {
+      double a = fabs(u[c][q]);
+      if (!(a <= big)) {
+        big = a;
+        *wc = c;
+        size_t n0 = (size_t)ibv_grid_count(g, c, 0), n1 = (size_t)ibv_grid_count(g, c, 1);
+        wijk[0] = (int)(q % n0);
+        wijk[1] = (int)((q / n0) % n1);
+        wijk[2] = (int)(q / (n0 * n1));
+        if (isnan(a)) return a;
+      }
+    }
+  }
+  return big;
+}
+
+/* The marker with the largest |U| (or the first non-finite one). */
+static size_t fastest_marker(const double *U, size_t n, double *speed) {
+  size_t w = 0;
+  double big = -1.0;
+  for (size_t m = 0; m < n; m++) {
+    double v = sqrt(U[3 * m] * U[3 * m] + U[3 * m + 1] * U[3 * m + 1] + U[3 * m + 2] * U[3 * m + 2]);
+    if (!(v <= big)) {
+      big = v;
+      w = m;
+      if (isnan(v)) break;
+    }
+  }
+  *speed = big;
+  return w;
+}
+
+/* First marker outside the walls or not finite; n if none. */
+static size_t bad_marker(const ibv_grid *g, const double *X, size_t n) {
+  for (size_t m = 0; m < n; m++)
+    for (int a = 0; a < 3; a++) {
+      double x = X[3 * m + a];
+      if (!isfinite(x)) return m;
+      if (!g->periodic[a] && (x < g->lo[a] || x > g->lo[a] + g->n[a] * g->h)) return m;
+    }
+  return n;
+}
+
+static int blowup(ibv_ib *ib, double dt, const char *why, double *const u[3], ibv_err *err) {
+  const ibv_grid *g = ibv_fluid_grid(ib->fl);
+  int wc, wijk[3] = {0, 0, 0};
+  double umax = max_speed(g, u, &wc, wijk);
+  double vmax;
+  size_t m = fastest_marker(ib->U, ib->n, &vmax);
+  double strain = 0.0;
+  long e = ibv_structure_worst_spring(ib->s, ib->Xh, &strain);
+  return ibv_fail(err, IBV_EBLOWUP,
+                  "blow-up at step %ld, t = %.6g s (dt = %.3g s): %s; max |u| = %.4g cm/s "
+                  "(CFL %.3g) at component %d face (%d,%d,%d); fastest marker %zu at "
+                  "(%.5g, %.5g, %.5g) moving %.4g cm/s; largest spring strain %.4g (spring %ld)",
+                  ib->step + 1, ibv_fluid_time(ib->fl), dt, why, umax, umax * dt / g->h, wc,
+                  wijk[0], wijk[1], wijk[2], m, ib->X[3 * m], ib->X[3 * m + 1], ib->X[3 * m + 2],
+                  vmax, strain, e);
+}
+
+int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
+  if (!(dt > 0) || !isfinite(dt)) return ibv_fail(err, IBV_EINPUT, "ib: dt = %g", dt);
+  const ibv_grid *g = ibv_fluid_grid(ib->fl);
+  size_t n = ib->n;
+  double *u[3];
+  for (int c = 0; c < 3; c++) u[c] = ibv_fluid_velocity(ib->fl, c);
+  int st;
+  /* X^{n+1/2} = X^n + dt/2 J(X^n) u^n */
+  st = ibv_interp_velocity(g, &ib->k, (const double *const *)u, n, ib->X, ib->U, err);
+  if (st) return st;
+  for (size_t q = 0; q < 3 * n; q++) ib->Xh[q] = ib->X[q] + 0.5 * dt * ib->U[q];
+  if (bad_marker(g, ib->Xh, n) < n) return blowup(ib, dt, "a half-step position left the box or is not finite", u, err);
+  /* F^{n+1/2} and f = S F */
+  st = ibv_structure_forces(ib->s, ib->Xh, IBV_FORCE_ALL, ib->F, NULL, err);
+  if (st) return st;
+  for (int c = 0; c < 3; c++) {
+    memset(ib->f[c], 0, ibv_grid_size(g, c) * sizeof(double));
+    memcpy(ib->un[c], u[c], ibv_grid_size(g, c) * sizeof(double));
+  }
+  st = ibv_spread_force(g, &ib->k, n, ib->Xh, ib->F, ib->f, err);
+  if (st) return st;
+  ibv_fluid_forcing fo;
+  memset(&fo, 0, sizeof fo);
+  for (int c = 0; c < 3; c++) {
+    fo.body[c] = body ? body[c] : 0.0;
+    fo.face[c] = ib->f[c];
+  }
+  st = ibv_fluid_step(ib->fl, dt, &fo, err);
+  if (st) return st;
+  /* guard on u^{n+1} */
+  int wc, wijk[3];
+  double umax = max_speed(g, u, &wc, wijk);
+  ib->cfl = umax * dt / g->h;
+  if (!isfinite(umax)) return blowup(ib, dt, "the velocity is not finite", u, err);
+  if (ib->cfl > 1.0) return blowup(ib, dt, "the CFL number passed 1", u, err);
+  /* X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1})/2 */
+  for (int c = 0; c < 3; c++) {
+    size_t m = ibv_grid_size(g, c);
+    for (size_t q = 0; q < m; q++) ib->uavg[c][q] = 0.5 * (ib->un[c][q] + u[c][q]);
+  }
+  st = ibv_interp_velocity(g, &ib->k, (const double *const *)ib->uavg, n, ib->Xh, ib->U, err);
+  if (st) return st;
+  for (size_t q = 0; q < 3 * n; q++) ib->Xn[q] = ib->X[q] + dt * ib->U[q];
+  if (bad_marker(g, ib->Xn, n) < n) return blowup(ib, dt, "a marker left the box or is not finite", u, err);
+  double *t = ib->X;
+  ib->X = ib->Xn;
+  ib->Xn = t;
+  ib->step++;
+  return IBV_OK;
+}

@@ -1,0 +1,49 @@
+/* ibstep.h -- the explicit midpoint immersed boundary step (SPEC B2) with a blow-up guard.
+ *
+ * With J(X) the interpolation and S(X) the spreading of spread.h and F(X)
+ * the structure forces of forces.h, one step t^n -> t^{n+1} = t^n + dt is
+ *
+ *   X^{n+1/2} = X^n + (dt/2) J(X^n) u^n
+ *   F^{n+1/2} = F(X^{n+1/2})
+ *   fluid step (fluid.h) with face force f^{n+1/2} = S(X^{n+1/2}) F^{n+1/2}
+ *                             (plus any uniform body force), giving u^{n+1}
+ *   X^{n+1}   = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1})/2.
+ *
+ * Blow-up guard: after the fluid step the step is refused (IBV_EBLOWUP, X
+ * keeps X^n) when a velocity or a position is not finite, when the CFL number
+ * max|u^{n+1}| dt / h exceeds 1, or when a marker would leave the box through
+ * a wall. The message names the step, the time, the largest velocity and
+ * where it is, the marker that moves fastest (or is not finite) and the
+ * spring with the largest strain. The fluid has already advanced by then:
+ * a program that must keep the last good state writes it before each step
+ * or on every output (the positions here are still X^n).
+ *
+ * The structure record is borrowed (not copied) and must outlive the
+ * integrator; the fluid is borrowed too. Units CGS. */
+#ifndef IBV_IBSTEP_H
+#define IBV_IBSTEP_H
+#include "fluid/fluid.h"
+#include "ib/kernel.h"
+#include "ib/structure.h"
+
+typedef struct ibv_ib ibv_ib;
+
+/* Couple structure s (positions start at s->X) to fluid fl with kernel k. */
+int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv_kernel *k,
+                  ibv_err *err);
+
+/* One midpoint step; body (may be NULL) is a uniform body force at t^{n+1/2}, dyn/cm^3. */
+int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err);
+
+/* Current marker positions X^n (n x 3, cm); writable between steps. */
+double *ibv_ib_positions(ibv_ib *ib);
+
+/* Steps taken, and the CFL number max|u| dt/h of the last step. */
+long ibv_ib_steps(const ibv_ib *ib);
+double ibv_ib_last_cfl(const ibv_ib *ib);
+
+/* Elastic energy of the structure at the current positions (erg). */
+double ibv_ib_energy(const ibv_ib *ib);
+
+void ibv_ib_free(ibv_ib *ib);
+#endif

@@ -1,0 +1,66 @@
+/* spread.h -- interpolation J and spreading S between the staggered grid and markers.
+ *
+ * With the regularised delta delta_h(x) = phi(x/h) phi(y/h) phi(z/h) / h^3
+ * (kernel.h), applied on the grid of each velocity component c (grid.h):
+ *
+ *   interpolation  U_c(X_m) = (J u)_c = sum_i u_c(x_i) delta_h(x_i - X_m) h^3,
+ *   spreading      f_c(x_i) = (S F)_c = sum_m F_c(X_m) delta_h(x_i - X_m),
+ *
+ * so U is a velocity (cm/s), F a force per marker (dyn) and f a force density
+ * (dyn/cm^3). The two are adjoint:  sum_m F_m . (J u)_m = h^3 sum_i u_i . (S F)_i.
+ *
+ * The kernel sees an extended grid of every component:
+ *   periodic axis  index i is stored at i mod count (so a slab with fewer
+ *                  cells than the kernel support wraps onto itself, and
+ *                  several kernel points may land on one stored point);
+ *   wall axis      the extension is the odd reflection about each wall, the
+ *                  ghost value consistent with no slip (u = 0 on the wall):
+ *                    tangential (cell-centred) component, cells 0..n-1:
+ *                      u(-1-i) = -u(i),  u(n+i) = -u(n-1-i);
+ *                    normal component, faces 0..n:
+ *                      u(-i) = -u(i),    u(n+i) = -u(n-i),
+ *                  and the wall faces 0 and n carry no weight at all (they
+ *                  hold 0). Reflections repeat for grids narrower than the
+ *                  support. Spreading is the exact transpose: a kernel weight
+ *                  landing on a ghost adds with the reflection's sign to its
+ *                  image, and nothing is ever added to a wall face.
+ * Hence a field linear across a wall and vanishing on it is interpolated
+ * exactly, and away from walls every linear field is. Near a wall S does
+ * not conserve the total force (the image carries the opposite sign); away
+ * from walls sum_i (S F)_i h^3 = sum_m F_m.
+ *
+ * Markers: X and F are arrays of nm rows (x, y, z), row-major. Markers must
+ * lie inside the box along every wall axis; along periodic axes any finite
+ * position is taken modulo the period.
+ *
+ * Threads (OpenMP): interpolation is parallel over markers; in spreading each
+ * thread owns a block of y rows of the grid and adds only there, visiting the
+ * markers in order, so the result is bitwise the same for any thread count. */
+#ifndef IBV_SPREAD_H
+#define IBV_SPREAD_H
+#include <stddef.h>
+
+#include "base/grid.h"
+#include "base/ibv.h"
+#include "ib/kernel.h"
+
+/* U[3m+c] = (J u)_c at marker m, for the three velocity components u[0..2]
+ * stored per grid.h. */
+int ibv_interp_velocity(const ibv_grid *g, const ibv_kernel *k, const double *const u[3],
+                        size_t nm, const double *X, double *U, ibv_err *err);
+
+/* f[c] += (S F)_c: adds the spread marker forces F (nm x 3, dyn) to the
+ * force-density fields f[0..2] (dyn/cm^3). Wall faces are left untouched. */
+int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const double *X,
+                     const double *F, double *const f[3], ibv_err *err);
+
+/* The same operators for one velocity component c (0, 1, 2),
+ * with v[m] the scalar marker values: the building blocks of the two above,
+ * public so the tests can exercise each staggering alone. */
+int ibv_interp_component(const ibv_grid *g, const ibv_kernel *k, int c, const double *u,
+                         size_t nm, const double *X, double *v, ptrdiff_t v_stride,
+                         ibv_err *err);
+int ibv_spread_component(const ibv_grid *g, const ibv_kernel *k, int c, size_t nm,
+                         const double *X, const double *v, ptrdiff_t v_stride, double *f,
+                         ibv_err *err);
+#endif
