@@ -6,7 +6,7 @@
  *  - the disk meter integrates w = 1 to the disk's area (exact-area weights);
  *  - a run allocates only what its scene uses (Stokes flow: no convection arrays);
  *  - bad input is refused;
- *  - the start-up clamp and the flow straightener (SPEC B5) act as specified. */
+ *  - the start-up clamp and the flow straightener (paper/model.md §S6) act as specified. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -156,7 +156,7 @@ START_TEST(test_bad_input) {
 END_TEST
 
 
-/* SPEC B5 on a uniform flow of a periodic box (mu = 0, no convection, so only the forcing acts):
+/* model.md §S6 on a uniform flow of a periodic box (mu = 0, no convection, so only the forcing acts):
  * at t = 0 nothing; inside the clamp window u -> u (1 - (1 - t/0.01) 0.25) on every face;
  * after it, u and v on the faces of layer k -> u (1 - 0.25 w(z_lo + k h)) (a z-dependent u, v
  * is divergence-free, so the projection leaves it), w(z) the cosine weight of the 0.2 cm slab;

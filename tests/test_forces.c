@@ -1,7 +1,7 @@
 /* test_forces.c -- spring laws and structure forces (forces.h).
  *
  * 1. The laws: tau(R(1+0.15)) = kappa (e^{0.15 lambda_c} - 1) = 5531.95 kappa
- *    for law 2 and e^{0.54 lambda_r} - 1 = 1.78882e5 for law 3 (SPEC A6);
+ *    for law 2 and e^{0.54 lambda_r} - 1 = 1.78882e5 for law 3 (paper/model.md §C6);
  *    zero in compression; tau = de/dL.
  * 2. On a random structure mixing all three laws (some springs slack):
  *    spring forces sum to zero, and F = -grad E by central differences. */

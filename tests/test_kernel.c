@@ -71,7 +71,7 @@ START_TEST(test_shape) {
 }
 END_TEST
 
-/* Reference forms written straight from the formulas (Peskin 2002; SPEC B2),
+/* Reference forms written straight from the formulas (Peskin 2002; paper/model.md §S4),
  * evaluated point by point, to check the one-square-root paths of kernel.c. */
 static double ref_ib4(double r) {
   r = fabs(r);

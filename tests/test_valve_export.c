@@ -1,6 +1,6 @@
 /* test_valve_export.c -- the valve structure built for the FSI solver: normals
  * of a known surface, the splitting rule, layer spacing, counts of targets
- * and springs against the formulas of SPEC A8/A12, and the HDF5 export and
+ * and springs against the formulas of paper/model.md §C8-§C15, and the HDF5 export and
  * import round trip. */
 #include <math.h>
 #include <stdio.h>
@@ -81,7 +81,7 @@ static ibv_valve make_valve(int N) {
   return v;
 }
 
-/* Counts from SPEC A8/A12 as formulas in N and K, layer spacing exact, every
+/* Counts from paper/model.md §C8-§C15 as formulas in N and K, layer spacing exact, every
  * leaflet spring at a strain of the open configuration. */
 START_TEST(structure_counts_and_spacing) {
   ibv_valve v = make_valve(48);

@@ -1,12 +1,12 @@
 /* bench_design.c -- wall time of the loaded solve at N = 384 (single core).
  *
- * Target (issue 2): under 2 seconds. The best of three runs is reported,
+ * Target: under 2 seconds. The best of three runs is reported,
  * split into the phases of the Newton solve, so it is clear where the time
  * goes: Jacobian assembly, UMFPACK symbolic analysis (once), numeric
  * factorisation (every iteration), triangular solves, residual evaluations.
  * run_bench.sh runs this program with OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1.
  *
- * Then the whole design pipeline at N = 384 (issue 3; target under 5 s):
+ * Then the whole design pipeline at N = 384 (target under 5 s):
  * loaded solve + reference law and tangent moduli + open configuration +
  * thickened structure + export of the HDF5 design file, best of two. */
 #include <stdio.h>

@@ -1,7 +1,7 @@
 /* bench_ib.c -- throughput of IB_5 spreading + interpolation (markers per second).
  *
  * On the paper's coarse (48 x 48 x 96) and fine (96 x 96 x 192) grids, box
- * [-2.25, 2.25]^2 x [-4, 5], walls in x and y, periodic z (SPEC B1), with a
+ * [-2.25, 2.25]^2 x [-4, 5], walls in x and y, periodic z (paper/model.md §S1), with a
  * valve-sized marker count (90k coarse, 320k fine) laid out like the valve's
  * structure: most markers on the flat partition (three layers near z = 0),
  * the rest on a cylinder scaffold of radius 1.25 above it, stored in mesh
@@ -14,7 +14,7 @@
  * fluid step alone on the same grid, 2 threads, with a valve-sized structure
  * (three target-point partition layers at z = 0 and a spring cylinder
  * scaffold), FFTW_ESTIMATE plans. The IB part is (IB step) - (fluid step);
- * the reference is the fluid step, so ratio <= 1 meets the issue's target
+ * the reference is the fluid step, so ratio <= 1 meets the target
  * ("the IB part costs no more than the fluid part"). */
 #include <math.h>
 #include <omp.h>

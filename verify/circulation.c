@@ -1,4 +1,4 @@
-/* circulation.c -- verification of the circulation model (SPEC B6, B8).
+/* circulation.c -- verification of the circulation model (paper/model.md §S7, §S9).
  *
  * Case windkessel-decay. With no flow the Windkessel relaxes,
  *   C dP/dt = -P/R_d  =>  P(t) = P_0 exp(-t/(R_d C)),
@@ -20,7 +20,7 @@
  * (verify/data/lv_pressure_fourier_*.txt): agreement to round-off shows that
  * the recipe, including the one-sample shift of the authors' Matlab
  * convolution, is reproduced exactly. The extremes of p(t) (a_0 + 599 pairs,
- * as the IBAMR reader uses them) are compared with SPEC B8. */
+ * as the IBAMR reader uses them) are compared with paper/model.md §S9. */
 #include <math.h>
 #include <stdio.h>
 

@@ -5,7 +5,7 @@
  * Case design-constitutive. From the predicted loaded configuration (link
  * forces f, lengths L) every used link gets the rest length R = L/(1 + E) and
  * the stiffness kappa = f/(exp(lambda E) - 1), E = 0.15 circumferential and
- * 0.54 radial (paper, "Setting the constitutive law"; SPEC A6). Two things
+ * 0.54 radial (paper, "Setting the constitutive law"; paper/model.md §C6). Two things
  * follow exactly and are checked:
  *   - the loaded configuration is still an equilibrium at 60 mmHg under the
  *     new law: every link force is unchanged, so the residual must be at the
@@ -14,9 +14,9 @@
  *   - the reference free edge and height are the loaded ones divided by
  *     1 + E_c = 1.15 and 1 + E_r = 1.54.
  * Then the link statistics (tension and kappa min/max/mean) and the mean
- * tangent moduli (SPEC A9, the estimator of commit 8dd6f51) of the standard,
+ * tangent moduli (paper/model.md §C12) of the standard,
  * linear, half-rate, double-rate, low- and high-strain laws are compared with
- * the independent re-computation in ../shared/reference/data/
+ * the independent re-computation in verify/data/
  * model_reference_numbers.txt (copied below): relative error <= 1e-3 where it
  * gives a value (N = 384, and N = 192 for tensions, all N for the reference
  * free edge and height); at the other N the values are only reported.
@@ -24,13 +24,13 @@
  * standard law, 1.66e7 / 4.75e5 (~35) linear, 7.24e7 / 2.88e6 half,
  * 2.86e8 / 1.15e7 double.
  *
- * Case design-open. The zero-pressure solve with the free edge held (SPEC
- * A7) starts from straight radial rays at strain E_r. We print its Newton
+ * Case design-open. The zero-pressure solve with the free edge held (model.md
+ * §C7) starts from straight radial rays at strain E_r. We print its Newton
  * history (it must converge, |F| < 1e-3 dyn, with a final quadratic phase),
  * and compare the iteration count (16 at N = 192, 18 at N = 384), the initial
  * residual (9.17e6 dyn at N = 192) and, at N = 384, the strain statistics and
  * the distance of the leaflets from the axis with the re-computation. Then
- * the thickened structure (SPEC A8, A12): every cross-layer spring has length
+ * the thickened structure (model.md §C8-§C15): every cross-layer spring has length
  * 0.022 cm to 1e-12 (the layers are exact offsets along unit normals); the
  * targets per layer are N + 3(K-1) and N + 9(K-1) (576/960/960 at N = 384,
  * 288/480/480 at N = 192); the partition, cylinder and split counts are

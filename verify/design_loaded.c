@@ -19,7 +19,7 @@
  * times p/0.00477, a = 36 -> 91.6, b = 24, p = 60 mmHg) at N = 48, 96, 192
  * (and 384 with SCALE=full) and compare the Newton iteration counts, the
  * loaded free-edge length and leaflet height, and the link-tension statistics
- * with the independent re-computation in ../shared/reference/data/
+ * with the independent re-computation in verify/data/
  * model_reference_numbers.txt (copied below). We also check that the last
  * Newton steps converge quadratically: with residuals r_{n-1}, r_n, r_{n+1}
  * near the tolerance, q = log(r_{n+1}/r_n) / log(r_n/r_{n-1}) should be 2.
@@ -27,7 +27,7 @@
  * Finally the self-convergence of X: the coarse point (j,k) is the fine
  * point (2j, 2k); the differences between successive N fall at first order
  * (the one-sided free-edge stencil and the kinks at the commissures limit it;
- * SPEC D), which we report and require (order >= 0.8). */
+ * paper/model.md §V), which we report and require (order >= 0.8). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -7,13 +7,13 @@
  * valve's partition is). The membrane is a lattice of markers h/2 apart,
  * each tied to its own position by a target spring. A uniform body force
  * f_z = dp / L_z drives the fluid; on a z-periodic domain it is the same as a
- * pressure difference dp = 10 dyn/cm^2 across the membrane (SPEC B4), which
+ * pressure difference dp = 10 dyn/cm^2 across the membrane (paper/model.md §S5), which
  * the membrane must hold. Fluid rho = 0.1, mu = 1 (a fast viscous time
  * W^2 rho/mu = 0.1 s), IB_5, dt = 2e-4 s, to t = 0.3 s.
  *
  * Compared: one layer with target stiffness kt per marker, and three layers
  * 0.5h apart (z = 1, 1 - h/2, 1 - h) with kt/3 each (the stiffness split, as
- * in the valve model: SPEC A12 divides every stiffness by 3).
+ * in the valve model: paper/model.md §C8 divides every stiffness by 3).
  *
  * Measured. The leak is the flux through the membrane relative to the
  * membrane: Q_leak = Q - A dZ/dt, Q the volume flux through a plane of

@@ -5,7 +5,7 @@
  * B-splines of order 3-6), over many random shifts s (d = s - j):
  *   sum_j phi(d) = 1,  sum_j d phi(d) = 0                  (all kernels)
  *   sum_j d^2 phi(d) = m2,  sum_j phi(d)^2 = C              (where constant:
- *       IB_5: m2 = K = (38 - sqrt 69)/60 = 0.494890, C = 0.392548  [SPEC B2];
+ *       IB_5: m2 = K = (38 - sqrt 69)/60 = 0.494890, C = 0.392548  [paper/model.md §S4];
  *       IB_6: m2 = 59/60 - sqrt(29)/20, C from continuity;  IB_4: C = 3/8;
  *       IB_3: C = 1/2;  B-spline of order n: m2 = n/12)
  *   phi(-r) = phi(r) and phi = 0 for |r| >= w/2.

@@ -9,7 +9,7 @@
 #include <string.h>
 
 void ibv_rcr_preset(ibv_rcr *w, ibv_load load) {
-  /* SPEC B6 / rcr_windkessel_parameters.txt */
+  /* model.md §S7; verify/data/rcr_windkessel_parameters.txt */
   switch (load) {
   case IBV_LOAD_HYPO:
     *w = (ibv_rcr){38.4058199679, 591.050605999, 0.00363942043993, 60.0, 60.0};

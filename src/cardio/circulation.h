@@ -1,6 +1,6 @@
 /* circulation.h -- the circulation model around the valve: an RCR
  * (three-element) Windkessel downstream and a prescribed left-ventricular
- * pressure upstream (paper, "Fluid-structure interaction"; SPEC B6, B8).
+ * pressure upstream (paper, "Fluid-structure interaction"; model.md §S7, §S9).
  *
  * Windkessel. With Q the flow through the valve (ml/s, positive forward),
  *   C dP_wk/dt = Q - P_wk/R_d,     P_ao = P_wk + R_p Q,
@@ -28,7 +28,7 @@ typedef struct ibv_rcr {
 
 typedef enum ibv_load { IBV_LOAD_NORMAL, IBV_LOAD_HYPO, IBV_LOAD_HYPER } ibv_load;
 
-/* The paper's Windkessel for a load (SPEC B6), at its initial aortic pressure. */
+/* The paper's Windkessel for a load (model.md §S7), at its initial aortic pressure. */
 void ibv_rcr_preset(ibv_rcr *w, ibv_load load);
 
 /* One backward-Euler step of length dt with flow Q (ml/s). */
@@ -41,7 +41,7 @@ typedef struct ibv_fourier {
   double *a, *b;    /* n_terms each (index n-1) */
 } ibv_fourier;
 
-/* Coefficients of the smoothed ventricular pressure of a load (SPEC B8):
+/* Coefficients of the smoothed ventricular pressure of a load (model.md §S9):
  * hypo- and hypertensive scale the two systolic peaks by 0.5 and 2.
  * shift_samples delays the smoothed curve by that many samples: sample i
  * holds the smoothed value at t_{i - shift}. The authors' Matlab

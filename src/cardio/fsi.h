@@ -1,17 +1,17 @@
 /* fsi.h -- the model valve in fluid: one cardiac simulation (paper,
- * "Fluid-structure interaction"; SPEC B1-B8).
+ * "Fluid-structure interaction"; model.md §S1-§S10).
  *
  * The box is [-L, L]^2 x [z_lo, z_lo + 4L] (L = 2.25 cm), no-slip walls in x
  * and y, periodic in z, with nx x nx x 2nx cells. Each time step t^n -> t^n + dt:
  *
  *   P_lv = ventricular pressure series at t^n (circulation.h, a_0 + 599 pairs)
- *   f_z  = (P_lv - P_ao) / H,  H = 4L            the periodic-domain drive (SPEC B4:
+ *   f_z  = (P_lv - P_ao) / H,  H = 4L            the periodic-domain drive (model.md §S5:
  *                                                 the authors' sign; equivalent to a
  *                                                 pressure jump P_lv - P_ao)
  *   fluid + structure: the explicit midpoint IB step (ibstep.h) with f_z, the
  *                      start-up clamp and flow straightener (fluid.h)
  *   Q    = flux through the disk r < R_meter in the plane z = z_meter (ml/s)
- *   Windkessel step with Q: P_wk, P_ao (backward Euler, SPEC B6)
+ *   Windkessel step with Q: P_wk, P_ao (backward Euler, model.md §S7)
  *
  * P_ao is the Windkessel's outlet pressure from the end of the previous step.
  * Without a structure the same loop drives an empty channel. Units CGS;

@@ -18,7 +18,7 @@
  *     b = 24.0;                # decreasing-tension b
  *     tol = 1e-3;              # Newton tolerance, dyn
  *     extra_iterations = 2;
- *     # variants (SPEC A11); a variant sets its parameters first, the
+ *     # variants (model.md §C14); a variant sets its parameters first, the
  *     # explicit keys of the group then override them
  *     geometry = "standard";   # standard, minus2mm_free_edge, plus2mm_free_edge,
  *                              # minus2mm_height, plus2mm_height (tuned)

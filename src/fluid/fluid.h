@@ -21,9 +21,9 @@
  *
  * Forcing f (dyn/cm^3) is the sum of what is switched on:
  *   - forcing->body[3]: a uniform body force, evaluated by the caller at t^{n+1/2}
- *     (the pressure-difference drive of SPEC B4 is body[2] = (P_lv - P_ao) / H);
+ *     (the pressure-difference drive of model.md §S5 is body[2] = (P_lv - P_ao) / H);
  *   - forcing->face[c]: any field on the faces of component c (the IB force), at t^{n+1/2};
- *   - the start-up clamp and flow straightener of SPEC B5 (params.straightener), from u^n:
+ *   - the start-up clamp and flow straightener of model.md §S6 (params.straightener), from u^n:
  *       0 < t^n < clamp_time:  f = -k u, k = (1 - t^n / clamp_time) 0.25 rho / dt, all faces;
  *       t^n >= clamp_time:     f = -w(z) eta (u - u_goal), eta = 0.25 rho / dt, on faces whose
  *                              lower-index z coordinate z_lo + k h is below z_lo + height;
@@ -32,7 +32,7 @@
  *                              A the box's cross-section (without a meter Q is the flux
  *                              through the bottom layer of w-faces, so u_goal is the mean w);
  *                              nothing at t^n = 0.
- * Flux meter (SPEC B7, params.meter): Q = integral of w over the disk of radius R centred at
+ * Flux meter (model.md §S8, params.meter): Q = integral of w over the disk of radius R centred at
  * (x_c, y_c) in the plane z = z_m (linear interpolation between the two w-face layers around
  * z_m, exact-area weights of each cell's part inside the disk), measured after each step.
  *
@@ -54,7 +54,7 @@ typedef struct ibv_fluid_params {
   double rho;               /* density, g/cm^3 */
   double mu;                /* dynamic viscosity, poise */
   int convection;           /* enum ibv_convection */
-  int straightener;         /* 1: SPEC B5 start-up clamp and bottom flow straightener */
+  int straightener;         /* 1: model.md §S6 start-up clamp and bottom flow straightener */
   double straightener_height; /* cm, thickness of the straightener slab above z_lo (0.2) */
   double clamp_time;        /* s, duration of the start-up clamp (0.01) */
   int meter;                /* 1: measure the flux through a disk after every step */

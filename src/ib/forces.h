@@ -6,7 +6,7 @@
  *   exponential  e = kappa [ (R/lambda)(e^{lambda E} - 1) - (L - R) ] for E >= 0,
  *                e = 0 for E < 0,                            tau = de/dL.
  * The force is F = -dE/dX: on the master vertex tau D/|D| with
- * D = X_slave - X_master, the opposite on the slave (SPEC B3), and
+ * D = X_slave - X_master, the opposite on the slave (model.md §S3), and
  * kappa_t (X_target - X) at a target. Spring forces sum to zero exactly in
  * exact arithmetic. A spring of length 0 exerts no force (its direction is
  * undefined). Units: dyn, erg. */

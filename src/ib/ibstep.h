@@ -1,4 +1,4 @@
-/* ibstep.h -- the explicit midpoint immersed boundary step (SPEC B2) with a blow-up guard.
+/* ibstep.h -- the explicit midpoint immersed boundary step (model.md §S3) with a blow-up guard.
  *
  * With J(X) the interpolation and S(X) the spreading of spread.h and F(X)
  * the structure forces of forces.h, one step t^n -> t^{n+1} = t^n + dt is

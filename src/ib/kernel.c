@@ -47,7 +47,7 @@ static double phi_ib3(double r) {
   return 0.0;
 }
 
-/* IB_5 (SPEC B2): phi0 on |r| <= 1/2; the outer pieces are in ib5_weights. */
+/* IB_5 (model.md §S4): phi0 on |r| <= 1/2; the outer pieces are in ib5_weights. */
 static double ib5_phi0(double r) {
   double K = ib5_K(), r2 = r * r, r4 = r2 * r2, r6 = r4 * r2;
   double disc = 3123.0 - 6840.0 * K + 3600.0 * K * K - 12440.0 * r2 + 25680.0 * K * r2 -
@@ -170,7 +170,7 @@ static void ib4_weights(double r, double w[4]) {
 }
 
 /* IB_5 from one phi0: with r = s - round(s) in [-1/2, 1/2] the distances are
- * r+2, r+1, r, r-1, r-2; SPEC B2's outer pieces evaluated at |d| - 1 = +-r
+ * r+2, r+1, r, r-1, r-2; model.md §S4's outer pieces evaluated at |d| - 1 = +-r
  * and |d| - 2 = +-r all need phi0(r) only (phi0 is even). */
 static void ib5_weights(double r, double w[5]) {
   double K = ib5_K(), p = ib5_phi0(r), r2 = r * r, r3 = r2 * r;

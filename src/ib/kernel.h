@@ -12,7 +12,7 @@
  *   "IB_4"  Peskin (2002): w = 4, sum phi = 1, even and odd sums 1/2 each,
  *           first moment 0, sum phi^2 = 3/8.
  *   "IB_5"  Bao, Kaiser, Kaye & Peskin: w = 5, C^3, first moment 0, second
- *           moment K = (38 - sqrt 69)/60, sum phi^2 = 0.392548 (SPEC B2).
+ *           moment K = (38 - sqrt 69)/60, sum phi^2 = 0.392548 (model.md §S4).
  *           The paper's kernel.
  *   "IB_6"  Bao, Kaye & Peskin (2016): w = 6, C^3, even-odd, first and third
  *           moments 0, second moment K6 = 59/60 - sqrt(29)/20, sum phi^2 = C6

@@ -5,7 +5,7 @@
  * tied to fixed target points; it is neutrally buoyant and has no contact
  * model. Forces and energies are in forces.h.
  *
- * Spring laws (ids as in SPEC A12 / IBAMR's spring function ids), with L the
+ * Spring laws (ids as in model.md §C15: IBAMR's spring function ids), with L the
  * current length, R the rest length and E = L/R - 1 the strain:
  *   IBV_LAW_LINEAR  0  tension tau = kappa (L - R),           kappa in dyn/cm
  *   IBV_LAW_CIRC    2  tau = kappa (exp(lambda_c E) - 1), E >= 0; 0 for E < 0
@@ -38,8 +38,8 @@
 
 enum ibv_spring_law { IBV_LAW_LINEAR = 0, IBV_LAW_CIRC = 2, IBV_LAW_RADIAL = 3 };
 
-#define IBV_LAMBDA_CIRC 57.456509400487398   /* lambda_c of law 2 (SPEC A6) */
-#define IBV_LAMBDA_RADIAL 22.397200094241359 /* lambda_r of law 3 (SPEC A6) */
+#define IBV_LAMBDA_CIRC 57.456509400487398   /* lambda_c of law 2 (model.md §C6) */
+#define IBV_LAMBDA_RADIAL 22.397200094241359 /* lambda_r of law 3 (model.md §C6) */
 #define IBV_STRUCTURE_LAYOUT_VERSION 1
 
 typedef struct ibv_structure {

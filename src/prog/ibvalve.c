@@ -61,7 +61,7 @@ static void usage_design(FILE *out) {
           "                     minus2mm_height, plus2mm_height (tuned automatically)\n"
           "  --tune FE H        tune a_free_edge and b (a_annulus held) to a loaded free edge FE\n"
           "                     and height H, cm, coarse to fine from N = 96\n"
-          "  --loaded-only      stop after the loaded configuration (issue-2 report, /loaded only)\n"
+          "  --loaded-only      stop after the loaded configuration (its report, /loaded only)\n"
           "  --data DIR         write plain-column figure data into DIR (gnuplot reads them)\n"
           "  --out FILE         HDF5 design file to write (default valve.h5)\n"
           "  --png FILE         PNG view of the loaded leaflets (default valve.png)\n"
@@ -197,7 +197,7 @@ static int write_figure_data(const char *dir, const ibv_valve *v) {
   ibv_link_forces(lf, gc, gr);
   fprintf(f[2], "# loaded configuration, per grid point (j,k): j k x y z (cm), link force of the circumferential link\n"
                 "# (j,k)-(j+1,k) and radial link (j,k)-(j,k+1) (dyn, 0 if unused), tangent moduli sigma_c sigma_r\n"
-                "# (dyn/cm^2, SPEC A9), kappa of those two links (dyn); a blank line after each row k\n"
+                "# (dyn/cm^2, paper/model.md §C12), kappa of those two links (dyn); a blank line after each row k\n"
                 "# j k x y z T_circ T_radial sigma_circ sigma_radial kappa_circ kappa_radial\n");
   for (int k = 0; k < lf->K; k++) {
     for (int j = 0; j < lf->N; j++) {

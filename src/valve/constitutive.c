@@ -1,5 +1,5 @@
 /* constitutive.c -- reference configuration, collagen law and tangent
- * moduli of constitutive.h (SPEC A6, A9, A11). */
+ * moduli of constitutive.h (model.md §C6, §C12, §C14). */
 #include "valve/constitutive.h"
 
 #include <float.h>
@@ -27,7 +27,7 @@ int ibv_law_params_variant(ibv_law_params *lp, const char *name, ibv_err *err) {
   if (!strcmp(name, "linear")) { lp->linear = 1; return IBV_OK; }
   if (!strcmp(name, "half_rate")) { lp->lambda_circ *= 0.5; lp->lambda_radial *= 0.5; return IBV_OK; }
   if (!strcmp(name, "double_rate")) { lp->lambda_circ *= 2; lp->lambda_radial *= 2; return IBV_OK; }
-  /* a2ab809 / 509ca75: both strains times 2/3 or 4/3 */
+  /* both strains times 2/3 or 4/3 (model.md §C14) */
   if (!strcmp(name, "low_strain")) { lp->strain_circ *= 2.0 / 3.0; lp->strain_radial *= 2.0 / 3.0; return IBV_OK; }
   if (!strcmp(name, "high_strain")) { lp->strain_circ *= 4.0 / 3.0; lp->strain_radial *= 4.0 / 3.0; return IBV_OK; }
   return ibv_fail(err, IBV_EINPUT,

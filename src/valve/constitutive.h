@@ -1,7 +1,7 @@
 /* constitutive.h -- the reference configuration and the collagen-like
  * constitutive law of the leaflets, and the tangent-modulus estimate
  * (paper, "Setting the constitutive law" and "The constitutive law";
- * SPEC A6, A9, A11).
+ * model.md §C6, §C12, §C14).
  *
  * The loaded configuration (design.h) gives every used link a length L and a
  * link force f = du S(L) (circumferential) or du T(L) (radial), in dyn. The
@@ -24,7 +24,7 @@
  * unchanged, the loaded configuration is still an equilibrium of the new law
  * at the design pressure, up to round-off (checked in verify/design_constitutive).
  *
- * Tangent moduli (SPEC A9, the estimator of commit 8dd6f51, which gives the
+ * Tangent moduli (model.md §C12: the authors' later estimator, which gives the
  * paper's 1.43e8 / 5.75e6 dyn/cm^2): at every grid point (j,k), Dirichlet
  * points included,
  *
@@ -35,7 +35,7 @@
  *                    l_r = sum over (j+-1,k) of |X(j,k) - X(j+-1,k)| / 2,
  *
  * h = 0.044 cm the leaflet thickness. A link between two Dirichlet points has
- * no law: it adds 0 to the sum but counts in the mean (as in 8dd6f51, where it
+ * no law: it adds 0 to the sum but counts in the mean (as in that estimator, where it
  * is a skipped NaN). The reported moduli are the means over the grid points
  * where sigma != 0. dtau/dE = kappa lambda exp(lambda E) (exponential) or
  * kappa (linear). */
@@ -44,10 +44,10 @@
 #include "valve/design.h"
 #include "valve/leaflet.h"
 
-#define IBV_COLLAGEN_LAMBDA_CIRC 57.456509400487398   /* lambda_c (SPEC A6) */
-#define IBV_COLLAGEN_LAMBDA_RADIAL 22.397200094241359 /* lambda_r (SPEC A6) */
+#define IBV_COLLAGEN_LAMBDA_CIRC 57.456509400487398   /* lambda_c (model.md §C6) */
+#define IBV_COLLAGEN_LAMBDA_RADIAL 22.397200094241359 /* lambda_r (model.md §C6) */
 
-/* The constitutive law of a design and its variants (SPEC A11). */
+/* The constitutive law of a design and its variants (model.md §C14). */
 typedef struct ibv_law_params {
   int linear;            /* 0: exponential law (paper), 1: linear law with no compression */
   double strain_circ;    /* E_c prescribed in the loaded configuration (0.15) */
@@ -60,7 +60,7 @@ typedef struct ibv_law_params {
 /* The paper's standard law. */
 void ibv_law_params_default(ibv_law_params *lp);
 
-/* The named variants of the paper (SPEC A11): "standard", "linear",
+/* The named variants of the paper (model.md §C14): "standard", "linear",
  * "half_rate" (lambda / 2), "double_rate" (lambda * 2), "low_strain"
  * (0.10 / 0.36) and "high_strain" (0.20 / 0.72). Unknown name: IBV_EINPUT
  * with the list of names. */
@@ -88,7 +88,7 @@ ibv_stats ibv_kappa_stats(const ibv_leaflet *ref, int radial);
 /* Reference (unstrained) free-edge length of leaflet 0 (sum of R along the
  * free edge, commissure to commissure) and height (sum of R along leaflet 0's
  * centre column), cm. row_below = 1 sums the circumferential rest lengths of
- * the row below the free edge instead: the f499232 code's quirk (SPEC A10). */
+ * the row below the free edge instead: the authors' code's quirk (model.md §C13). */
 double ibv_reference_free_edge(const ibv_leaflet *ref, int row_below);
 double ibv_reference_height(const ibv_leaflet *ref);
 
@@ -98,7 +98,7 @@ typedef struct ibv_moduli {
   long circ_count, radial_count; /* points with sigma != 0 */
 } ibv_moduli;
 
-/* Tangent moduli of ref at its current positions (SPEC A9, 8dd6f51).
+/* Tangent moduli of ref at its current positions (model.md §C12).
  * sigma_c, sigma_r (N*K each, may be NULL) receive the per-point values. */
 int ibv_tangent_moduli(const ibv_leaflet *ref, double thickness, double *sigma_c, double *sigma_r,
                        ibv_moduli *out, ibv_err *err);

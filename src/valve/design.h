@@ -1,11 +1,11 @@
 /* design.h -- the design pipeline of the model valve, part 1: the predicted
  * loaded configuration (paper, "Construction of the model aortic valve").
  *
- *   1. mesh, annulus and initial guess          (leaflet.h, SPEC A1, A2, A5)
- *   2. Newton solve of the discrete equilibrium (newton.h, equilibrium.h, SPEC A3-A5)
+ *   1. mesh, annulus and initial guess          (leaflet.h, model.md §C1, §C5)
+ *   2. Newton solve of the discrete equilibrium (newton.h, equilibrium.h, model.md §C2-§C5)
  *      at the design pressure with the decreasing-tension law
  *   3. the numbers the paper reports: free-edge length, leaflet height
- *      (SPEC A10) and link-force ("tension") statistics (SPEC A6)
+ *      (model.md §C13) and link-force ("tension") statistics (model.md §C6)
  *
  * Link statistics are taken over the links that touch at least one unknown
  * point (links between two Dirichlet points carry nothing). Tensions are link

@@ -55,7 +55,7 @@ static void sub3(double *out, const double *a, const double *b) {
 }
 static double norm3(const double *a) { return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
-/* Pressure stencil of SPEC A3: A, B and the weight m at (j,k); the "k+1" and
+/* Pressure stencil of model.md §C3: A, B and the weight m at (j,k); the "k+1" and
  * "k-1" points actually used are returned in up, down. */
 static double pressure_stencil(const ibv_leaflet *lf, int j, int k, double *A, double *B,
                                int *up, int *down) {

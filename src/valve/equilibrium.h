@@ -1,5 +1,5 @@
 /* equilibrium.h -- discrete equilibrium of the pressurised leaflets and its
- * analytic Jacobian (paper eq. (equilbrium_eqn_discrete); SPEC A3, A4).
+ * analytic Jacobian (paper eq. (equilbrium_eqn_discrete); model.md §C3, §C4).
  *
  * For every unknown point X = X(j,k) the residual is du^2 times the paper's
  * discrete equation (the code convention of the authors):

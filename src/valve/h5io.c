@@ -27,7 +27,7 @@ static int write_attr(hid_t obj, const char *name, hid_t type, hsize_t n, const 
   return st < 0 ? -1 : 0;
 }
 
-/* /loaded and its attributes (issue 2 layout). */
+/* /loaded and its attributes (layout in h5io.h). */
 static int write_loaded(hid_t file, const ibv_design *d) {
   const ibv_leaflet *lf = &d->loaded;
   int fail = 0;

@@ -24,7 +24,7 @@
  *                       exp(lambda E) - 1, or E for the linear law), not /3
  *   /reference/lambda   float64 (2, K, N)  exponential rate (0: linear or unused)
  *   /reference/law      int32   (2, K, N)  ibv_law: 0 none, 2 exponential, 3 linear
- *   /reference/sigma_circ, sigma_radial  float64 (K, N)  tangent moduli, dyn/cm^2 (SPEC A9)
+ *   /reference/sigma_circ, sigma_radial  float64 (K, N)  tangent moduli, dyn/cm^2 (model.md §C12)
  *   attributes of /reference: strain_circ, strain_radial, thickness_cm,
  *     free_edge_length_cm, height_cm (sums of R), residual_new_law_dyn,
  *     mean_tangent_modulus_circ, mean_tangent_modulus_radial   (float64)
@@ -33,7 +33,7 @@
  *                       commissure columns; the free edge is released)
  *   attributes of /open: newton_iterations (int), residual_history (float64 array)
  *   /structure          the immersed structure (valve_structure.h), the layout of
- *                       the FSI reader's src/ib/structure.h (branch ib), version 1:
+ *                       the FSI reader's src/ib/structure.h, version 1 (model.md §C15):
  *     attributes        layout_version int32 = 1; lambda_circ, lambda_radial
  *                       (rates of laws 2, 3; a reader with fixed rates must check
  *                       them: the half/double-rate variants change them);

@@ -1,12 +1,12 @@
 /* leaflet.c -- mesh, annulus skeleton and initial guess of leaflet.h.
  *
- * Annulus (SPEC A1): X(j,0) = (r cos th_j, r sin th_j, h1 8 |x_j - 1/2|^3)
+ * Annulus (model.md §C1): X(j,0) = (r cos th_j, r sin th_j, h1 8 |x_j - 1/2|^3)
  * with th_j = 2 pi j/N and x_j = (j mod N_each)/N_each, so each cusp is a
  * cubic scallop with z = 0 at its centre and z = h1 = 0.9 r at the
  * commissures. Commissure m sits at column m N_each, angle 2 pi m/3; its tip
  * is C_m = (r cos th, r sin th, 1.4 r).
  *
- * Initial guess (SPEC A5): the free edge of each leaflet is two straight
+ * Initial guess (model.md §C5): the free edge of each leaflet is two straight
  * segments, tip C_m -> axis point c = (0, 0, z_c) -> tip C_{m+1}, with
  * z_c = rho + (1.4 r - rho)/2 and rho = 2 pi r / 6. Every column is then the
  * straight segment from its annulus point to its free-edge point, divided
@@ -121,7 +121,7 @@ int ibv_leaflet_create(ibv_leaflet *lf, const ibv_design_params *p, ibv_err *err
   int N = p->N, Ne = N / 3, K = Ne / 2 + 1, np = N * K;
   lf->N = N; lf->N_each = Ne; lf->K = K; lf->du = 1.0 / N; lf->radius = p->radius;
   double p_phys = p->pressure_mmHg * IBV_MMHG;
-  lf->pressure = -p_phys; /* outward normal convention of the residual (SPEC A3) */
+  lf->pressure = -p_phys; /* outward normal convention of the residual (model.md §C3) */
   lf->X = calloc(3 * (size_t)np, sizeof(double));
   lf->dirichlet = calloc((size_t)np, 1);
   lf->unknown = calloc((size_t)np, sizeof(int));
@@ -163,7 +163,7 @@ int ibv_leaflet_create(ibv_leaflet *lf, const ibv_design_params *p, ibv_err *err
     for (int k = 0; k < K; k++) lf->dirichlet[ibv_pt(lf, m * Ne, k)] = 1;
   ibv_leaflet_number_unknowns(lf);
 
-  /* decreasing-tension law on every link that touches an unknown (SPEC A3) */
+  /* decreasing-tension law on every link that touches an unknown (model.md §C2) */
   double tension_base = p_phys / p->tension_ratio;
   double alpha = p->alpha_factor * tension_base, beta = p->beta_factor * tension_base;
   for (int k = 0; k < K; k++) {

@@ -1,6 +1,6 @@
 /* leaflet.h -- the three-leaflet mesh of the model aortic valve, its annulus
  * skeleton, boundary sets and initial guess (paper, "Construction of the model
- * aortic valve"; SPEC A1, A2, A5).
+ * aortic valve"; model.md §C1, §C5).
  *
  * Parameter domain [0,1] x [0,1/6] (u circumferential, v radial), one
  * spacing du = 1/N in both directions. Grid points X(j,k):
@@ -73,7 +73,7 @@ typedef struct ibv_leaflet {
 } ibv_leaflet;
 
 /* Allocate the mesh of p->N, lay down the annulus skeleton and the initial
- * guess of SPEC A5, set the Dirichlet sets and the decreasing-tension law on
+ * guess of model.md §C5, set the Dirichlet sets and the decreasing-tension law on
  * every link that touches an unknown point. */
 int ibv_leaflet_create(ibv_leaflet *lf, const ibv_design_params *p, ibv_err *err);
 void ibv_leaflet_free(ibv_leaflet *lf);
@@ -95,10 +95,10 @@ static inline int ibv_pt(const ibv_leaflet *lf, int j, int k) {
   return k * lf->N + j;
 }
 
-/* Annulus height z at column j (SPEC A1): h1 * 8 |x - 1/2|^3, x = (j mod N_each)/N_each. */
+/* Annulus height z at column j (model.md §C1): h1 * 8 |x - 1/2|^3, x = (j mod N_each)/N_each. */
 double ibv_annulus_z(const ibv_leaflet *lf, double h1, int j);
 
-/* Gross morphology (SPEC A10): radial arc length of leaflet 0's centre column
+/* Gross morphology (model.md §C13): radial arc length of leaflet 0's centre column
  * and the free-edge arc length of leaflet 0 from commissure to commissure. */
 double ibv_leaflet_height(const ibv_leaflet *lf);
 double ibv_leaflet_free_edge(const ibv_leaflet *lf);

@@ -1,5 +1,5 @@
 /* newton.h -- Newton's method with backtracking line search for the leaflet
- * equilibrium equations (paper: "Newton's method with line search"; SPEC A5).
+ * equilibrium equations (paper: "Newton's method with line search"; model.md §C5).
  *
  * Each iteration assembles the analytic sparse Jacobian J (equilibrium.h),
  * solves J d = -F with UMFPACK (J is not symmetric), and tries the step

@@ -1,4 +1,4 @@
-/* open_config.c -- re-layout and zero-pressure solve of open_config.h (SPEC A7). */
+/* open_config.c -- re-layout and zero-pressure solve of open_config.h (model.md §C7). */
 #include "valve/open_config.h"
 
 #include <math.h>

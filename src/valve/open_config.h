@@ -1,5 +1,5 @@
 /* open_config.h -- the zero-pressure open configuration of the valve
- * (paper, "Summary of construction"; SPEC A7).
+ * (paper, "Summary of construction"; model.md §C7).
  *
  * The reference configuration (constitutive.h) knows the rest length R of
  * every link but not where the unloaded leaflets sit. The paper finds an open
@@ -17,7 +17,7 @@
  *   2. Make the free-edge row k = K-1 Dirichlet (at its new positions).
  *   3. Newton-solve F = 0 (equilibrium.h) at p0 = 0 with the collagen law; the
  *      free edge pulls the leaflet open against the radial pre-stretch.
- *   4. For the output (thicken.h) the free edge is released again: only the
+ *   4. For the structure (valve_structure.h) the free edge is released again: only the
  *      annulus and commissure columns stay Dirichlet. There is no re-solve
  *      (the paper writes the held equilibrium as the FSI initial condition). */
 #ifndef IBV_OPEN_CONFIG_H

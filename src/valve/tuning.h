@@ -1,8 +1,8 @@
 /* tuning.h -- automatic tuning of the decreasing-tension parameters to a
  * target loaded morphology (the step the paper's Limitations call missing:
- * its geometry variants were tuned by hand; SPEC A10, A11).
+ * its geometry variants were tuned by hand; model.md §C13, §C14).
  *
- * Given a target loaded free-edge length FE* and leaflet height H* (SPEC A10
+ * Given a target loaded free-edge length FE* and leaflet height H* (model.md §C13
  * definitions: leaflet 0, commissure to commissure, and its centre column),
  * find the decreasing-tension parameters that reach them. There are three
  * (a at the annulus, a at the free edge, b) and two targets, so a_annulus is
@@ -59,12 +59,12 @@ int ibv_tune_design(ibv_design_params *p, const ibv_tuning_opts *o, ibv_design *
 int ibv_tune_design_coarse_to_fine(ibv_design_params *p, int N_coarse, const ibv_tuning_opts *o, ibv_design *d,
                                    ibv_tuning_report *rep, ibv_tuning_report *level_rep, ibv_err *err);
 
-/* The geometry variants of the paper (SPEC A11), as decreasing-tension
+/* The geometry variants of the paper (model.md §C14, with the authors' commits), as decreasing-tension
  * parameters a_annulus -> a_free_edge, b (= 20 x the c_* of the commits):
- *   standard            36 -> 91.6,  b 24    (f499232)
- *   minus2mm_free_edge  44 -> 86.86, b 18.52 (cea9f9d, most likely)
- *   plus2mm_free_edge   36 -> 99.8,  b 29.0  (80bd999)
- *   minus2mm_height     36 -> 100.6, b 19.6  (4816400)
+ *   standard            36 -> 91.6,  b 24
+ *   minus2mm_free_edge  44 -> 86.86, b 18.52 (the most likely of the authors' sets)
+ *   plus2mm_free_edge   36 -> 99.8,  b 29.0
+ *   minus2mm_height     36 -> 100.6, b 19.6
  *   plus2mm_height      no published set: tuned to free edge 3.5, height 1.95
  *                       from the re-computation's trial 36 -> 82.32, b 28.66.
  * tune_free_edge/tune_height receive the targets (0 when no tuning is needed). */

@@ -1,5 +1,5 @@
 /* valve.h -- the whole design pipeline of the model valve (paper, "Summary of
- * construction"; SPEC A pipeline steps 1-7):
+ * construction"; model.md Part C, steps 1-7):
  *
  *   1-2. predicted loaded configuration, decreasing-tension law   (design.h)
  *   3.   reference lengths and collagen law per link              (constitutive.h)

@@ -1,5 +1,5 @@
 /* valve_structure.c -- thickened leaflets, partition, cylinder, targets,
- * meter and tracers of valve_structure.h (SPEC A8, A12). */
+ * meter and tracers of valve_structure.h (model.md §C8-§C11, §C15). */
 #include "valve/valve_structure.h"
 
 #include <math.h>
@@ -302,7 +302,7 @@ int ibv_valve_structure_build(ibv_valve_structure *s, const ibv_leaflet *open, d
                  IBV_KIND_CROSS_LAYER);
   /* cylinder scaffold */
   /* z_max = (pi/3) r evaluated in this order: (z_max/ds) is then 63.99999999999999
-     at N = 384 (31.999... at 192), so N_z = 63 (31), as in the reference (SPEC A12) */
+     at N = 384 (31.999... at 192), so N_z = 63 (31), as in the reference (model.md §C10) */
   double r = open->radius, ds = 2 * IBV_PI * r / N, z_max = (IBV_PI / 3) * r;
   double k_rel = tension_base * open->du, k_target = tension_base * (8.0 / N) * (192.0 / N) / layers;
   int nth = (int)floor(2 * IBV_PI * r / ds), nl = 3, nz = (int)floor(z_max / ds);

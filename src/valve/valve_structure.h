@@ -1,12 +1,12 @@
 /* valve_structure.h -- the immersed structure of the model valve: thickened
  * leaflets, partition, cylinder scaffold, targets, flow meter and tracers
- * (paper, "Summary of construction"; SPEC A8, A12).
+ * (paper, "Summary of construction"; model.md §C8-§C11, §C15).
  *
  * Input: the open configuration (open_config.h) with its free edge released,
  * so that its Dirichlet set is the annulus row and the commissure columns, and
  * its links carrying the reference law (constitutive.h).
  *
- * Thickening (A8). n(j,k) = unit(A x B) at every grid point of the open
+ * Thickening (model.md §C8). n(j,k) = unit(A x B) at every grid point of the open
  * configuration, with A = X(j+1,k) - X(j-1,k) (periodic) and B = X(j,k+1) -
  * X(j,k-1), one-sided at k = 0 and k = K-1. Layer c = 0, 1, 2 sits at
  *     X_c(j,k) = X(j,k) - c d n(j,k),   d = thickness / (layers - 1) = 0.022 cm;
@@ -17,7 +17,7 @@
  * rest length d joins every grid point (j,k) of layer c to layer c+1,
  * kappa = cross_layer_factor * tension_base / layers.
  *
- * Per layer c, vertices in this order (A12):
+ * Per layer c, vertices in this order (model.md §C15):
  *   1. the N K leaflet grid points, k outer, j inner;
  *   2. the vertices made by splitting leaflet springs, in creation order;
  *   3. the polar partition; 4. the Cartesian partition.
@@ -57,7 +57,7 @@
 
 #define IBV_VALVE_STRUCTURE_LAYOUT_VERSION 1 /* of /structure in the HDF5 file (h5io.h) */
 
-/* Spring law ids of the structure file (the FSI reader's ids, SPEC A12). */
+/* Spring law ids of the structure file (the FSI reader's ids, model.md §C15). */
 enum { IBV_SPRING_LINEAR = 0, IBV_SPRING_COLLAGEN_CIRC = 2, IBV_SPRING_COLLAGEN_RADIAL = 3 };
 
 /* What a spring is (for counts and plots; the solver needs only the law). */
