@@ -39,8 +39,9 @@
  * Issue 10 asks for the first and last crossing of the beat; on a real run
  * those are not the valve's opening and closing: the closing vibration (and
  * the initial closure at t = 0) swings Q through any small threshold at the
- * start of the next beat -- 179 ml/s forward at t = 0.02 s in the coarse
- * standard run -- so the crossings around the peak are taken instead. A relative threshold is robust to the size of the
+ * start of the next beat (the coarse standard run's initial closure swings
+ * to 179 ml/s forward at t = 0.018 s), so the crossings around the peak are
+ * taken instead. A relative threshold is robust to the size of the
  * run's flow; the ripples of an opening valve stay above 5% of the peak.
  *   dp_forward_mmHg  the time mean of P_lv - P_ao over the ejection [t_open,
  *                    t_close] (NaN without one). As the paper notes, it
