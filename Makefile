@@ -12,6 +12,9 @@
 # library; src/prog/*.c is the program; every tests/test_*.c is one Check
 # program; every verify/*.c except harness.c is a verification program (bench_*.c
 # are benchmarks, run by `make bench` only). New files need no Makefile edit.
+# The program's gnuplot scripts, figures/program/*.gp, are compiled into it
+# (tools/embed.sh -> $(BUILD)/gen/figure_scripts.c): they live only in
+# figures/, and bin/ibvalve --png works from any directory or install path.
 # tools/layers.sh checks the dependency rule between the layers (make test).
 
 BUILD   ?= build
@@ -35,6 +38,8 @@ LIB_SRC  = $(foreach d,$(LAYERS),$(wildcard src/$(d)/*.c))
 LIB_OBJ  = $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
 LIB      = $(BUILD)/libibvalve.a
 PROG_SRC = $(wildcard src/prog/*.c)
+PROG_GP  = $(wildcard figures/program/*.gp)
+PROG_GEN = $(BUILD)/gen/figure_scripts.c
 TEST_SRC = $(wildcard tests/test_*.c)
 TESTS    = $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 VER_SRC  = $(filter-out verify/harness.c verify/bench_%.c,$(wildcard verify/*.c))
@@ -63,9 +68,13 @@ $(LIB): $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(BIN)/ibvalve: $(PROG_SRC) $(LIB) | $(DEPS_OK)
+$(PROG_GEN): $(PROG_GP) tools/embed.sh
+	@mkdir -p $(dir $@)
+	sh tools/embed.sh $(PROG_GP) > $@
+
+$(BIN)/ibvalve: $(PROG_SRC) $(wildcard src/prog/*.h) $(PROG_GEN) $(LIB) | $(DEPS_OK)
 	@mkdir -p $(BIN)
-	$(CC) $(CFLAGS) $(PROG_SRC) $(LIB) -o $@ $(LDFLAGS) $(LDLIBS)
+	$(CC) $(CFLAGS) $(PROG_SRC) $(PROG_GEN) $(LIB) -o $@ $(LDFLAGS) $(LDLIBS)
 
 $(BUILD)/tests/%: tests/%.c $(wildcard tests/*.h) $(LIB) | $(TDEPS_OK)
 	@mkdir -p $(dir $@)

@@ -11,7 +11,7 @@
 
 #include "check_main.h"
 #include "valve/constitutive.h"
-#include "valve/design.h"
+#include "valve/loaded.h"
 #include "valve/equilibrium.h"
 #include "valve/newton.h"
 #include "valve/open_config.h"
@@ -50,13 +50,13 @@ START_TEST(law_derivatives_fd) {
 }
 END_TEST
 
-static ibv_design solve(int N) {
-  ibv_design_params p;
-  ibv_design_params_default(&p);
+static ibv_loaded solve(int N) {
+  ibv_loaded_params p;
+  ibv_loaded_params_default(&p);
   p.N = N;
-  ibv_design d;
+  ibv_loaded d;
   ibv_err e;
-  ck_assert_msg(ibv_design_loaded(&d, &p, &e) == IBV_OK, "%s", e.msg);
+  ck_assert_msg(ibv_loaded_solve(&d, &p, NULL, &e) == IBV_OK, "%s", e.msg);
   return d;
 }
 
@@ -67,19 +67,19 @@ static double dist(const double *a, const double *b) {
 /* Every used link sits at its prescribed strain and carries its loaded force;
  * so the residual of the new law at the loaded configuration is round-off. */
 START_TEST(reference_keeps_equilibrium) {
-  ibv_design d = solve(48);
+  ibv_loaded d = solve(48);
   const char *const *v = ibv_law_variant_names;
-  size_t np = (size_t)d.loaded.N * d.loaded.K;
+  size_t np = (size_t)d.leaflet.N * d.leaflet.K;
   double *g0c = malloc(np * sizeof(double)), *g0r = malloc(np * sizeof(double));
   double *g1c = malloc(np * sizeof(double)), *g1r = malloc(np * sizeof(double));
-  double *F = malloc(sizeof(double) * 3 * (size_t)d.loaded.n_unknown_points);
-  ibv_link_forces(&d.loaded, g0c, g0r);
+  double *F = malloc(sizeof(double) * 3 * (size_t)d.leaflet.n_unknown_points);
+  ibv_link_forces(&d.leaflet, g0c, g0r);
   for (; *v; v++) {
     ibv_law_params lp;
     ibv_err e;
     ck_assert_int_eq(ibv_law_params_variant(&lp, *v, &e), IBV_OK);
     ibv_leaflet ref;
-    ck_assert_msg(ibv_reference_from_loaded(&ref, &d.loaded, &lp, &e) == IBV_OK, "%s", e.msg);
+    ck_assert_msg(ibv_reference_from_loaded(&ref, &d.leaflet, &lp, &e) == IBV_OK, "%s", e.msg);
     ibv_link_forces(&ref, g1c, g1r);
     for (size_t i = 0; i < np; i++) {
       ck_assert_double_eq_tol(g1c[i], g0c[i], 1e-11 * fabs(g0c[i]) + 1e-300);
@@ -104,7 +104,7 @@ START_TEST(reference_keeps_equilibrium) {
   ck_assert_double_eq_tol(lp.strain_circ, 0.10, 1e-15);
   ck_assert_double_eq_tol(lp.strain_radial, 0.36, 1e-15);
   free(g0c); free(g0r); free(g1c); free(g1r); free(F);
-  ibv_design_free(&d);
+  ibv_loaded_free(&d);
 }
 END_TEST
 
@@ -113,8 +113,8 @@ END_TEST
  * point sigma_c = kappa lambda e^{lambda E} / (hv h) and sigma_r likewise
  * with hu, on the free edge l_c is only hv/2 (one radial neighbour). */
 START_TEST(tangent_moduli_flat_sheet) {
-  ibv_design_params p;
-  ibv_design_params_default(&p);
+  ibv_loaded_params p;
+  ibv_loaded_params_default(&p);
   p.N = 24;
   ibv_leaflet lf;
   ibv_err e;
@@ -147,12 +147,12 @@ END_TEST
 /* The open layout: every radial link of an interior column sits at strain
  * E_r, the columns are straight rays, the free edge is Dirichlet, p = 0. */
 START_TEST(open_layout) {
-  ibv_design d = solve(48);
+  ibv_loaded d = solve(48);
   ibv_law_params lp;
   ibv_law_params_default(&lp);
   ibv_leaflet ref, open;
   ibv_err e;
-  ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.loaded, &lp, &e), IBV_OK);
+  ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.leaflet, &lp, &e), IBV_OK);
   ck_assert_int_eq(ibv_open_layout(&open, &ref, 1 + lp.strain_radial, &e), IBV_OK);
   ck_assert(open.pressure == 0);
   ck_assert_int_eq(open.n_unknown_points, (open.N - 3) * (open.K - 2));
@@ -177,7 +177,7 @@ START_TEST(open_layout) {
   }
   ibv_leaflet_free(&open);
   ibv_leaflet_free(&ref);
-  ibv_design_free(&d);
+  ibv_loaded_free(&d);
 }
 END_TEST
 
@@ -220,14 +220,14 @@ static double taylor_slope(ibv_leaflet *lf, double rem_out[5]) {
 }
 
 START_TEST(open_jacobian_taylor) {
-  ibv_design d = solve(48);
+  ibv_loaded d = solve(48);
   const char *variants[] = {"standard", "linear"};
   for (int v = 0; v < 2; v++) {
     ibv_law_params lp;
     ibv_err e;
     ibv_law_params_variant(&lp, variants[v], &e);
     ibv_leaflet ref, open;
-    ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.loaded, &lp, &e), IBV_OK);
+    ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.leaflet, &lp, &e), IBV_OK);
     ck_assert_int_eq(ibv_open_layout(&open, &ref, 1 + lp.strain_radial, &e), IBV_OK);
     double rem[5];
     double slope = taylor_slope(&open, rem);
@@ -239,18 +239,18 @@ START_TEST(open_jacobian_taylor) {
     ibv_leaflet_free(&open);
     ibv_leaflet_free(&ref);
   }
-  ibv_design_free(&d);
+  ibv_loaded_free(&d);
 }
 END_TEST
 
 /* The zero-pressure solve converges and the released free edge keeps only the tips. */
 START_TEST(open_solve) {
-  ibv_design d = solve(48);
+  ibv_loaded d = solve(48);
   ibv_law_params lp;
   ibv_law_params_default(&lp);
   ibv_leaflet ref, open;
   ibv_err e;
-  ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.loaded, &lp, &e), IBV_OK);
+  ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.leaflet, &lp, &e), IBV_OK);
   ibv_newton_opts o;
   ibv_newton_opts_default(&o);
   ibv_newton_report rep;
@@ -264,7 +264,7 @@ START_TEST(open_solve) {
   ck_assert_int_eq(open.n_unknown_points, (open.N - 3) * (open.K - 1));
   ibv_leaflet_free(&open);
   ibv_leaflet_free(&ref);
-  ibv_design_free(&d);
+  ibv_loaded_free(&d);
 }
 END_TEST
 

@@ -20,8 +20,8 @@ static double dist(const double *a, const double *b) {
  * v upward, A x B points along e_theta x e_z = e_r: the outward normal, at
  * every point including the one-sided rows k = 0 and K-1. */
 START_TEST(normals_of_a_cylinder) {
-  ibv_design_params p;
-  ibv_design_params_default(&p);
+  ibv_loaded_params p;
+  ibv_loaded_params_default(&p);
   p.N = 48;
   ibv_leaflet lf;
   ibv_err e;
@@ -68,16 +68,12 @@ START_TEST(splitting_preserves_strain) {
 END_TEST
 
 static ibv_valve make_valve(int N) {
-  ibv_design_params p;
-  ibv_design_params_default(&p);
-  p.N = N;
-  ibv_law_params lp;
-  ibv_law_params_default(&lp);
-  ibv_valve_structure_params sp;
-  ibv_valve_structure_params_default(&sp);
+  ibv_valve_params p;
+  ibv_valve_params_default(&p);
+  p.loaded.N = N;
   ibv_valve v;
   ibv_err e;
-  ck_assert_msg(ibv_valve_design(&v, &p, &lp, &sp, 1, &e) == IBV_OK, "%s", e.msg);
+  ck_assert_msg(ibv_valve_design(&v, &p, &e) == IBV_OK, "%s", e.msg);
   return v;
 }
 
@@ -165,7 +161,7 @@ START_TEST(structure_h5_round_trip) {
   int N, K;
   double *X;
   ck_assert_int_eq(ibv_h5_read_loaded(path, &N, &K, &X, &e), IBV_OK);
-  ck_assert_mem_eq(X, v.design.loaded.X, sizeof(double) * 3 * (size_t)N * K);
+  ck_assert_mem_eq(X, v.loaded.leaflet.X, sizeof(double) * 3 * (size_t)N * K);
   free(X);
   remove(path);
   ck_assert_int_eq(ibv_h5_write_valve("no/such/dir/x.h5", &v, &e), IBV_EIO);

@@ -12,28 +12,28 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "valve/design.h"
+#include "valve/loaded.h"
 #include "harness.h"
 #include "valve/h5io.h"
 #include "valve/valve.h"
 
 int main(void) {
   ibv_keep_freed_memory(); /* the factorisations reuse freed memory (ibv.h) */
-  ibv_design best;
+  ibv_loaded best;
   int have = 0;
   for (int rep = 0; rep < 3; rep++) {
-    ibv_design_params p;
-    ibv_design_params_default(&p);
+    ibv_loaded_params p;
+    ibv_loaded_params_default(&p);
     p.N = 384;
-    ibv_design d;
+    ibv_loaded d;
     ibv_err e;
-    if (ibv_design_loaded(&d, &p, &e)) { fprintf(stderr, "bench_design: %s\n", e.msg); return 1; }
+    if (ibv_loaded_solve(&d, &p, NULL, &e)) { fprintf(stderr, "bench_design: %s\n", e.msg); return 1; }
     if (!have || d.t_total < best.t_total) {
-      if (have) ibv_design_free(&best);
+      if (have) ibv_loaded_free(&best);
       best = d;
       have = 1;
     } else {
-      ibv_design_free(&d);
+      ibv_loaded_free(&d);
     }
   }
   const ibv_newton_report *r = &best.newton;
@@ -44,21 +44,17 @@ int main(void) {
   vh_bench("design_loaded_N384_solve", r->t_solve, "s", 0);
   vh_bench("design_loaded_N384_residuals", r->t_residual, "s", 0);
   vh_bench("design_loaded_N384_iterations", r->iterations, "count", 9);
-  ibv_design_free(&best);
+  ibv_loaded_free(&best);
 
   double best_total = 0, phase[5] = {0};
   for (int rep = 0; rep < 2; rep++) {
-    ibv_design_params p;
-    ibv_design_params_default(&p);
-    p.N = 384;
-    ibv_law_params lp;
-    ibv_law_params_default(&lp);
-    ibv_valve_structure_params sp;
-    ibv_valve_structure_params_default(&sp);
+    ibv_valve_params p;
+    ibv_valve_params_default(&p);
+    p.loaded.N = 384;
     ibv_valve v;
     ibv_err e;
     double t0 = vh_now();
-    if (ibv_valve_design(&v, &p, &lp, &sp, 1, &e)) { fprintf(stderr, "bench_design: %s\n", e.msg); return 1; }
+    if (ibv_valve_design(&v, &p, &e)) { fprintf(stderr, "bench_design: %s\n", e.msg); return 1; }
     double t1 = vh_now();
     const char *dir = getenv("IBV_TMP");
     char path[1024];

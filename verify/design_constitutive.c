@@ -108,17 +108,13 @@ static double valve_wall[3];
 
 static int build_valves(void) {
   for (int i = 0; i < nN(); i++) {
-    ibv_design_params p;
-    ibv_design_params_default(&p);
-    p.N = refs[i].N;
-    ibv_law_params lp;
-    ibv_law_params_default(&lp);
-    ibv_valve_structure_params sp;
-    ibv_valve_structure_params_default(&sp);
+    ibv_valve_params p;
+    ibv_valve_params_default(&p);
+    p.loaded.N = refs[i].N;
     ibv_err e;
     double t0 = vh_now();
-    if (ibv_valve_design(&valves[i], &p, &lp, &sp, 1, &e)) {
-      fprintf(stderr, "design_constitutive: N = %d: %s\n", p.N, e.msg);
+    if (ibv_valve_design(&valves[i], &p, &e)) {
+      fprintf(stderr, "design_constitutive: N = %d: %s\n", p.loaded.N, e.msg);
       return 0;
     }
     valve_wall[i] = vh_now() - t0;
@@ -136,7 +132,7 @@ static int constitutive_case(void) {
   for (int i = 0; i < nN(); i++) {
     const ibv_valve *v = &valves[i];
     const reference *rf = &refs[i];
-    double w = valve_wall[i], loaded_res = v->design.newton.residual[v->design.newton.iterations];
+    double w = valve_wall[i], loaded_res = v->loaded.newton.residual[v->loaded.newton.iterations];
     char q[128], bound[96];
     printf("\n  N = %d: equilibrium of the new law at the loaded configuration: |F| = %.3e dyn "
            "(loaded solve %.3e)\n", rf->N, v->residual_new_law, loaded_res);
@@ -148,7 +144,7 @@ static int constitutive_case(void) {
     snprintf(q, sizeof q, "ref_height_N%d", rf->N);
     ok &= check_rel(cs, q, v->ref_height, rf->ref_height, 1e-3, w);
     snprintf(q, sizeof q, "ref_height_times_1.54_minus_loaded_N%d", rf->N);
-    double dh = fabs(v->ref_height * 1.54 - v->design.height);
+    double dh = fabs(v->ref_height * 1.54 - v->loaded.height);
     ok &= vh_check(cs, q, dh, "<= 1e-12 cm", dh <= 1e-12, w);
     /* tensions under the new law, kappa */
     size_t np = (size_t)rf->N * v->reference.K;
@@ -182,7 +178,7 @@ static int constitutive_case(void) {
       ibv_leaflet ref;
       ibv_moduli mod;
       if (ibv_law_params_variant(&lp, ref_moduli[m].variant, &e) ||
-          ibv_reference_from_loaded(&ref, &v->design.loaded, &lp, &e) ||
+          ibv_reference_from_loaded(&ref, &v->loaded.leaflet, &lp, &e) ||
           ibv_tangent_moduli(&ref, lp.thickness, NULL, NULL, &mod, &e)) {
         fprintf(stderr, "%s\n", e.msg);
         return 0;
@@ -308,9 +304,9 @@ static int open_case(void) {
 
 /* One tuning run, coarse to fine from N = 96; prints and tabulates it. */
 static int tune(FILE *tab, const char *label, int N, double a_fe, double b, double fe, double h,
-                ibv_design_params *out, ibv_tuning_report *rep) {
-  ibv_design_params p;
-  ibv_design_params_default(&p);
+                ibv_loaded_params *out, ibv_tuning_report *rep) {
+  ibv_loaded_params p;
+  ibv_loaded_params_default(&p);
   p.N = N;
   p.a_free_edge = a_fe;
   p.b = b;
@@ -319,7 +315,7 @@ static int tune(FILE *tab, const char *label, int N, double a_fe, double b, doub
   ibv_tuning_report levels[8];
   ibv_err e;
   memset(levels, 0, sizeof levels);
-  int rc = ibv_tune_design_coarse_to_fine(&p, 96, &o, NULL, rep, levels, &e);
+  int rc = ibv_tune_loaded(&p, 96, &o, NULL, rep, levels, &e);
   printf("\n  tuning '%s' at N = %d to free edge %.6f, height %.6f from a_free_edge %.2f, b %.2f\n", label, N, fe, h,
          a_fe, b);
   printf("    %-5s %-4s %-12s %-12s %-10s %-10s %s\n", "N", "it", "a_free_edge", "b", "free edge", "height", "misfit");
@@ -343,12 +339,12 @@ static int tuning_case(void) {
   const char *cs = "design-tuning";
   int ok = 1;
   FILE *tab = vh_table_open(cs, "label N iteration a_free_edge b free_edge height misfit_cm");
-  ibv_design_params p;
+  ibv_loaded_params p;
   ibv_tuning_report rep;
   char q[128];
   /* 1. the standard valve from its own loaded morphology at N = 192 */
   const ibv_valve *v = &valves[1];
-  int got = tune(tab, "standard", 192, 75, 30, v->design.free_edge, v->design.height, &p, &rep);
+  int got = tune(tab, "standard", 192, 75, 30, v->loaded.free_edge, v->loaded.height, &p, &rep);
   ok &= vh_check(cs, "standard_N192_converged", got, "1", got, rep.t_total);
   if (got) {
     ok &= check_rel(cs, "standard_N192_a_free_edge", p.a_free_edge, 91.6, 1e-3, rep.t_total);
@@ -361,13 +357,13 @@ static int tuning_case(void) {
   snprintf(q, sizeof q, "plus2mm_height_N%d_converged", Nh);
   ok &= vh_check(cs, q, got, "1", got, rep.t_total);
   if (got) {
-    ibv_design d;
+    ibv_loaded d;
     ibv_err e;
-    if (ibv_design_loaded(&d, &p, &e) == IBV_OK) { /* cold start: the tuned parameters alone reproduce it */
+    if (ibv_loaded_solve(&d, &p, NULL, &e) == IBV_OK) { /* cold start: the tuned parameters alone reproduce it */
       double mis = fmax(fabs(d.free_edge - 3.5), fabs(d.height - 1.95));
       snprintf(q, sizeof q, "plus2mm_height_N%d_misfit_cold_start_cm", Nh);
       ok &= vh_check(cs, q, mis, "<= 1e-5", mis <= 1e-5, rep.t_total);
-      ibv_design_free(&d);
+      ibv_loaded_free(&d);
     } else {
       ok = 0;
     }

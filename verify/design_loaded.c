@@ -33,7 +33,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "valve/design.h"
+#include "valve/loaded.h"
 #include "valve/equilibrium.h"
 #include "harness.h"
 
@@ -68,8 +68,8 @@ static int check_rel(const char *cs, const char *what, double got, double want, 
 static int jacobian_case(void) {
   const char *cs = "design-jacobian";
   double t0 = vh_now();
-  ibv_design_params p;
-  ibv_design_params_default(&p);
+  ibv_loaded_params p;
+  ibv_loaded_params_default(&p);
   p.N = 48;
   ibv_leaflet lf;
   ibv_err e;
@@ -131,17 +131,17 @@ static void selfconv(const ibv_leaflet *c, const ibv_leaflet *f, double norms[3]
 static int loaded_case(void) {
   const char *cs = "design-loaded";
   int nN = vh_full_scale() ? 4 : 3, ok = 1;
-  ibv_design d[4];
+  ibv_loaded d[4];
   double wall[4], t_all = vh_now();
   printf("\n  %-5s %-9s %-6s %-12s %-10s %-10s %-8s\n", "N", "unknowns", "iters", "|F| final", "free edge",
          "height", "wall s");
   for (int i = 0; i < nN; i++) {
-    ibv_design_params p;
-    ibv_design_params_default(&p);
+    ibv_loaded_params p;
+    ibv_loaded_params_default(&p);
     p.N = refs[i].N;
     ibv_err e;
     double t0 = vh_now();
-    if (ibv_design_loaded(&d[i], &p, &e)) {
+    if (ibv_loaded_solve(&d[i], &p, NULL, &e)) {
       fprintf(stderr, "N = %d: %s\n", p.N, e.msg);
       vh_check(cs, "newton_converged", 0, "= 1", 0, vh_now() - t0);
       return 0;
@@ -155,7 +155,7 @@ static int loaded_case(void) {
                                 "L1_diff_to_2N L2_diff_to_2N Linf_diff_to_2N observed_order_L1 wall_s");
   double norms[4][3] = {{0}};
   for (int i = 0; i + 1 < nN; i++) {
-    selfconv(&d[i].loaded, &d[i + 1].loaded, norms[i]);
+    selfconv(&d[i].leaflet, &d[i + 1].leaflet, norms[i]);
     vh_error_time(cs, refs[i].N, norms[i][0], wall[i]);
   }
   printf("\n  self-convergence of X (coarse (j,k) vs fine (2j,2k))\n  %-9s %-11s %-11s %-11s %s\n", "N,2N",
@@ -228,7 +228,7 @@ static int loaded_case(void) {
     snprintf(q, sizeof q, "selfconv_order_L1_N%d", refs[i].N);
     ok &= vh_check(cs, q, order, ">= 0.8 (first order)", order >= 0.8, vh_now() - t_all);
   }
-  for (int i = 0; i < nN; i++) ibv_design_free(&d[i]);
+  for (int i = 0; i < nN; i++) ibv_loaded_free(&d[i]);
   return ok;
 }
 

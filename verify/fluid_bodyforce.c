@@ -28,11 +28,10 @@ static const double P = 10.0, H = 2.0;
 static void swirl(const double x[3], double t, double u[3], double *p, void *ctx) {
   (void)t;
   (void)ctx;
-  const double PI = acos(-1.0);
-  double a = 0.5 * PI * (x[0] + 1), b = 0.5 * PI * (x[1] + 1), cz = cos(PI * x[2]);
+  double a = 0.5 * IBV_PI * (x[0] + 1), b = 0.5 * IBV_PI * (x[1] + 1), cz = cos(IBV_PI * x[2]);
   /* psi = sin^2 a sin^2 b cz;  u = psi_y = sin^2 a * (pi/2) sin 2b * cz */
-  u[0] = sin(a) * sin(a) * 0.5 * PI * sin(2 * b) * cz;
-  u[1] = -0.5 * PI * sin(2 * a) * sin(b) * sin(b) * cz;
+  u[0] = sin(a) * sin(a) * 0.5 * IBV_PI * sin(2 * b) * cz;
+  u[1] = -0.5 * IBV_PI * sin(2 * a) * sin(b) * sin(b) * cz;
   u[2] = 0;
   *p = 0;
 }

@@ -39,32 +39,31 @@
 static const double A = 0.5, G = 1.0, RHO = 1.0, MU = 1.0;
 
 static double steady_series(double x, double y) {
-  const double PI = acos(-1.0);
   double s = 0, ay = fabs(y);
   for (int n = 1; n < 200001; n += 2) {
-    double k = n * PI / (2 * A);
+    double k = n * IBV_PI / (2 * A);
     double ratio = exp(k * (ay - A)) * (1 + exp(-2 * k * ay)) / (1 + exp(-2 * k * A));
     double term = ((n / 2) % 2 ? -1.0 : 1.0) / ((double)n * n * n) * ratio * cos(k * x);
     s += term;
     if (fabs(ratio) < 1e-17) break;
   }
-  return G / (2 * MU) * (A * A - x * x) - 16 * G * A * A / (MU * PI * PI * PI) * s;
+  return G / (2 * MU) * (A * A - x * x) - 16 * G * A * A / (MU * IBV_PI * IBV_PI * IBV_PI) * s;
 }
 
 /* The series at the cell centres (x_i, y_j) = -a + (i + 1/2) h of an N x N cross-section,
  * summed separably: cos(m pi x_i / 2a) is tabulated once per m. Terms to m, n < 800: the
  * omitted tail is below 1e-9 for t >= 0.05. */
 static void startup_series(int N, double t, double *w) {
-  const double PI = acos(-1.0), nu = MU / RHO, h = 2 * A / N;
+  const double nu = MU / RHO, h = 2 * A / N;
   const int M = 400; /* odd m = 2q + 1, q < M */
   double *X = malloc((size_t)M * N * sizeof *X), *tmp = calloc((size_t)M * N, sizeof *tmp);
   for (int q = 0; q < M; q++)
-    for (int i = 0; i < N; i++) X[(size_t)q * N + i] = cos((2 * q + 1) * PI * (-A + (i + 0.5) * h) / (2 * A));
+    for (int i = 0; i < N; i++) X[(size_t)q * N + i] = cos((2 * q + 1) * IBV_PI * (-A + (i + 0.5) * h) / (2 * A));
   for (int qn = 0; qn < M; qn++) /* tmp[qn][i] = sum_m C_mn X_m(i) */
     for (int qm = 0; qm < M; qm++) {
       int m = 2 * qm + 1, n = 2 * qn + 1;
-      double lam = (PI / (2 * A)) * (PI / (2 * A)) * ((double)m * m + (double)n * n);
-      double c = 16.0 * (((qm + qn) % 2) ? -1.0 : 1.0) / (PI * PI * m * n);
+      double lam = (IBV_PI / (2 * A)) * (IBV_PI / (2 * A)) * ((double)m * m + (double)n * n);
+      double c = 16.0 * (((qm + qn) % 2) ? -1.0 : 1.0) / (IBV_PI * IBV_PI * m * n);
       double C = G / MU * c / lam * (-expm1(-nu * lam * t));
       for (int i = 0; i < N; i++) tmp[(size_t)qn * N + i] += C * X[(size_t)qm * N + i];
     }
@@ -80,19 +79,19 @@ static void startup_series(int N, double t, double *w) {
 
 /* Space-discrete exact w at cell (i, j) of an N x N cross-section at time t. */
 static void discrete_startup(int N, double t, double *w) {
-  const double PI = acos(-1.0), h = 2 * A / N, nu = MU / RHO;
+  const double h = 2 * A / N, nu = MU / RHO;
   double *S = malloc((size_t)N * N * sizeof *S), *lam = malloc(N * sizeof *lam),
          *c = malloc(N * sizeof *c);
   for (int k = 1; k <= N; k++) {
     double norm = 0, sum = 0;
     for (int i = 0; i < N; i++) {
-      double s = sin(k * PI * (i + 0.5) / N);
+      double s = sin(k * IBV_PI * (i + 0.5) / N);
       S[(k - 1) * N + i] = s;
       norm += s * s;
       sum += s;
     }
     c[k - 1] = sum / norm;
-    double sn = sin(k * PI / (2.0 * N));
+    double sn = sin(k * IBV_PI / (2.0 * N));
     lam[k - 1] = 4 * sn * sn / (h * h);
   }
   double *tmp = calloc((size_t)N * N, sizeof *tmp); /* tmp[l][i] = sum_k what_kl S_k(i) */
@@ -164,7 +163,7 @@ int main(void) {
       int N = Ns[r];
       double h = 2 * A / N, t0 = vh_now();
       ibv_fluid *fl = make_duct(N);
-      const double PI = acos(-1.0), lam_max = 8 / (h * h), lam_min = 2 * PI * PI / (4 * A * A);
+      const double lam_max = 8 / (h * h), lam_min = 2 * IBV_PI * IBV_PI / (4 * A * A);
       for (int cyc = 0; cyc < 30; cyc++)
         for (double lam = lam_max; lam > 0.5 * lam_min; lam *= 0.5) march(fl, 2 * RHO / (MU * lam), 1);
       const ibv_grid *g = ibv_fluid_grid(fl);

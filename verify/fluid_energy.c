@@ -44,14 +44,14 @@ static ibv_fluid *make_scaled(int N, double L, double U, double mu, int conv) {
   fc_params(&prm, 1.0, mu, conv);
   ibv_fluid *fl;
   fc_ok(ibv_fluid_create(&fl, &g, &prm, &err), &err);
-  double scale[2] = {2 * acos(-1.0) / L, U};
+  double scale[2] = {2 * IBV_PI / L, U};
   fc_set(fl, tg3d, scale, 0, 0, 0);
   fc_ok(ibv_fluid_init_pressure(fl, NULL, &err), &err);
   return fl;
 }
 
 static ibv_fluid *make(int N, double mu, int conv) {
-  return make_scaled(N, 2 * acos(-1.0), 1.0, mu, conv);
+  return make_scaled(N, 2 * IBV_PI, 1.0, mu, conv);
 }
 
 int main(void) {

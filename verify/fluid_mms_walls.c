@@ -44,8 +44,7 @@ static fac f_cos(double s, double k) {
   return r;
 }
 static fac f_Z(double z) {
-  const double PI = acos(-1.0);
-  fac r = {1 + 0.5 * cos(4 * PI * z), -2 * PI * sin(4 * PI * z), -8 * PI * PI * cos(4 * PI * z)};
+  fac r = {1 + 0.5 * cos(4 * IBV_PI * z), -2 * IBV_PI * sin(4 * IBV_PI * z), -8 * IBV_PI * IBV_PI * cos(4 * IBV_PI * z)};
   return r;
 }
 static fac f_one(void) {
@@ -55,14 +54,13 @@ static fac f_one(void) {
 
 /* Spatial part of field c (0,1,2 velocity; 3 pressure) at x: value, gradient, Laplacian. */
 static void spatial(int c, const double x[3], double *val, double grad[3], double *lap) {
-  const double PI = acos(-1.0);
   fac A, B, C;
   double K = 1;
   switch (c) {
-    case 0: K = PI; A = f_sin2(x[0], PI); B = f_sin(x[1], 2 * PI); C = f_Z(x[2]); break;
-    case 1: K = -PI; A = f_sin(x[0], 2 * PI); B = f_sin2(x[1], PI); C = f_Z(x[2]); break;
-    case 2: A = f_sin(x[0], PI); B = f_sin(x[1], PI); C = f_one(); break;
-    default: A = f_sin(x[0], PI); B = f_cos(x[1], PI); C = f_cos(x[2], 4 * PI); break;
+    case 0: K = IBV_PI; A = f_sin2(x[0], IBV_PI); B = f_sin(x[1], 2 * IBV_PI); C = f_Z(x[2]); break;
+    case 1: K = -IBV_PI; A = f_sin(x[0], 2 * IBV_PI); B = f_sin2(x[1], IBV_PI); C = f_Z(x[2]); break;
+    case 2: A = f_sin(x[0], IBV_PI); B = f_sin(x[1], IBV_PI); C = f_one(); break;
+    default: A = f_sin(x[0], IBV_PI); B = f_cos(x[1], IBV_PI); C = f_cos(x[2], 4 * IBV_PI); break;
   }
   *val = K * A.f * B.f * C.f;
   grad[0] = K * A.d1 * B.f * C.f;

@@ -56,7 +56,7 @@ typedef struct {
 } result;
 
 static result run(int dim, int N, int conv, tg_ctx *ctx, double T, double umax) {
-  const double L = 2 * acos(-1.0), h = L / N;
+  const double L = 2 * IBV_PI, h = L / N;
   const int n[3] = {N, N, dim == 2 ? 1 : N}, per[3] = {1, 1, 1};
   const double lo[3] = {0, 0, 0};
   ibv_grid g;
@@ -133,7 +133,7 @@ static int sweep(const char *case_name, int dim, int conv, const char *label, co
  * two pressures. Bound: first-to-last order in dt >= 1.8. */
 static void run_steps(int N, int conv, tg_ctx *ctx, int steps, double *u_out, double *p_out,
                       double *p_prev_out, size_t *nu, size_t *np) {
-  const double L = 2 * acos(-1.0), h = L / N, T = 1.0;
+  const double L = 2 * IBV_PI, h = L / N, T = 1.0;
   const int n[3] = {N, N, 1}, per[3] = {1, 1, 1};
   const double lo[3] = {0, 0, 0};
   ibv_grid g;

@@ -79,20 +79,16 @@ int main(void) {
   double dt = full ? 1e-5 : 2e-5, t_end = 0.1;
   double t0 = vh_now();
   /* the valve, designed and exported as ibvalve design does */
-  ibv_design_params dp;
-  ibv_design_params_default(&dp);
-  dp.N = N;
-  ibv_law_params lp;
-  ibv_law_params_default(&lp);
-  ibv_valve_structure_params sp;
-  ibv_valve_structure_params_default(&sp);
+  ibv_valve_params vp;
+  ibv_valve_params_default(&vp);
+  vp.loaded.N = N;
   ibv_valve v;
   ibv_err e;
   char path[1024];
   const char *dir = getenv("IBV_RESULTS");
   snprintf(path, sizeof path, "%s/valve-closure-N%d.h5", dir && *dir ? dir : "verify/results", N);
   ibv_structure s;
-  if (ibv_valve_design(&v, &dp, &lp, &sp, 1, &e) || ibv_h5_write_valve(path, &v, &e) ||
+  if (ibv_valve_design(&v, &vp, &e) || ibv_h5_write_valve(path, &v, &e) ||
       ibv_structure_read(path, &s, &e)) {
     fprintf(stderr, "valve-closure: %s\n", e.msg);
     return 1;

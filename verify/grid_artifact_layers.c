@@ -42,6 +42,32 @@ typedef struct result {
   double leak, leak_rel, umax, disp, wall;
 } result;
 
+/* The leak measurement after every step: the flux Q through the plane
+ * z = N/2 h and the mean marker displacement Z; over the last 10% of the
+ * steps the flux relative to the membrane is integrated. */
+typedef struct leak_meter {
+  ibv_fluid *fl;
+  ibv_ib *ib;
+  const ibv_grid *g;
+  const ibv_structure *s;
+  int N, Ny, steps;
+  double h, dt, A, Zprev, Qint, tint;
+} leak_meter;
+
+static void measure_leak(void *ctx, int t) {
+  leak_meter *m = ctx;
+  const double *w = ibv_fluid_velocity(m->fl, 2), *X = ibv_ib_positions(m->ib);
+  double Q = 0, Z = 0, h = m->h;
+  for (int j = 0; j < m->Ny; j++)
+    for (int i = 0; i < m->N; i++) Q += w[ibv_grid_index(m->g, 2, i, j, m->N / 2)] * h * h;
+  for (size_t q = 0; q < m->s->n; q++) Z += (X[3 * q + 2] - m->s->X[3 * q + 2]) / m->s->n;
+  if (t >= m->steps - m->steps / 10) {
+    m->Qint += Q * m->dt - m->A * (Z - m->Zprev);
+    m->tint += m->dt;
+  }
+  m->Zprev = Z;
+}
+
 static int run(int N, int layers, result *r) {
   double t0 = vh_now(), h = 1.0 / N, dt = 2e-4, tend = 0.3, mu = 1.0, dp = 10.0, kt = 20.0;
   int Ny = 4;
@@ -57,35 +83,15 @@ static int run(int N, int layers, result *r) {
   if (ibv_shape_sheet(&s, 0.5 * ds, 0.5 * ds, 2 * N, 2 * Ny, ds, 1.0, layers, -0.5 * h,
                       kt / layers, &err))
     return 1;
-  ibv_kernel k;
-  ibv_kernel_from_name("IB_5", &k, NULL);
-  ibv_ib *ib;
-  if (ibv_ib_create(&ib, fl, &s, &k, &err)) {
-    fprintf(stderr, "%s\n", err.msg);
-    return 1;
-  }
-  double body[3] = {0, 0, dp / Lz}, Zprev = 0, Qint = 0, tint = 0;
-  int steps = (int)lround(tend / dt);
-  for (int t = 0; t < steps; t++) {
-    if (ibv_ib_step(ib, dt, body, &err)) {
-      fprintf(stderr, "%s\n", err.msg);
-      return 1;
-    }
-    const double *w = ibv_fluid_velocity(fl, 2), *X = ibv_ib_positions(ib);
-    double Q = 0, Z = 0;
-    for (int j = 0; j < Ny; j++)
-      for (int i = 0; i < N; i++) Q += w[ibv_grid_index(&g, 2, i, j, N / 2)] * h * h;
-    for (size_t m = 0; m < s.n; m++) Z += (X[3 * m + 2] - s.X[3 * m + 2]) / s.n;
-    if (t >= steps - steps / 10) {
-      Qint += Q * dt - A * (Z - Zprev);
-      tint += dt;
-    }
-    Zprev = Z;
-  }
+  ibv_ib *ib = ibc_ib(fl, &s, "IB_5");
+  if (!ib) return 1;
+  double body[3] = {0, 0, dp / Lz};
+  leak_meter lm = {fl, ib, &g, &s, N, Ny, (int)lround(tend / dt), h, dt, A, 0, 0, 0};
+  if (ibc_run(ib, dt, lm.steps, body, measure_leak, &lm)) return 1;
   const double *X = ibv_ib_positions(ib);
   r->disp = 0;
   for (size_t m = 0; m < s.n; m++) r->disp = fmax(r->disp, fabs(X[3 * m + 2] - s.X[3 * m + 2]) / h);
-  r->leak = Qint / tint;
+  r->leak = lm.Qint / lm.tint;
   r->leak_rel = r->leak / ((dp / Lz) * W * W * W / (12 * mu) * Ny * h);
   r->umax = ibc_umax(fl);
   ibv_ib_free(ib);

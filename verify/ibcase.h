@@ -4,6 +4,11 @@
  *                   budget is two cores shared with other programs, and the
  *                   small grids here gain nothing from threads;
  * ibc_fluid()       a fluid on a given grid with FFTW_ESTIMATE planning;
+ * ibc_ib()          the IB coupling of a structure to a fluid with a named
+ *                   kernel (NULL after a message on stderr);
+ * ibc_run()         `steps` IB steps of dt under a constant body force (may
+ *                   be NULL), calling each(ctx, t) (may be NULL) after step t;
+ *                   0, or 1 after a message on stderr;
  * ibc_umax()        max |u| over the stored faces;
  * ibc_pressure_jump()  mean pressure of the cells farther than `band` inside a
  *                   closed surface minus the mean of those farther than `band`
@@ -16,10 +21,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "fluid/fluid.h"
 #include "base/ibv.h"
-
-#define IBC_PI 3.14159265358979323846
+#include "fluid/fluid.h"
+#include "ib/ibstep.h"
+#include "ib/kernel.h"
 
 static inline void ibc_threads(void) {
   if (!getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
@@ -40,6 +45,31 @@ static inline ibv_fluid *ibc_fluid(const ibv_grid *g, double rho, double mu, int
     return NULL;
   }
   return fl;
+}
+
+static inline ibv_ib *ibc_ib(ibv_fluid *fl, const ibv_structure *s, const char *kernel) {
+  ibv_kernel k;
+  ibv_kernel_from_name(kernel, &k, NULL);
+  ibv_ib *ib;
+  ibv_err err;
+  if (ibv_ib_create(&ib, fl, s, &k, &err)) {
+    fprintf(stderr, "%s\n", err.msg);
+    return NULL;
+  }
+  return ib;
+}
+
+static inline int ibc_run(ibv_ib *ib, double dt, int steps, const double body[3], void (*each)(void *ctx, int t),
+                          void *ctx) {
+  ibv_err err;
+  for (int t = 0; t < steps; t++) {
+    if (ibv_ib_step(ib, dt, body, &err)) {
+      fprintf(stderr, "%s\n", err.msg);
+      return 1;
+    }
+    if (each) each(ctx, t);
+  }
+  return 0;
 }
 
 static inline double ibc_umax(ibv_fluid *fl) {

@@ -67,24 +67,14 @@ static int run(const char *kname, int N, result *r) {
   if (!fl) return 1;
   /* a generic position: centre off the grid lines */
   circle c = {0.5 + 0.1 * h, 0.5 + 0.3 * h, R};
-  int nth = (int)ceil(2 * IBC_PI * R / (0.5 * h));
-  double dz = 0.5 * h, L = 2 * R * sin(IBC_PI / nth);
+  int nth = (int)ceil(2 * IBV_PI * R / (0.5 * h));
+  double dz = 0.5 * h, L = 2 * R * sin(IBV_PI / nth);
   ibv_structure s;
   if (ibv_shape_rings(&s, c.xc, c.yc, R, nth, nz, 0.25 * h, dz, T * dz / L, 0.0, &err)) return 1;
-  ibv_kernel k;
-  ibv_kernel_from_name(kname, &k, NULL);
-  ibv_ib *ib;
-  if (ibv_ib_create(&ib, fl, &s, &k, &err)) {
-    fprintf(stderr, "%s\n", err.msg);
-    return 1;
-  }
+  ibv_ib *ib = ibc_ib(fl, &s, kname);
+  if (!ib) return 1;
   double A0 = ibv_shape_ring_area(s.X, nth, 0);
-  int steps = (int)lround(tend / dt);
-  for (int t = 0; t < steps; t++)
-    if (ibv_ib_step(ib, dt, NULL, &err)) {
-      fprintf(stderr, "%s\n", err.msg);
-      return 1;
-    }
+  if (ibc_run(ib, dt, (int)lround(tend / dt), NULL, NULL, NULL)) return 1;
   const double *X = ibv_ib_positions(ib);
   double A = 0;
   for (int l = 0; l < nz; l++) A += ibv_shape_ring_area(X, nth, l) / nz;
@@ -93,7 +83,7 @@ static int run(const char *kname, int N, result *r) {
   ibv_structure_forces(&s, X, IBV_FORCE_SPRINGS, F, &E, NULL);
   free(F);
   r->dp_exact = 2.0 * E / (2.0 * A * nzc * h);
-  c.R = sqrt(A / IBC_PI);
+  c.R = sqrt(A / IBV_PI);
   r->dp = ibc_pressure_jump(fl, circle_sdf, &c, 3 * h);
   r->umax = ibc_umax(fl);
   r->drift = (A - A0) / (A0 * tend);

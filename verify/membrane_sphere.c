@@ -138,7 +138,7 @@ static int relaxed_get(relaxed *cache, int N, double R, const double c[3]) {
     SL2 += (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
            (b[2] - a[2]) * (b[2] - a[2]);
   }
-  for (size_t e = 0; e < s->ns; e++) s->kappa[e] = 8 * IBC_PI * R * R / SL2;
+  for (size_t e = 0; e < s->ns; e++) s->kappa[e] = 8 * IBV_PI * R * R / SL2;
   cache->resid = relax_to_equilibrium(s, cache->faces, cache->nf, 4000);
   cache->N = N;
   cache->level = level;
@@ -163,27 +163,17 @@ static int run(const char *kname, int N, result *r) {
   const int *faces = cache.faces;
   size_t nf = cache.nf;
   r->resid = cache.resid;
-  ibv_kernel k;
-  ibv_kernel_from_name(kname, &k, NULL);
-  ibv_ib *ib;
-  if (ibv_ib_create(&ib, fl, &s, &k, &err)) {
-    fprintf(stderr, "%s\n", err.msg);
-    return 1;
-  }
+  ibv_ib *ib = ibc_ib(fl, &s, kname);
+  if (!ib) return 1;
   double V0 = ibv_shape_volume(s.X, faces, nf);
-  int steps = (int)lround(tend / dt);
-  for (int t = 0; t < steps; t++)
-    if (ibv_ib_step(ib, dt, NULL, &err)) {
-      fprintf(stderr, "%s\n", err.msg);
-      return 1;
-    }
+  if (ibc_run(ib, dt, (int)lround(tend / dt), NULL, NULL, NULL)) return 1;
   const double *X = ibv_ib_positions(ib);
   double V = ibv_shape_volume(X, faces, nf);
   double E, *F = malloc(3 * s.n * sizeof(double));
   ibv_structure_forces(&s, X, IBV_FORCE_SPRINGS, F, &E, NULL);
   free(F);
   r->dp_exact = 2.0 * E / (3.0 * V); /* sum tau L = 2E for zero rest length */
-  sp.R = cbrt(3 * V / (4 * IBC_PI));
+  sp.R = cbrt(3 * V / (4 * IBV_PI));
   r->dp = ibc_pressure_jump(fl, sphere_sdf, &sp, 3 * h);
   r->umax = ibc_umax(fl);
   r->drift = (V - V0) / (V0 * tend);

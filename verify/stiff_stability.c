@@ -56,8 +56,8 @@ static int trial(double T, double dt, int *steps, double *egrow, char *msg) {
   ibv_grid_init(&g, n, h, lo, per, &err);
   ibv_fluid *fl = ibc_fluid(&g, 1.0, 0.1, IBV_CONV_UPWIND3);
   if (!fl) return IBV_EINPUT;
-  int nth = (int)ceil(2 * IBC_PI * R / (0.5 * h)), nz = 8;
-  double dz = 0.5 * h, L = 2 * R * sin(IBC_PI / nth);
+  int nth = (int)ceil(2 * IBV_PI * R / (0.5 * h)), nz = 8;
+  double dz = 0.5 * h, L = 2 * R * sin(IBV_PI / nth);
   ibv_structure s;
   ibv_shape_rings(&s, 0.5 + 0.1 * h, 0.5 + 0.3 * h, R, nth, nz, 0.25 * h, dz, T * dz / L, 0.0, &err);
   unsigned seed = 5u;
@@ -99,7 +99,7 @@ int main(void) {
          "steps", "wall_s");
   for (int q = 0; q < 4; q++) {
     double t0 = vh_now(), T = Ts[q];
-    double est = sqrt(2 * rho * h * h * h / (IBC_PI * IBC_PI * IBC_PI * T));
+    double est = sqrt(2 * rho * h * h * h / (IBV_PI * IBV_PI * IBV_PI * T));
     double lo = est / 30, hi = est * 30, eg;
     int steps, st;
     /* the bracket must hold: stable at lo, guarded blow-up at hi */

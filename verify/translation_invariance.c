@@ -49,7 +49,7 @@ static int run(const ibv_kernel *k, const double d[3], double *X, double *area) 
   ibv_fluid *fl = ibc_fluid(&g, 1.0, 0.1, IBV_CONV_UPWIND3);
   if (!fl) return 1;
   ibv_structure s;
-  double dz = 0.5 * h, L = 2 * IBC_PI * 0.25 / NTH;
+  double dz = 0.5 * h, L = 2 * IBV_PI * 0.25 / NTH;
   if (ibv_shape_rings(&s, 0.5, 0.5, 1.0, NTH, NZ, 0.3 * h, dz, T * dz / L, 0.0, &err)) return 1;
   for (size_t m = 0; m < s.n; m++) { /* unit circle -> ellipse, then shift */
     s.X[3 * m] = 0.5 + 0.013 + a * (s.X[3 * m] - 0.5) + d[0];

@@ -1,4 +1,5 @@
-/* ibv.h -- what every part of libibvalve shares: status codes and the error record.
+/* ibv.h -- what every part of libibvalve shares: status codes, the error record,
+ * constants, the clock and two vector norms.
  *
  * Every library function that can fail returns an int status (IBV_OK on
  * success) and, on failure, writes a one-line human-readable message into the
@@ -46,4 +47,8 @@ int ibv_keep_freed_memory(void);
 
 /* Wall-clock seconds on a monotonic clock (for the reports). */
 double ibv_wall(void);
+
+/* The 2-norm of v[0..n-1], and the distance between two points of R^3. */
+double ibv_norm2(const double *v, long n);
+double ibv_dist3(const double *a, const double *b);
 #endif

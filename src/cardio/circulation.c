@@ -8,6 +8,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+int ibv_load_from_name(const char *name, ibv_load *load, ibv_err *err) {
+  if (!strcmp(name, "normal")) *load = IBV_LOAD_NORMAL;
+  else if (!strcmp(name, "hypotensive")) *load = IBV_LOAD_HYPO;
+  else if (!strcmp(name, "hypertensive")) *load = IBV_LOAD_HYPER;
+  else return ibv_fail(err, IBV_EINPUT, "load '%s': expected normal, hypotensive or hypertensive", name);
+  return IBV_OK;
+}
+
 void ibv_rcr_preset(ibv_rcr *w, ibv_load load) {
   /* SPEC B6 / rcr_windkessel_parameters.txt */
   switch (load) {

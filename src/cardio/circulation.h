@@ -28,6 +28,9 @@ typedef struct ibv_rcr {
 
 typedef enum ibv_load { IBV_LOAD_NORMAL, IBV_LOAD_HYPO, IBV_LOAD_HYPER } ibv_load;
 
+/* Load name (normal, hypotensive, hypertensive) -> ibv_load; IBV_EINPUT for an unknown name. */
+int ibv_load_from_name(const char *name, ibv_load *load, ibv_err *err);
+
 /* The paper's Windkessel for a load (SPEC B6), at its initial aortic pressure. */
 void ibv_rcr_preset(ibv_rcr *w, ibv_load load);
 

@@ -1,7 +1,7 @@
 /* scene.c -- reading and checking scene files with libconfig (see scene.h). */
 #include "cardio/scene.h"
 
-#include "valve/tuning.h"
+#include "valve/variants.h"
 
 #include <errno.h>
 #include <libconfig.h>
@@ -86,7 +86,7 @@ static int apply_variants(ibv_scene *sc, config_setting_t *g, const char *src, i
 }
 
 static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_err *err) {
-  ibv_design_params *p = &sc->design;
+  ibv_loaded_params *p = &sc->design;
   ibv_law_params *lp = &sc->law;
   int rc0 = apply_variants(sc, g, src, err);
   if (rc0) return rc0;
@@ -118,7 +118,7 @@ static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_
   int rc = read_group(g, keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
   ibv_err e2;
-  if (ibv_design_params_check(p, &e2))
+  if (ibv_loaded_params_check(p, &e2))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: %s", src, config_setting_source_line(g), e2.msg);
   if (ibv_law_params_check(lp, &e2))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: %s", src, config_setting_source_line(g), e2.msg);
@@ -126,14 +126,6 @@ static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: tune_free_edge and tune_height must both be > 0 (or both 0)",
                     src, config_setting_source_line(g));
   sc->has_design = 1;
-  return IBV_OK;
-}
-
-int ibv_load_from_name(const char *name, ibv_load *load, ibv_err *err) {
-  if (!strcmp(name, "normal")) *load = IBV_LOAD_NORMAL;
-  else if (!strcmp(name, "hypotensive")) *load = IBV_LOAD_HYPO;
-  else if (!strcmp(name, "hypertensive")) *load = IBV_LOAD_HYPER;
-  else return ibv_fail(err, IBV_EINPUT, "load '%s': expected normal, hypotensive or hypertensive", name);
   return IBV_OK;
 }
 
@@ -199,7 +191,7 @@ static int read_config(ibv_scene *sc, config_t *cfg, const char *src, ibv_err *e
 
 static void scene_defaults(ibv_scene *sc, const char *name) {
   memset(sc, 0, sizeof *sc);
-  ibv_design_params_default(&sc->design);
+  ibv_loaded_params_default(&sc->design);
   ibv_law_params_default(&sc->law);
   strcpy(sc->geometry, "standard");
   strcpy(sc->law_variant, "standard");

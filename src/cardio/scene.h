@@ -55,12 +55,12 @@
 #define IBV_SCENE_H
 #include "valve/constitutive.h"
 #include "cardio/fsi.h"
-#include "valve/leaflet.h"
+#include "valve/loaded.h"
 
 typedef struct ibv_scene {
   int version;
   int has_design;
-  ibv_design_params design;
+  ibv_loaded_params design;
   ibv_law_params law;        /* the constitutive law (defaults: the paper's) */
   char geometry[32];         /* geometry variant name */
   char law_variant[32];      /* law variant name */
@@ -75,9 +75,6 @@ typedef struct ibv_scene {
   double fsi_t_end;          /* s */
   double fsi_output_interval; /* s between snapshots */
 } ibv_scene;
-
-/* Load name -> ibv_load; IBV_EINPUT for an unknown name. */
-int ibv_load_from_name(const char *name, ibv_load *load, ibv_err *err);
 
 /* The embedded default scene: the paper's standard valve at N = 192. */
 const char *ibv_scene_default_text(void);

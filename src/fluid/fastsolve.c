@@ -71,7 +71,6 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
   fs->g = *g;
   fs->c = c;
   fs->norm = 1;
-  const double PI = acos(-1.0);
   fftw_r2r_kind fk[3], bk[3];
   size_t total = 1;
   for (int a = 0; a < 3; a++) {
@@ -90,9 +89,9 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
     for (int k = 0; k < fs->m[a]; k++) {
       double theta;
       switch (kind) {
-        case IBV_AX_PERIODIC: theta = 2 * PI * (k <= n / 2 ? k : n - k) / n; break;
-        case IBV_AX_NEU: theta = PI * k / n; break;
-        default: theta = PI * (k + 1) / n; break; /* DIR_CELL, DIR_FACE */
+        case IBV_AX_PERIODIC: theta = 2 * IBV_PI * (k <= n / 2 ? k : n - k) / n; break;
+        case IBV_AX_NEU: theta = IBV_PI * k / n; break;
+        default: theta = IBV_PI * (k + 1) / n; break; /* DIR_CELL, DIR_FACE */
       }
       double s = sin(0.5 * theta);
       fs->eig[a][k] = -4 * s * s / (g->h * g->h);

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "commands.h"
 #include "cardio/fsi.h"
 #include "cardio/scene.h"
@@ -48,17 +49,6 @@ static void usage_fsi(FILE *out) {
           "state is kept in PREFIX_state.h5).\n");
 }
 
-static int number(const char *opt, const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  if (errno || *end || end == s) {
-    fprintf(stderr, "ibvalve fsi: command line: %s '%s': expected a number\n", opt, s);
-    return 1;
-  }
-  return 0;
-}
-
 int cmd_fsi(int argc, char **argv) {
   const char *scene_path = NULL;
   const char *opt_structure = NULL, *opt_out = NULL, *opt_load = NULL, *opt_kernel = NULL;
@@ -81,11 +71,11 @@ int cmd_fsi(int argc, char **argv) {
     else if (!strcmp(a, "--out")) opt_out = val;
     else if (!strcmp(a, "--load")) opt_load = val;
     else if (!strcmp(a, "--kernel")) opt_kernel = val;
-    else if (!strcmp(a, "--nx")) { if (number(a, val, &v) || v != floor(v)) return 2; opt_nx = v; }
-    else if (!strcmp(a, "--threads")) { if (number(a, val, &v) || v != floor(v)) return 2; opt_threads = v; }
-    else if (!strcmp(a, "--dt")) { if (number(a, val, &opt_dt)) return 2; }
-    else if (!strcmp(a, "--t-end")) { if (number(a, val, &opt_t_end)) return 2; }
-    else if (!strcmp(a, "--output-interval")) { if (number(a, val, &opt_interval)) return 2; }
+    else if (!strcmp(a, "--nx")) { if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2; opt_nx = v; }
+    else if (!strcmp(a, "--threads")) { if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2; opt_threads = v; }
+    else if (!strcmp(a, "--dt")) { if (arg_number("fsi", a, val, &opt_dt)) return 2; }
+    else if (!strcmp(a, "--t-end")) { if (arg_number("fsi", a, val, &opt_t_end)) return 2; }
+    else if (!strcmp(a, "--output-interval")) { if (arg_number("fsi", a, val, &opt_interval)) return 2; }
     else if (a[0] == '-') {
       fprintf(stderr, "ibvalve fsi: command line: unknown option '%s' (see ibvalve fsi --help)\n", a);
       return 2;

@@ -1,5 +1,7 @@
 /* commands.h -- the subcommands of the ibvalve program (one file each). */
 #ifndef IBV_COMMANDS_H
 #define IBV_COMMANDS_H
-int cmd_fsi(int argc, char **argv); /* cmd_fsi.c */
+/* argv[0] is the command's name; the return value is the exit status. */
+int cmd_design(int argc, char **argv); /* cmd_design.c */
+int cmd_fsi(int argc, char **argv);    /* cmd_fsi.c */
 #endif

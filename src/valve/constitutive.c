@@ -64,11 +64,6 @@ double ibv_collagen_tension(const ibv_link *link, double E, double *dtau_dE) {
   return t;
 }
 
-static double dist3(const double *a, const double *b) {
-  double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
-  return sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-}
-
 /* Replace a used link of current length L and force f by the collagen law. */
 static ibv_link collagen_link(const ibv_link *old, double L, double f, double E, double lambda, int linear) {
   if (old->law == IBV_LINK_NONE) return *old;
@@ -103,10 +98,10 @@ int ibv_reference_from_loaded(ibv_leaflet *ref, const ibv_leaflet *loaded, const
   for (int k = 0; k < loaded->K; k++)
     for (int j = 0; j < loaded->N; j++) {
       int i = ibv_pt(loaded, j, k);
-      double Lc = dist3(X + 3 * i, X + 3 * ibv_pt(loaded, j + 1, k));
+      double Lc = ibv_dist3(X + 3 * i, X + 3 * ibv_pt(loaded, j + 1, k));
       ref->circ[i] = collagen_link(&loaded->circ[i], Lc, gc[i], lp->strain_circ, lp->lambda_circ, lp->linear);
       if (k < loaded->K - 1) {
-        double Lr = dist3(X + 3 * i, X + 3 * ibv_pt(loaded, j, k + 1));
+        double Lr = ibv_dist3(X + 3 * i, X + 3 * ibv_pt(loaded, j, k + 1));
         ref->radial[i] =
             collagen_link(&loaded->radial[i], Lr, gr[i], lp->strain_radial, lp->lambda_radial, lp->linear);
       }
@@ -164,19 +159,19 @@ int ibv_tangent_moduli(const ibv_leaflet *ref, double thickness, double *sigma_c
       const double *x = X + 3 * i;
       /* circumferential: links to j+1 (owned here) and j-1 (owned by j-1) */
       double lc = 0;
-      if (k > 0) lc += 0.5 * dist3(x, X + 3 * ibv_pt(ref, j, k - 1));
-      if (k < ref->K - 1) lc += 0.5 * dist3(x, X + 3 * ibv_pt(ref, j, k + 1));
-      double dc = link_dtau_dE(&ref->circ[i], dist3(x, X + 3 * ie)) +
-                  link_dtau_dE(&ref->circ[iw], dist3(x, X + 3 * iw));
+      if (k > 0) lc += 0.5 * ibv_dist3(x, X + 3 * ibv_pt(ref, j, k - 1));
+      if (k < ref->K - 1) lc += 0.5 * ibv_dist3(x, X + 3 * ibv_pt(ref, j, k + 1));
+      double dc = link_dtau_dE(&ref->circ[i], ibv_dist3(x, X + 3 * ie)) +
+                  link_dtau_dE(&ref->circ[iw], ibv_dist3(x, X + 3 * iw));
       double sc = dc / 2 / (lc * thickness);
       /* radial: links to k+1 (owned here) and k-1 (owned by (j,k-1)) */
-      double lr = 0.5 * dist3(x, X + 3 * ie) + 0.5 * dist3(x, X + 3 * iw);
+      double lr = 0.5 * ibv_dist3(x, X + 3 * ie) + 0.5 * ibv_dist3(x, X + 3 * iw);
       double dr = 0;
       int nr = 0;
-      if (k < ref->K - 1) { dr += link_dtau_dE(&ref->radial[i], dist3(x, X + 3 * ibv_pt(ref, j, k + 1))); nr++; }
+      if (k < ref->K - 1) { dr += link_dtau_dE(&ref->radial[i], ibv_dist3(x, X + 3 * ibv_pt(ref, j, k + 1))); nr++; }
       if (k > 0) {
         int is = ibv_pt(ref, j, k - 1);
-        dr += link_dtau_dE(&ref->radial[is], dist3(x, X + 3 * is));
+        dr += link_dtau_dE(&ref->radial[is], ibv_dist3(x, X + 3 * is));
         nr++;
       }
       double sr = dr / nr / (lr * thickness);

@@ -41,7 +41,7 @@
  * kappa (linear). */
 #ifndef IBV_CONSTITUTIVE_H
 #define IBV_CONSTITUTIVE_H
-#include "valve/design.h"
+#include "valve/loaded.h"
 #include "valve/leaflet.h"
 
 #define IBV_COLLAGEN_LAMBDA_CIRC 57.456509400487398   /* lambda_c (SPEC A6) */

@@ -28,8 +28,8 @@ static int write_attr(hid_t obj, const char *name, hid_t type, hsize_t n, const 
 }
 
 /* /loaded and its attributes (issue 2 layout). */
-static int write_loaded(hid_t file, const ibv_design *d) {
-  const ibv_leaflet *lf = &d->loaded;
+static int write_loaded(hid_t file, const ibv_loaded *d) {
+  const ibv_leaflet *lf = &d->leaflet;
   int fail = 0;
   hid_t g = H5Gcreate2(file, "loaded", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) return -1;
@@ -77,7 +77,7 @@ static int write_file(const char *path, int (*write)(hid_t, const void *), const
 
 static int write_design_only(hid_t file, const void *ctx) { return write_loaded(file, ctx); }
 
-int ibv_h5_write_design(const char *path, const ibv_design *d, ibv_err *err) {
+int ibv_h5_write_design(const char *path, const ibv_loaded *d, ibv_err *err) {
   return write_file(path, write_design_only, d, err);
 }
 
@@ -174,7 +174,7 @@ static int write_structure(hid_t file, const ibv_valve_structure *s) {
 
 static int write_valve(hid_t file, const void *ctx) {
   const ibv_valve *v = ctx;
-  int fail = write_loaded(file, &v->design);
+  int fail = write_loaded(file, &v->loaded);
   fail |= write_reference(file, v);
   fail |= write_open(file, v);
   if (v->with_structure) fail |= write_structure(file, &v->structure);

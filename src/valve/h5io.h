@@ -60,11 +60,11 @@
  * complete, so an interrupted run never leaves a truncated design behind. */
 #ifndef IBV_H5IO_H
 #define IBV_H5IO_H
-#include "valve/design.h"
+#include "valve/loaded.h"
 #include "valve/valve.h"
 #include "valve/valve_structure.h"
 
-int ibv_h5_write_design(const char *path, const ibv_design *d, ibv_err *err);
+int ibv_h5_write_design(const char *path, const ibv_loaded *d, ibv_err *err);
 
 /* The whole design: /loaded, /reference, /open and (if built) /structure. */
 int ibv_h5_write_valve(const char *path, const ibv_valve *v, ibv_err *err);

@@ -14,50 +14,11 @@
  * height 0.9 r to 1.4 r: they are Dirichlet and never move. */
 #include "valve/leaflet.h"
 
+#include "valve/loaded.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-void ibv_design_params_default(ibv_design_params *p) {
-  p->N = 192;
-  p->radius = 1.25;
-  p->h1_factor = 0.9;
-  p->tip_factor = 1.4;
-  p->pressure_mmHg = 60.0;
-  p->tension_ratio = 0.00477;
-  p->alpha_factor = 1.6;
-  p->beta_factor = 0.055;
-  p->a_annulus = 36.0;
-  p->a_free_edge = 91.6;
-  p->b = 24.0;
-  p->tol = 1e-3;
-  p->extra_iterations = 2;
-}
-
-static int is_power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
-
-int ibv_design_params_check(const ibv_design_params *p, ibv_err *err) {
-  if (p->N % 3 != 0 || !is_power_of_two(p->N / 3) || p->N < 12)
-    return ibv_fail(err, IBV_EINPUT, "N = %d: expected 3*2^k with k >= 2 (12, 24, 48, 96, 192, 384, ...)", p->N);
-  if (!(p->pressure_mmHg > 0))
-    return ibv_fail(err, IBV_EINPUT, "pressure_mmHg = %g: the loaded solve needs a pressure > 0", p->pressure_mmHg);
-  struct { const char *name; double v; } pos[] = {
-      {"radius", p->radius},           {"h1_factor", p->h1_factor},
-      {"tip_factor", p->tip_factor},   {"tension_ratio", p->tension_ratio},
-      {"alpha_factor", p->alpha_factor}, {"beta_factor", p->beta_factor},
-      {"a_annulus", p->a_annulus},     {"a_free_edge", p->a_free_edge},
-      {"b", p->b},                     {"tol", p->tol}};
-  for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++)
-    if (!(pos[i].v > 0) || !isfinite(pos[i].v))
-      return ibv_fail(err, IBV_EINPUT, "%s = %g: expected a finite value > 0", pos[i].name, pos[i].v);
-  if (!(p->tip_factor > p->h1_factor))
-    return ibv_fail(err, IBV_EINPUT, "tip_factor = %g must exceed h1_factor = %g", p->tip_factor, p->h1_factor);
-  if (2 * IBV_PI / 6 > p->tip_factor)
-    return ibv_fail(err, IBV_EINPUT, "tip_factor = %g: the initial free edge needs 2 pi/6 <= tip_factor", p->tip_factor);
-  if (p->extra_iterations < 0)
-    return ibv_fail(err, IBV_EINPUT, "extra_iterations = %d: expected >= 0", p->extra_iterations);
-  return IBV_OK;
-}
 
 double ibv_annulus_z(const ibv_leaflet *lf, double h1, int j) {
   double x = (double)(((j % lf->N_each) + lf->N_each) % lf->N_each) / lf->N_each;
@@ -114,9 +75,9 @@ static void lerp(double *out, const double *a, const double *b, double t) {
   for (int d = 0; d < 3; d++) out[d] = (1 - t) * a[d] + t * b[d];
 }
 
-int ibv_leaflet_create(ibv_leaflet *lf, const ibv_design_params *p, ibv_err *err) {
+int ibv_leaflet_create(ibv_leaflet *lf, const ibv_loaded_params *p, ibv_err *err) {
   memset(lf, 0, sizeof *lf);
-  int rc = ibv_design_params_check(p, err);
+  int rc = ibv_loaded_params_check(p, err);
   if (rc) return rc;
   int N = p->N, Ne = N / 3, K = Ne / 2 + 1, np = N * K;
   lf->N = N; lf->N_each = Ne; lf->K = K; lf->du = 1.0 / N; lf->radius = p->radius;

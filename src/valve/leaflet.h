@@ -21,29 +21,9 @@
 #define IBV_LEAFLET_H
 #include "base/ibv.h"
 
-/* Geometry and decreasing-tension parameters of a loaded-configuration design.
- * Defaults (ibv_design_params_default) are the paper's standard valve. */
-typedef struct ibv_design_params {
-  int N;                 /* columns, 3 * 2^k */
-  double radius;         /* annulus radius r, cm (1.25) */
-  double h1_factor;      /* commissure annulus height / r (0.9) */
-  double tip_factor;     /* commissure tip height / r (1.4) */
-  double pressure_mmHg;  /* loading pressure of the design (60) */
-  double tension_ratio;  /* tension_base = pressure / tension_ratio (0.00477) */
-  double alpha_factor;   /* alpha = alpha_factor * tension_base (1.6) */
-  double beta_factor;    /* beta  = beta_factor  * tension_base (0.055) */
-  double a_annulus;      /* decreasing-tension a at the annulus (36.0) */
-  double a_free_edge;    /* a at the free edge (91.6), linear in k between */
-  double b;              /* decreasing-tension b, uniform (24.0) */
-  double tol;            /* Newton tolerance on the 2-norm of F, dyn (1e-3) */
-  int extra_iterations;  /* Newton iterations after reaching tol (2) */
-} ibv_design_params;
-
-void ibv_design_params_default(ibv_design_params *p);
-
-/* Check the parameters: N = 3*2^k (k >= 2), positive lengths and tensions,
- * pressure > 0. On failure err names the offending key. */
-int ibv_design_params_check(const ibv_design_params *p, ibv_err *err);
+/* The parameters of the mesh, annulus and decreasing-tension law: the
+ * inputs of the loaded solve, defined with it in loaded.h. */
+typedef struct ibv_loaded_params ibv_loaded_params;
 
 /* Constitutive law of one link. */
 typedef enum ibv_law {
@@ -75,7 +55,7 @@ typedef struct ibv_leaflet {
 /* Allocate the mesh of p->N, lay down the annulus skeleton and the initial
  * guess of SPEC A5, set the Dirichlet sets and the decreasing-tension law on
  * every link that touches an unknown point. */
-int ibv_leaflet_create(ibv_leaflet *lf, const ibv_design_params *p, ibv_err *err);
+int ibv_leaflet_create(ibv_leaflet *lf, const ibv_loaded_params *p, ibv_err *err);
 void ibv_leaflet_free(ibv_leaflet *lf);
 
 /* Deep copy of src into dst (dst's old contents are not freed). */

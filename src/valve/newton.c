@@ -8,8 +8,6 @@
 
 #include "valve/equilibrium.h"
 
-#define HIST_MAX 256
-
 void ibv_newton_opts_default(ibv_newton_opts *o) {
   o->tol = 1e-3;
   o->extra_iterations = 2;
@@ -17,12 +15,6 @@ void ibv_newton_opts_default(ibv_newton_opts *o) {
   o->max_halvings = 20;
   o->progress = NULL;
   o->progress_ctx = NULL;
-}
-
-double ibv_norm2(const double *v, long n) {
-  double s = 0;
-  for (long i = 0; i < n; i++) s += v[i] * v[i];
-  return sqrt(s);
 }
 
 /* Work arrays of one solve. */
@@ -132,7 +124,7 @@ int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_repor
   if (!isfinite(r)) { rc = ibv_fail(err, IBV_ESOLVE, "newton: initial residual is not finite"); goto done; }
   if (r < o->tol) { memcpy(w.x_best, w.x, sizeof(double) * n); have_best = 1; }
   while (!(have_best && extras >= o->extra_iterations)) {
-    if (rep->iterations >= o->max_iterations || rep->iterations >= HIST_MAX - 1) {
+    if (rep->iterations >= o->max_iterations || rep->iterations >= IBV_NEWTON_HISTORY - 1) {
       rc = ibv_fail(err, IBV_ESOLVE, "newton: no convergence in %d iterations (|F| = %.3e dyn)", rep->iterations, r);
       goto done;
     }

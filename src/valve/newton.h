@@ -19,22 +19,29 @@
 #define IBV_NEWTON_H
 #include "valve/leaflet.h"
 
+/* Progress report after every accepted step: iteration, |F|_2 (dyn), step factor. */
+typedef void (*ibv_newton_progress)(void *ctx, int iteration, double residual, double step);
+
 typedef struct ibv_newton_opts {
   double tol;           /* on the 2-norm of F, dyn */
   int extra_iterations; /* after reaching tol */
   int max_iterations;   /* safety limit */
   int max_halvings;     /* line-search halvings (20) */
   /* Optional progress report after every accepted step (NULL: none). */
-  void (*progress)(void *ctx, int iteration, double residual, double step);
+  ibv_newton_progress progress;
   void *progress_ctx;
 } ibv_newton_opts;
+
+/* Length of the iteration history of a report: a solve stops with IBV_ESOLVE
+ * before it would run past it. */
+#define IBV_NEWTON_HISTORY 256
 
 typedef struct ibv_newton_report {
   int iterations;       /* Newton steps computed (including the extra ones) */
   int converged;
   int n_unknowns;
-  double residual[256]; /* |F|_2 before the first and after every step */
-  double step[256];     /* accepted step factor of every step */
+  double residual[IBV_NEWTON_HISTORY]; /* |F|_2 before the first and after every step */
+  double step[IBV_NEWTON_HISTORY];     /* accepted step factor of every step */
   double t_assemble, t_symbolic, t_numeric, t_solve, t_residual, t_total; /* seconds */
 } ibv_newton_report;
 
@@ -44,7 +51,4 @@ void ibv_newton_opts_default(ibv_newton_opts *o);
  * success lf->X holds the solution. rep (may be NULL) receives the history. */
 int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_report *rep,
                      ibv_err *err);
-
-/* 2-norm of a vector. */
-double ibv_norm2(const double *v, long n);
 #endif

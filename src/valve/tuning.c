@@ -16,18 +16,19 @@ void ibv_tuning_opts_default(ibv_tuning_opts *o, double target_free_edge, double
 }
 
 /* One loaded solve at x = (log a_fe, log b), warm-started from X0. */
-static int evaluate(const ibv_design_params *base, const double x[2], const double *X0, ibv_design *d,
+static int evaluate(const ibv_loaded_params *base, const double x[2], const double *X0, ibv_loaded *d,
                     ibv_tuning_report *rep, ibv_err *err) {
-  ibv_design_params p = *base;
+  ibv_loaded_params p = *base;
   p.a_free_edge = exp(x[0]);
   p.b = exp(x[1]);
-  int rc = ibv_design_loaded_from(d, &p, X0, err);
+  ibv_loaded_opts lo = {X0, NULL, NULL};
+  int rc = ibv_loaded_solve(d, &p, &lo, err);
   rep->solves++;
   if (!rc) rep->newton_iterations += d->newton.iterations;
   return rc;
 }
 
-static void misfit(const ibv_design *d, const ibv_tuning_opts *o, double r[2]) {
+static void misfit(const ibv_loaded *d, const ibv_tuning_opts *o, double r[2]) {
   r[0] = d->free_edge - o->target_free_edge;
   r[1] = d->height - o->target_height;
 }
@@ -35,22 +36,22 @@ static double norm_inf(const double r[2]) { return fmax(fabs(r[0]), fabs(r[1]));
 static double norm_2(const double r[2]) { return hypot(r[0], r[1]); }
 
 /* Forward-difference Jacobian of (FE, H) at x, from the solution d. */
-static int fd_jacobian(const ibv_design_params *base, const double x[2], const ibv_design *d, double h,
+static int fd_jacobian(const ibv_loaded_params *base, const double x[2], const ibv_loaded *d, double h,
                        double J[2][2], ibv_tuning_report *rep, ibv_err *err) {
   for (int c = 0; c < 2; c++) {
     double xp[2] = {x[0], x[1]};
     xp[c] += h;
-    ibv_design dp;
-    int rc = evaluate(base, xp, d->loaded.X, &dp, rep, err);
+    ibv_loaded dp;
+    int rc = evaluate(base, xp, d->leaflet.X, &dp, rep, err);
     if (rc) return rc;
     J[0][c] = (dp.free_edge - d->free_edge) / h;
     J[1][c] = (dp.height - d->height) / h;
-    ibv_design_free(&dp);
+    ibv_loaded_free(&dp);
   }
   return IBV_OK;
 }
 
-static void record(ibv_tuning_report *rep, const double x[2], const ibv_design *d, double m) {
+static void record(ibv_tuning_report *rep, const double x[2], const ibv_loaded *d, double m) {
   int i = rep->iterations;
   if (i >= IBV_TUNING_HISTORY) return;
   rep->history[i][0] = exp(x[0]);
@@ -60,16 +61,17 @@ static void record(ibv_tuning_report *rep, const double x[2], const ibv_design *
   rep->history[i][4] = m;
 }
 
-int ibv_tune_design(ibv_design_params *p, const ibv_tuning_opts *o, ibv_design *d_out, ibv_tuning_report *rep,
-                    ibv_err *err) {
+/* Tune at the one level p->N. */
+static int tune_level(ibv_loaded_params *p, const ibv_tuning_opts *o, ibv_loaded *d_out, ibv_tuning_report *rep,
+                      ibv_err *err) {
   memset(rep, 0, sizeof *rep);
   double t0 = ibv_wall();
   if (!(o->target_free_edge > 0) || !(o->target_height > 0) || !(o->tol > 0) || !(o->fd_step > 0))
     return ibv_fail(err, IBV_EINPUT, "tuning: targets, tol and fd_step must be > 0");
-  int rc = ibv_design_params_check(p, err);
+  int rc = ibv_loaded_params_check(p, err);
   if (rc) return rc;
   double x[2] = {log(p->a_free_edge), log(p->b)}, r[2], J[2][2];
-  ibv_design d;
+  ibv_loaded d;
   if ((rc = evaluate(p, x, NULL, &d, rep, err))) return rc;
   misfit(&d, o, r);
   double m = norm_inf(r);
@@ -91,19 +93,19 @@ int ibv_tune_design(ibv_design_params *p, const ibv_tuning_opts *o, ibv_design *
     double big = fmax(fabs(dx[0]), fabs(dx[1]));
     if (big > 1) { dx[0] /= big; dx[1] /= big; }
     int accepted = 0;
-    ibv_design dn;
+    ibv_loaded dn;
     double xn[2], rn[2], mn = 0;
     for (int halving = 0; halving < 8; halving++) {
       double s = ldexp(1.0, -halving);
       xn[0] = x[0] + s * dx[0];
       xn[1] = x[1] + s * dx[1];
       ibv_err e2;
-      if (evaluate(p, xn, d.loaded.X, &dn, rep, &e2) == IBV_OK) {
+      if (evaluate(p, xn, d.leaflet.X, &dn, rep, &e2) == IBV_OK) {
         misfit(&dn, o, rn);
         mn = norm_inf(rn);
         /* the quasi-Newton step descends |r|_2 (not necessarily |r|_inf) */
         if (norm_2(rn) < norm_2(r)) { accepted = 1; break; }
-        ibv_design_free(&dn);
+        ibv_loaded_free(&dn);
       }
     }
     if (!accepted) {
@@ -122,7 +124,7 @@ int ibv_tune_design(ibv_design_params *p, const ibv_tuning_opts *o, ibv_design *
     for (int a = 0; a < 2; a++)
       for (int b = 0; b < 2; b++) J[a][b] += (dr[a] - Jds[a]) * ds[b] / dd;
     fresh = 0;
-    ibv_design_free(&d);
+    ibv_loaded_free(&d);
     if (o->broyden == 0) {
       d = dn;
       x[0] = xn[0]; x[1] = xn[1]; r[0] = rn[0]; r[1] = rn[1]; m = mn;
@@ -142,26 +144,26 @@ int ibv_tune_design(ibv_design_params *p, const ibv_tuning_opts *o, ibv_design *
   p->b = exp(x[1]);
   rep->t_total = ibv_wall() - t0;
   if (d_out) *d_out = d;
-  else ibv_design_free(&d);
+  else ibv_loaded_free(&d);
   return IBV_OK;
 fail:
-  ibv_design_free(&d);
+  ibv_loaded_free(&d);
   rep->t_total = ibv_wall() - t0;
   return rc;
 }
 
-int ibv_tune_design_coarse_to_fine(ibv_design_params *p, int N_coarse, const ibv_tuning_opts *o, ibv_design *d,
-                                   ibv_tuning_report *rep, ibv_tuning_report *level_rep, ibv_err *err) {
+int ibv_tune_loaded(ibv_loaded_params *p, int N_coarse, const ibv_tuning_opts *o, ibv_loaded *d,
+                    ibv_tuning_report *rep, ibv_tuning_report *level_rep, ibv_err *err) {
   memset(rep, 0, sizeof *rep);
   if (N_coarse <= 0 || N_coarse > p->N || p->N % N_coarse != 0 || ((p->N / N_coarse) & (p->N / N_coarse - 1)))
     return ibv_fail(err, IBV_EINPUT, "tuning: N_coarse = %d must be N = %d divided by a power of two", N_coarse, p->N);
   double t0 = ibv_wall();
-  ibv_design_params q = *p;
+  ibv_loaded_params q = *p;
   int level = 0;
   for (int N = N_coarse; N <= p->N; N *= 2, level++) {
     q.N = N;
     ibv_tuning_report r;
-    int rc = ibv_tune_design(&q, o, N == p->N ? d : NULL, &r, err);
+    int rc = tune_level(&q, o, N == p->N ? d : NULL, &r, err);
     if (level_rep) level_rep[level] = r;
     rep->solves += r.solves;
     rep->newton_iterations += r.newton_iterations;
@@ -177,29 +179,4 @@ int ibv_tune_design_coarse_to_fine(ibv_design_params *p, int N_coarse, const ibv
   p->b = q.b;
   rep->t_total = ibv_wall() - t0;
   return IBV_OK;
-}
-
-const ibv_geometry_variant ibv_geometry_variants[] = {
-    {"standard", 36.0, 91.6, 24.0, 0, 0},
-    {"minus2mm_free_edge", 44.0, 86.86, 18.52, 0, 0},
-    {"plus2mm_free_edge", 36.0, 99.8, 29.0, 0, 0},
-    {"minus2mm_height", 36.0, 100.6, 19.6, 0, 0},
-    {"plus2mm_height", 36.0, 82.32, 28.66, 3.5, 1.95},
-    {NULL, 0, 0, 0, 0, 0},
-};
-
-int ibv_geometry_variant_apply(ibv_design_params *p, const char *name, double *tune_free_edge,
-                               double *tune_height, ibv_err *err) {
-  for (const ibv_geometry_variant *g = ibv_geometry_variants; g->name; g++)
-    if (!strcmp(g->name, name)) {
-      p->a_annulus = g->a_annulus;
-      p->a_free_edge = g->a_free_edge;
-      p->b = g->b;
-      *tune_free_edge = g->tune_free_edge;
-      *tune_height = g->tune_height;
-      return IBV_OK;
-    }
-  return ibv_fail(err, IBV_EINPUT,
-                  "geometry variant '%s': expected one of standard, minus2mm_free_edge, plus2mm_free_edge, "
-                  "minus2mm_height, plus2mm_height", name);
 }

@@ -8,10 +8,17 @@
 
 #include "valve/equilibrium.h"
 
-double ibv_tension_base(const ibv_design_params *p) { return p->pressure_mmHg * IBV_MMHG / p->tension_ratio; }
+void ibv_valve_params_default(ibv_valve_params *p) {
+  ibv_loaded_params_default(&p->loaded);
+  ibv_law_params_default(&p->law);
+  ibv_valve_structure_params_default(&p->structure);
+  p->with_structure = 1;
+  p->progress = NULL;
+  p->progress_ctx = NULL;
+}
 
 void ibv_valve_free(ibv_valve *v) {
-  ibv_design_free(&v->design);
+  ibv_loaded_free(&v->loaded);
   ibv_leaflet_free(&v->reference);
   ibv_leaflet_free(&v->open);
   ibv_valve_structure_free(&v->structure);
@@ -27,11 +34,6 @@ static void stat_add(ibv_stats *s, double x) {
   s->mean += x;
 }
 
-static double dist3(const double *a, const double *b) {
-  double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
-  return sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-}
-
 /* Strains of the used links and the leaflets' distance from the axis. */
 static void open_stats(ibv_valve *v) {
   const ibv_leaflet *o = &v->open;
@@ -41,9 +43,9 @@ static void open_stats(ibv_valve *v) {
     for (int j = 0; j < o->N; j++) {
       int i = ibv_pt(o, j, k);
       if (o->circ[i].law != IBV_LINK_NONE)
-        stat_add(&sc, dist3(o->X + 3 * i, o->X + 3 * ibv_pt(o, j + 1, k)) / o->circ[i].p2 - 1);
+        stat_add(&sc, ibv_dist3(o->X + 3 * i, o->X + 3 * ibv_pt(o, j + 1, k)) / o->circ[i].p2 - 1);
       if (k < o->K - 1 && o->radial[i].law != IBV_LINK_NONE)
-        stat_add(&sr, dist3(o->X + 3 * i, o->X + 3 * ibv_pt(o, j, k + 1)) / o->radial[i].p2 - 1);
+        stat_add(&sr, ibv_dist3(o->X + 3 * i, o->X + 3 * ibv_pt(o, j, k + 1)) / o->radial[i].p2 - 1);
       dmin = fmin(dmin, hypot(o->X[3 * i], o->X[3 * i + 1]));
     }
   if (sc.count) sc.mean /= (double)sc.count;
@@ -65,14 +67,13 @@ static void newton_progress(void *ctx, int iteration, double residual, double st
   sp->fn(sp->ctx, sp->stage, iteration, residual, step);
 }
 
-int ibv_valve_design(ibv_valve *v, const ibv_design_params *p, const ibv_law_params *lp,
-                     const ibv_valve_structure_params *sp, int with_structure, ibv_err *err) {
-  return ibv_valve_design_progress(v, p, lp, sp, with_structure, NULL, NULL, err);
-}
-
-int ibv_valve_design_progress(ibv_valve *v, const ibv_design_params *p, const ibv_law_params *lp,
-                              const ibv_valve_structure_params *sp, int with_structure,
-                              ibv_valve_progress progress, void *ctx, ibv_err *err) {
+int ibv_valve_design(ibv_valve *v, const ibv_valve_params *vp, ibv_err *err) {
+  const ibv_loaded_params *p = &vp->loaded;
+  const ibv_law_params *lp = &vp->law;
+  const ibv_valve_structure_params *sp = &vp->structure;
+  int with_structure = vp->with_structure;
+  ibv_valve_progress progress = vp->progress;
+  void *ctx = vp->progress_ctx;
   memset(v, 0, sizeof *v);
   stage_progress loaded_stage = {progress, ctx, "loaded"}, open_stage = {progress, ctx, "open"};
   double t0 = ibv_wall();
@@ -81,12 +82,12 @@ int ibv_valve_design_progress(ibv_valve *v, const ibv_design_params *p, const ib
   v->law = *lp;
   v->structure_params = *sp;
   v->with_structure = with_structure;
-  if ((rc = ibv_design_loaded_progress(&v->design, p, NULL, progress ? newton_progress : NULL, &loaded_stage, err)))
-    return rc;
+  ibv_loaded_opts lo = {NULL, progress ? newton_progress : NULL, &loaded_stage};
+  if ((rc = ibv_loaded_solve(&v->loaded, p, &lo, err))) return rc;
   v->t_loaded = ibv_wall() - t0;
 
   double t1 = ibv_wall();
-  if ((rc = ibv_reference_from_loaded(&v->reference, &v->design.loaded, lp, err))) goto fail;
+  if ((rc = ibv_reference_from_loaded(&v->reference, &v->loaded.leaflet, lp, err))) goto fail;
   size_t np = (size_t)p->N * v->reference.K;
   double *F = malloc(sizeof(double) * 3 * (size_t)v->reference.n_unknown_points);
   v->sigma_c = malloc(np * sizeof(double));
@@ -138,10 +139,10 @@ fail:
 }
 
 void ibv_valve_report(const ibv_valve *v, FILE *out) {
-  const ibv_design *d = &v->design;
-  const ibv_design_params *p = &d->params;
+  const ibv_loaded *d = &v->loaded;
+  const ibv_loaded_params *p = &d->params;
   const ibv_law_params *lp = &v->law;
-  const ibv_leaflet *lf = &d->loaded;
+  const ibv_leaflet *lf = &d->leaflet;
   double tb = ibv_tension_base(p);
   fprintf(out, "ibvalve design: N = %d (K = %d), p = %.4g mmHg, tension_base %.6g dyn\n", lf->N, lf->K,
           p->pressure_mmHg, tb);

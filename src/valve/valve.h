@@ -1,7 +1,7 @@
 /* valve.h -- the whole design pipeline of the model valve (paper, "Summary of
  * construction"; SPEC A pipeline steps 1-7):
  *
- *   1-2. predicted loaded configuration, decreasing-tension law   (design.h)
+ *   1-2. predicted loaded configuration, decreasing-tension law   (loaded.h)
  *   3.   reference lengths and collagen law per link              (constitutive.h)
  *   4.   tangent-modulus estimate (diagnostic)                    (constitutive.h)
  *   5.   zero-pressure open configuration, free edge held         (open_config.h)
@@ -14,12 +14,12 @@
 #include <stdio.h>
 
 #include "valve/constitutive.h"
-#include "valve/design.h"
+#include "valve/loaded.h"
 #include "valve/open_config.h"
 #include "valve/valve_structure.h"
 
 typedef struct ibv_valve {
-  ibv_design design;               /* steps 1-2 (params, loaded leaflet, Newton, morphology, tensions) */
+  ibv_loaded loaded;               /* steps 1-2 (params, loaded leaflet, Newton, morphology, tensions) */
   ibv_law_params law;
   ibv_leaflet reference;           /* loaded positions, collagen-law links */
   double residual_new_law;         /* |F|_2 of the collagen law at the loaded configuration, dyn */
@@ -37,21 +37,26 @@ typedef struct ibv_valve {
   double t_loaded, t_law, t_open, t_structure, t_total; /* seconds */
 } ibv_valve;
 
-/* Run the pipeline. with_structure = 0 stops after step 6. On failure v holds
- * nothing that needs freeing. */
-int ibv_valve_design(ibv_valve *v, const ibv_design_params *p, const ibv_law_params *lp,
-                     const ibv_valve_structure_params *sp, int with_structure, ibv_err *err);
-
-/* The same, calling progress (may be NULL) after every Newton step of the
- * loaded ("loaded") and open ("open") solves. */
+/* Progress report of the pipeline: after every Newton step of the loaded
+ * ("loaded") and open ("open") solves. */
 typedef void (*ibv_valve_progress)(void *ctx, const char *stage, int iteration, double residual, double step);
-int ibv_valve_design_progress(ibv_valve *v, const ibv_design_params *p, const ibv_law_params *lp,
-                              const ibv_valve_structure_params *sp, int with_structure,
-                              ibv_valve_progress progress, void *ctx, ibv_err *err);
-void ibv_valve_free(ibv_valve *v);
 
-/* tension_base = p / ratio of the design, dyn. */
-double ibv_tension_base(const ibv_design_params *p);
+/* Everything the pipeline takes. ibv_valve_params_default: the paper's
+ * standard valve at N = 192, with structure, no progress report. */
+typedef struct ibv_valve_params {
+  ibv_loaded_params loaded;             /* steps 1-2 */
+  ibv_law_params law;                   /* steps 3-4 */
+  ibv_valve_structure_params structure; /* step 7 */
+  int with_structure;                   /* 0: stop after step 6 (1) */
+  ibv_valve_progress progress;          /* may be NULL (NULL) */
+  void *progress_ctx;
+} ibv_valve_params;
+
+void ibv_valve_params_default(ibv_valve_params *p);
+
+/* Run the pipeline. On failure v holds nothing that needs freeing. */
+int ibv_valve_design(ibv_valve *v, const ibv_valve_params *p, ibv_err *err);
+void ibv_valve_free(ibv_valve *v);
 
 /* The one-screen report, like the paper's results paragraphs. */
 void ibv_valve_report(const ibv_valve *v, FILE *out);

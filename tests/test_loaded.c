@@ -8,15 +8,15 @@
 #include <string.h>
 
 #include "check_main.h"
-#include "valve/design.h"
+#include "valve/loaded.h"
 #include "valve/equilibrium.h"
 #include "valve/h5io.h"
 #include "valve/newton.h"
 #include "cardio/scene.h"
 
 static ibv_leaflet make_leaflet(int N) {
-  ibv_design_params p;
-  ibv_design_params_default(&p);
+  ibv_loaded_params p;
+  ibv_loaded_params_default(&p);
   p.N = N;
   ibv_leaflet lf;
   ibv_err e;
@@ -139,21 +139,21 @@ START_TEST(jacobian_taylor) {
 }
 END_TEST
 
-static ibv_design solve(int N, double p_mmHg) {
-  ibv_design_params p;
-  ibv_design_params_default(&p);
+static ibv_loaded solve(int N, double p_mmHg) {
+  ibv_loaded_params p;
+  ibv_loaded_params_default(&p);
   p.N = N;
   p.pressure_mmHg = p_mmHg;
-  ibv_design d;
+  ibv_loaded d;
   ibv_err e;
-  ck_assert_msg(ibv_design_loaded(&d, &p, &e) == IBV_OK, "%s", e.msg);
+  ck_assert_msg(ibv_loaded_solve(&d, &p, NULL, &e) == IBV_OK, "%s", e.msg);
   return d;
 }
 
 /* The three leaflets are one leaflet rotated by 120 degrees. */
 START_TEST(threefold_symmetry) {
-  ibv_design d = solve(48, 60);
-  ibv_leaflet *lf = &d.loaded;
+  ibv_loaded d = solve(48, 60);
+  ibv_leaflet *lf = &d.leaflet;
   double maxdiff = 0, c = cos(2 * IBV_PI / 3), s = sin(2 * IBV_PI / 3);
   for (int m = 1; m < 3; m++)
     for (int k = 0; k < lf->K; k++)
@@ -168,21 +168,21 @@ START_TEST(threefold_symmetry) {
       }
   ck_assert_msg(maxdiff < 1e-10, "leaflets differ from rotated leaflet 1 by %g cm", maxdiff);
   ck_assert(d.newton.converged);
-  ibv_design_free(&d);
+  ibv_loaded_free(&d);
 }
 END_TEST
 
 /* alpha, beta scale with p, so the whole residual scales with p and the
  * loaded geometry does not depend on the design pressure. */
 START_TEST(geometry_independent_of_pressure) {
-  ibv_design a = solve(48, 60), b = solve(48, 100);
+  ibv_loaded a = solve(48, 60), b = solve(48, 100);
   double maxdiff = 0;
-  for (int i = 0; i < a.loaded.N * a.loaded.K; i++)
-    maxdiff = fmax(maxdiff, dist(a.loaded.X + 3 * i, b.loaded.X + 3 * i));
+  for (int i = 0; i < a.leaflet.N * a.leaflet.K; i++)
+    maxdiff = fmax(maxdiff, dist(a.leaflet.X + 3 * i, b.leaflet.X + 3 * i));
   ck_assert_msg(maxdiff < 1e-10, "geometry changed by %g cm between 60 and 100 mmHg", maxdiff);
   ck_assert_double_eq_tol(b.circ_tension.mean / a.circ_tension.mean, 100.0 / 60.0, 1e-10);
-  ibv_design_free(&a);
-  ibv_design_free(&b);
+  ibv_loaded_free(&a);
+  ibv_loaded_free(&b);
 }
 END_TEST
 
@@ -216,7 +216,7 @@ START_TEST(scene_errors) {
 END_TEST
 
 START_TEST(h5_round_trip) {
-  ibv_design d = solve(24, 60);
+  ibv_loaded d = solve(24, 60);
   char path[1024];
   snprintf(path, sizeof path, "%s/test_design_roundtrip.h5", ibv_test_tmpdir());
   ibv_err e;
@@ -224,13 +224,13 @@ START_TEST(h5_round_trip) {
   int N, K;
   double *X;
   ck_assert_msg(ibv_h5_read_loaded(path, &N, &K, &X, &e) == IBV_OK, "%s", e.msg);
-  ck_assert_int_eq(N, d.loaded.N);
-  ck_assert_int_eq(K, d.loaded.K);
-  ck_assert_mem_eq(X, d.loaded.X, sizeof(double) * 3 * (size_t)N * K);
+  ck_assert_int_eq(N, d.leaflet.N);
+  ck_assert_int_eq(K, d.leaflet.K);
+  ck_assert_mem_eq(X, d.leaflet.X, sizeof(double) * 3 * (size_t)N * K);
   free(X);
   remove(path);
   ck_assert_int_eq(ibv_h5_write_design("no/such/dir/x.h5", &d, &e), IBV_EIO);
-  ibv_design_free(&d);
+  ibv_loaded_free(&d);
 }
 END_TEST
 

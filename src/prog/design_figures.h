@@ -1,0 +1,16 @@
+/* design_figures.h -- what `ibvalve design` draws and writes for figures:
+ * the PNG view of the loaded leaflets and the plain-column data of --data.
+ * The gnuplot scripts are the .gp files of figures/program, embedded into the program
+ * when it is built (tools/embed.sh); both functions report their errors on
+ * stderr and return 0 on success, 1 on failure. */
+#ifndef IBV_PROG_DESIGN_FIGURES_H
+#define IBV_PROG_DESIGN_FIGURES_H
+#include "valve/valve.h"
+
+/* Draw lf with figures/program/valve-view.gp into the PNG file png. */
+int figures_plot_loaded(const ibv_leaflet *lf, const char *png, const char *heading);
+
+/* Write loaded.dat, open.dat, vertex_maps.dat, constitutive_curves.dat and
+ * figures.gp (figures/program/design-data.gp) into dir (created if needed). */
+int figures_write_data(const char *dir, const ibv_valve *v);
+#endif
