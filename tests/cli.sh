@@ -49,6 +49,12 @@ for f in loaded.dat open.dat vertex_maps.dat constitutive_curves.dat figures.gp;
 done
 expect 0 "tuning" design --N 24 --tune 3.45 1.8 --out "$tmp/tuned.h5" --no-png
 expect 0 "Newton" design --N 24 --loaded-only --out "$tmp/loaded.h5" --no-png
+if command -v gnuplot >/dev/null 2>&1; then # the PNG view, drawn by the script compiled into the program
+  ib_abs=$(cd "$(dirname "$ib")" && pwd)/$(basename "$ib") # run from elsewhere: no script path is needed
+  (cd "$tmp" && "$ib_abs" design --N 24 -q --out png.h5 --png view.png) && [ -s "$tmp/view.png" ] &&
+    [ ! -e "$tmp/view.png.dat" ] && echo "ok:   ibvalve design --png, run from another directory" ||
+    { echo "FAIL: design --png did not draw view.png"; fails=$((fails+1)); }
+fi
 # ibvalve fsi: bad input, a short run, and the blow-up guard keeping the last good state
 printf 'version = 1;\nfsi = { load = "low"; };\n' > "$tmp/fsiload.scene"
 printf 'version = 1;\nfsi = { nx = 16;\n  colour = 1; };\n' > "$tmp/fsikey.scene"

@@ -1,4 +1,4 @@
-/* test_design.c -- unit tests of the loaded-configuration design:
+/* test_loaded.c -- unit tests of the loaded configuration:
  * annulus geometry, the residual on configurations solved by hand, the
  * Taylor test of the analytic Jacobian, symmetry and pressure independence
  * of the converged solution, scene errors and the HDF5 round trip. */
@@ -22,10 +22,6 @@ static ibv_leaflet make_leaflet(int N) {
   ibv_err e;
   ck_assert_msg(ibv_leaflet_create(&lf, &p, &e) == IBV_OK, "%s", e.msg);
   return lf;
-}
-
-static double dist(const double *a, const double *b) {
-  return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 /* The annulus: z = h1 8|x - 1/2|^3 per cusp, commissures at angles 0, 2pi/3,
@@ -54,7 +50,7 @@ START_TEST(annulus_geometry) {
 
   lf = make_leaflet(3 * 1024);
   double len = 0;
-  for (int j = 0; j < lf.N; j++) len += dist(lf.X + 3 * ibv_pt(&lf, j, 0), lf.X + 3 * ibv_pt(&lf, j + 1, 0));
+  for (int j = 0; j < lf.N; j++) len += ibv_dist3(lf.X + 3 * ibv_pt(&lf, j, 0), lf.X + 3 * ibv_pt(&lf, j + 1, 0));
   ck_assert_double_eq_tol(len, 11.2838, 1e-4);
   ibv_leaflet_free(&lf);
 }
@@ -164,7 +160,7 @@ START_TEST(threefold_symmetry) {
           double x0 = c * x[0] - s * x[1], x1 = s * x[0] + c * x[1];
           x[0] = x0; x[1] = x1;
         }
-        maxdiff = fmax(maxdiff, dist(x, lf->X + 3 * ibv_pt(lf, j + m * lf->N_each, k)));
+        maxdiff = fmax(maxdiff, ibv_dist3(x, lf->X + 3 * ibv_pt(lf, j + m * lf->N_each, k)));
       }
   ck_assert_msg(maxdiff < 1e-10, "leaflets differ from rotated leaflet 1 by %g cm", maxdiff);
   ck_assert(d.newton.converged);
@@ -178,7 +174,7 @@ START_TEST(geometry_independent_of_pressure) {
   ibv_loaded a = solve(48, 60), b = solve(48, 100);
   double maxdiff = 0;
   for (int i = 0; i < a.leaflet.N * a.leaflet.K; i++)
-    maxdiff = fmax(maxdiff, dist(a.leaflet.X + 3 * i, b.leaflet.X + 3 * i));
+    maxdiff = fmax(maxdiff, ibv_dist3(a.leaflet.X + 3 * i, b.leaflet.X + 3 * i));
   ck_assert_msg(maxdiff < 1e-10, "geometry changed by %g cm between 60 and 100 mmHg", maxdiff);
   ck_assert_double_eq_tol(b.circ_tension.mean / a.circ_tension.mean, 100.0 / 60.0, 1e-10);
   ibv_loaded_free(&a);
@@ -218,7 +214,7 @@ END_TEST
 START_TEST(h5_round_trip) {
   ibv_loaded d = solve(24, 60);
   char path[1024];
-  snprintf(path, sizeof path, "%s/test_design_roundtrip.h5", ibv_test_tmpdir());
+  snprintf(path, sizeof path, "%s/test_loaded_roundtrip.h5", ibv_test_tmpdir());
   ibv_err e;
   ck_assert_msg(ibv_h5_write_design(path, &d, &e) == IBV_OK, "%s", e.msg);
   int N, K;

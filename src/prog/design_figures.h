@@ -1,7 +1,8 @@
 /* design_figures.h -- what `ibvalve design` draws and writes for figures:
  * the PNG view of the loaded leaflets and the plain-column data of --data.
- * The gnuplot scripts are the .gp files of figures/program, embedded into the program
- * when it is built (tools/embed.sh); both functions report their errors on
+ * The gnuplot scripts are the .gp files of figures/program, compiled into
+ * the program by tools/embed.sh (see the Makefile), so the program finds
+ * them wherever it is installed. Both functions report their errors on
  * stderr and return 0 on success, 1 on failure. */
 #ifndef IBV_PROG_DESIGN_FIGURES_H
 #define IBV_PROG_DESIGN_FIGURES_H

@@ -3,7 +3,7 @@
  * (paper, "Setting the constitutive law" and "The constitutive law";
  * SPEC A6, A9, A11).
  *
- * The loaded configuration (design.h) gives every used link a length L and a
+ * The loaded configuration (loaded.h) gives every used link a length L and a
  * link force f = du S(L) (circumferential) or du T(L) (radial), in dyn. The
  * paper prescribes the strain E of every link in the loaded state, E_c = 0.15
  * circumferentially and E_r = 0.54 radially, which fixes the rest length
