@@ -39,7 +39,7 @@ static void usage_design(FILE *out) {
           "                     minus2mm_height, plus2mm_height (tuned automatically)\n"
           "  --tune FE H        tune a_free_edge and b (a_annulus held) to a loaded free edge FE\n"
           "                     and height H, cm, coarse to fine from N = 96\n"
-          "  --loaded-only      stop after the loaded configuration (its Newton report, /loaded only)\n"
+          "  --loaded-only      stop after the loaded configuration (its report, /loaded only)\n"
           "  --data DIR         write plain-column figure data into DIR (gnuplot reads them)\n"
           "  --out FILE         HDF5 design file to write (default valve.h5)\n"
           "  --png FILE         PNG view of the loaded leaflets (default valve.png)\n"
