@@ -102,7 +102,7 @@ typedef struct ibv_beat {
   double closing_ml, leakage_ml; /* reverse = closing + leakage */
 } ibv_beat;
 
-/* The columns of PREFIX_beats.tsv, tab-separated, in order (issue 10). */
+/* The columns of PREFIX_beats.tsv, tab-separated, in order (the per-beat analysis of README.md, "Analysing a run"). */
 #define IBV_BEATS_COLUMNS                                                                         \
   "beat\tt_start\tt_end\tP_ao_min_mmHg\tP_ao_max_mmHg\tP_ao_mean_mmHg\tP_lv_max_mmHg\tQ_peak_ml_s" \
   "\tforward_ml\treverse_ml\tnet_ml\tregurgitant_fraction"

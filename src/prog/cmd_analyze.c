@@ -3,7 +3,7 @@
  * Reads PREFIX_bc.dat (the trace `ibvalve fsi` writes), computes beats.h's
  * per-beat quantities, prints them as two tables with the paper's fine-grid
  * values beside them, and writes
- *   PREFIX_beats.tsv         the columns of issue 10 (IBV_BEATS_COLUMNS);
+ *   PREFIX_beats.tsv         the per-beat columns (IBV_BEATS_COLUMNS);
  *   PREFIX_beats_detail.tsv  opening and closing times, threshold, forward
  *                            pressure difference, closing volume and leakage.
  * Bad input (an unreadable or malformed file, bad options) exits with 2 and

@@ -3,7 +3,7 @@
  * (paper, "Setting the constitutive law" and "The constitutive law";
  * model.md §C6, §C12, §C14).
  *
- * The loaded configuration (design.h) gives every used link a length L and a
+ * The loaded configuration (loaded.h) gives every used link a length L and a
  * link force f = du S(L) (circumferential) or du T(L) (radial), in dyn. The
  * paper prescribes the strain E of every link in the loaded state, E_c = 0.15
  * circumferentially and E_r = 0.54 radially, which fixes the rest length
@@ -41,7 +41,7 @@
  * kappa (linear). */
 #ifndef IBV_CONSTITUTIVE_H
 #define IBV_CONSTITUTIVE_H
-#include "valve/design.h"
+#include "valve/loaded.h"
 #include "valve/leaflet.h"
 
 #define IBV_COLLAGEN_LAMBDA_CIRC 57.456509400487398   /* lambda_c (model.md §C6) */
