@@ -22,8 +22,8 @@ START_TEST(law_derivatives_fd) {
   double du = 1.0 / 96;
   ibv_link laws[] = {
       {IBV_LINK_DECREASING, 2.68e7, 36.0, 0},
-      {IBV_LINK_EXP, 0.37, 0.02, IBV_COLLAGEN_LAMBDA_CIRC},
-      {IBV_LINK_EXP, 1.6e-3, 0.03, IBV_COLLAGEN_LAMBDA_RADIAL},
+      {IBV_LINK_EXP, 0.37, 0.02, IBV_LAMBDA_CIRC},
+      {IBV_LINK_EXP, 1.6e-3, 0.03, IBV_LAMBDA_RADIAL},
       {IBV_LINK_LINEAR, 1.3e4, 0.02, 0},
   };
   for (size_t q = 0; q < sizeof laws / sizeof laws[0]; q++) {
@@ -68,16 +68,16 @@ static double dist(const double *a, const double *b) {
  * so the residual of the new law at the loaded configuration is round-off. */
 START_TEST(reference_keeps_equilibrium) {
   ibv_design d = solve(48);
-  const char *const *v = ibv_law_variant_names;
+  const char *const *v = ibv_constitutive_variant_names;
   size_t np = (size_t)d.loaded.N * d.loaded.K;
   double *g0c = malloc(np * sizeof(double)), *g0r = malloc(np * sizeof(double));
   double *g1c = malloc(np * sizeof(double)), *g1r = malloc(np * sizeof(double));
   double *F = malloc(sizeof(double) * 3 * (size_t)d.loaded.n_unknown_points);
   ibv_link_forces(&d.loaded, g0c, g0r);
   for (; *v; v++) {
-    ibv_law_params lp;
+    ibv_constitutive_params lp;
     ibv_err e;
-    ck_assert_int_eq(ibv_law_params_variant(&lp, *v, &e), IBV_OK);
+    ck_assert_int_eq(ibv_constitutive_variant(&lp, *v, &e), IBV_OK);
     ibv_leaflet ref;
     ck_assert_msg(ibv_reference_from_loaded(&ref, &d.loaded, &lp, &e) == IBV_OK, "%s", e.msg);
     ibv_link_forces(&ref, g1c, g1r);
@@ -96,11 +96,11 @@ START_TEST(reference_keeps_equilibrium) {
     ck_assert_msg(r < 1e-3, "%s: residual of the new law %g dyn", *v, r);
     ibv_leaflet_free(&ref);
   }
-  ibv_law_params lp;
+  ibv_constitutive_params lp;
   ibv_err e;
-  ck_assert_int_eq(ibv_law_params_variant(&lp, "bogus", &e), IBV_EINPUT);
+  ck_assert_int_eq(ibv_constitutive_variant(&lp, "bogus", &e), IBV_EINPUT);
   ck_assert(strstr(e.msg, "half_rate") != NULL);
-  ck_assert_int_eq(ibv_law_params_variant(&lp, "low_strain", &e), IBV_OK);
+  ck_assert_int_eq(ibv_constitutive_variant(&lp, "low_strain", &e), IBV_OK);
   ck_assert_double_eq_tol(lp.strain_circ, 0.10, 1e-15);
   ck_assert_double_eq_tol(lp.strain_radial, 0.36, 1e-15);
   free(g0c); free(g0r); free(g1c); free(g1r); free(F);
@@ -148,8 +148,8 @@ END_TEST
  * E_r, the columns are straight rays, the free edge is Dirichlet, p = 0. */
 START_TEST(open_layout) {
   ibv_design d = solve(48);
-  ibv_law_params lp;
-  ibv_law_params_default(&lp);
+  ibv_constitutive_params lp;
+  ibv_constitutive_params_default(&lp);
   ibv_leaflet ref, open;
   ibv_err e;
   ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.loaded, &lp, &e), IBV_OK);
@@ -223,9 +223,9 @@ START_TEST(open_jacobian_taylor) {
   ibv_design d = solve(48);
   const char *variants[] = {"standard", "linear"};
   for (int v = 0; v < 2; v++) {
-    ibv_law_params lp;
+    ibv_constitutive_params lp;
     ibv_err e;
-    ibv_law_params_variant(&lp, variants[v], &e);
+    ibv_constitutive_variant(&lp, variants[v], &e);
     ibv_leaflet ref, open;
     ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.loaded, &lp, &e), IBV_OK);
     ck_assert_int_eq(ibv_open_layout(&open, &ref, 1 + lp.strain_radial, &e), IBV_OK);
@@ -246,8 +246,8 @@ END_TEST
 /* The zero-pressure solve converges and the released free edge keeps only the tips. */
 START_TEST(open_solve) {
   ibv_design d = solve(48);
-  ibv_law_params lp;
-  ibv_law_params_default(&lp);
+  ibv_constitutive_params lp;
+  ibv_constitutive_params_default(&lp);
   ibv_leaflet ref, open;
   ibv_err e;
   ck_assert_int_eq(ibv_reference_from_loaded(&ref, &d.loaded, &lp, &e), IBV_OK);

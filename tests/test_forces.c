@@ -23,7 +23,7 @@ START_TEST(test_structure_rate) {
   ck_assert_int_eq(ibv_structure_alloc(&s, 2, 1, 0, &err), IBV_OK);
   s.X[3] = 1.2; /* vertex 1 at (1.2, 0, 0): L = 1.2, R = 1, E = 0.2 */
   s.ends[0] = 0; s.ends[1] = 1;
-  s.kappa[0] = 3.0; s.rest[0] = 1.0; s.law[0] = IBV_LAW_CIRC;
+  s.kappa[0] = 3.0; s.rest[0] = 1.0; s.law[0] = IBV_SPRING_EXP_CIRC;
   s.lambda_circ = 7.0;
   double F[6];
   ck_assert_int_eq(ibv_structure_forces(&s, s.X, IBV_FORCE_SPRINGS, F, NULL, &err), IBV_OK);
@@ -34,15 +34,15 @@ START_TEST(test_structure_rate) {
 END_TEST
 
 START_TEST(test_laws) {
-  ck_assert_double_eq_tol(ibv_spring_tension(IBV_LAW_CIRC, 1.0, 1.0, 1.15) / 5531.95, 1.0, 1e-6);
-  ck_assert_double_eq_tol(ibv_spring_tension(IBV_LAW_RADIAL, 1.0, 2.0, 2.0 * 1.54) / 1.78882e5,
+  ck_assert_double_eq_tol(ibv_spring_tension(IBV_SPRING_EXP_CIRC, 1.0, 1.0, 1.15) / 5531.95, 1.0, 1e-6);
+  ck_assert_double_eq_tol(ibv_spring_tension(IBV_SPRING_EXP_RADIAL, 1.0, 2.0, 2.0 * 1.54) / 1.78882e5,
                           1.0, 1e-5);
-  ck_assert_double_eq(ibv_spring_tension(IBV_LAW_CIRC, 3.0, 1.0, 0.9), 0.0);
-  ck_assert_double_eq(ibv_spring_energy(IBV_LAW_RADIAL, 3.0, 1.0, 0.9), 0.0);
-  ck_assert_double_eq_tol(ibv_spring_tension(IBV_LAW_LINEAR, 4.0, 1.0, 0.5), -2.0, 1e-15);
+  ck_assert_double_eq(ibv_spring_tension(IBV_SPRING_EXP_CIRC, 3.0, 1.0, 0.9), 0.0);
+  ck_assert_double_eq(ibv_spring_energy(IBV_SPRING_EXP_RADIAL, 3.0, 1.0, 0.9), 0.0);
+  ck_assert_double_eq_tol(ibv_spring_tension(IBV_SPRING_LINEAR, 4.0, 1.0, 0.5), -2.0, 1e-15);
   /* an explicit rate: kappa (e^{lambda E} - 1) with lambda = 10, E = 0.1 */
-  ck_assert_double_eq_tol(ibv_spring_tension_rate(IBV_LAW_CIRC, 2.0, 1.0, 10.0, 1.1), 2.0 * expm1(1.0), 1e-14);
-  int laws[3] = {IBV_LAW_LINEAR, IBV_LAW_CIRC, IBV_LAW_RADIAL};
+  ck_assert_double_eq_tol(ibv_spring_tension_rate(IBV_SPRING_EXP_CIRC, 2.0, 1.0, 10.0, 1.1), 2.0 * expm1(1.0), 1e-14);
+  int laws[3] = {IBV_SPRING_LINEAR, IBV_SPRING_EXP_CIRC, IBV_SPRING_EXP_RADIAL};
   for (int q = 0; q < 3; q++)
     for (double L = 0.5; L < 1.2; L += 0.013) {
       double d = 1e-6;
@@ -62,7 +62,7 @@ static void random_structure(ibv_structure *s, unsigned seed) {
     int a = (int)(urand(&seed) * N), b = (a + 1 + (int)(urand(&seed) * (N - 1))) % N;
     s->ends[2 * e] = a;
     s->ends[2 * e + 1] = b;
-    s->law[e] = (e % 3 == 0) ? IBV_LAW_LINEAR : (e % 3 == 1) ? IBV_LAW_CIRC : IBV_LAW_RADIAL;
+    s->law[e] = (e % 3 == 0) ? IBV_SPRING_LINEAR : (e % 3 == 1) ? IBV_SPRING_EXP_CIRC : IBV_SPRING_EXP_RADIAL;
     double L = sqrt(pow(s->X[3 * b] - s->X[3 * a], 2) + pow(s->X[3 * b + 1] - s->X[3 * a + 1], 2) +
                     pow(s->X[3 * b + 2] - s->X[3 * a + 2], 2));
     /* strains between -10% and +10%: a third of them in compression */

@@ -1,12 +1,13 @@
 /* test_valve_export.c -- the valve structure built for the FSI solver: normals
  * of a known surface, the splitting rule, layer spacing, counts of targets
  * and springs against the formulas of SPEC A8/A12, and the HDF5 export and
- * import round trip. */
+ * import round trip (one structure reader, ib/structure.h). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/h5util.h"
 #include "check_main.h"
 #include "valve/h5io.h"
 #include "valve/valve.h"
@@ -71,8 +72,8 @@ static ibv_valve make_valve(int N) {
   ibv_design_params p;
   ibv_design_params_default(&p);
   p.N = N;
-  ibv_law_params lp;
-  ibv_law_params_default(&lp);
+  ibv_constitutive_params lp;
+  ibv_constitutive_params_default(&lp);
   ibv_valve_structure_params sp;
   ibv_valve_structure_params_default(&sp);
   ibv_valve v;
@@ -85,33 +86,34 @@ static ibv_valve make_valve(int N) {
  * leaflet spring at a strain of the open configuration. */
 START_TEST(structure_counts_and_spacing) {
   ibv_valve v = make_valve(48);
-  const ibv_valve_structure *s = &v.structure;
+  const ibv_structure *s = &v.structure;
+  const ibv_valve_parts *vp = &v.parts;
   int N = v.open.N, K = v.open.K;
   double r = 1.25, ds = 2 * IBV_PI * r / N;
-  ck_assert_int_eq(s->targets_per_layer[0], N + 3 * (K - 1));
-  ck_assert_int_eq(s->targets_per_layer[1], N + 9 * (K - 1));
-  ck_assert_int_eq(s->targets_per_layer[2], N + 9 * (K - 1));
-  ck_assert_int_eq(s->leaflet_springs[0][0], N * (K - 1));
-  ck_assert_int_eq(s->leaflet_springs[0][1], (N - 3) * (K - 1));
-  ck_assert_int_eq(s->leaflet_springs[1][0], (N - 6) * (K - 1));
-  ck_assert_int_eq(s->leaflet_springs[1][1], (N - 9) * (K - 1));
-  ck_assert_int_eq(s->springs_per_kind[IBV_KIND_CROSS_LAYER], 2 * N * K);
+  ck_assert_int_eq(vp->targets_per_layer[0], N + 3 * (K - 1));
+  ck_assert_int_eq(vp->targets_per_layer[1], N + 9 * (K - 1));
+  ck_assert_int_eq(vp->targets_per_layer[2], N + 9 * (K - 1));
+  ck_assert_int_eq(vp->leaflet_springs[0][0], N * (K - 1));
+  ck_assert_int_eq(vp->leaflet_springs[0][1], (N - 3) * (K - 1));
+  ck_assert_int_eq(vp->leaflet_springs[1][0], (N - 6) * (K - 1));
+  ck_assert_int_eq(vp->leaflet_springs[1][1], (N - 9) * (K - 1));
+  ck_assert_int_eq(vp->springs_per_kind[IBV_KIND_CROSS_LAYER], 2 * N * K);
   int rings = (int)floor((2.25 - r) / ds);
-  ck_assert_uint_eq(ibv_valve_structure_count_group(s, IBV_GROUP_POLAR), (size_t)rings * N);
-  ck_assert_uint_eq(ibv_valve_structure_count_group(s, IBV_GROUP_POLAR + 2), (size_t)rings * N);
-  ck_assert_uint_eq(ibv_valve_structure_count_group(s, IBV_GROUP_TRACER), 1024);
-  ck_assert_uint_eq(s->nmeter, (size_t)N);
-  for (size_t i = 0; i < s->nmeter; i++) {
-    const double *x = s->X + 3 * s->meter[i];
+  ck_assert_uint_eq(ibv_valve_parts_count_group(vp, IBV_GROUP_POLAR), (size_t)rings * N);
+  ck_assert_uint_eq(ibv_valve_parts_count_group(vp, IBV_GROUP_POLAR + 2), (size_t)rings * N);
+  ck_assert_uint_eq(ibv_valve_parts_count_group(vp, IBV_GROUP_TRACER), 1024);
+  ck_assert_uint_eq(vp->nmeter, (size_t)N);
+  for (size_t i = 0; i < vp->nmeter; i++) {
+    const double *x = s->X + 3 * vp->meter[i];
     ck_assert_double_eq_tol(hypot(x[0], x[1]), r, 1e-14);
     ck_assert(x[2] == 0);
   }
   int nth = N, nz = (int)floor((IBV_PI / 3) * r / ds);
-  ck_assert_uint_eq(ibv_valve_structure_count_group(s, IBV_GROUP_CYLINDER), (size_t)nth * 3 * nz);
-  ck_assert_int_eq(s->springs_per_kind[IBV_KIND_CYLINDER], (long)nth * (3 * nz + 2 * nz + 3 * (nz - 1)));
+  ck_assert_uint_eq(ibv_valve_parts_count_group(vp, IBV_GROUP_CYLINDER), (size_t)nth * 3 * nz);
+  ck_assert_int_eq(vp->springs_per_kind[IBV_KIND_CYLINDER], (long)nth * (3 * nz + 2 * nz + 3 * (nz - 1)));
   /* every vertex that is not a leaflet, split or tracer vertex is a target */
-  size_t held = s->targets_per_layer[0] + s->targets_per_layer[1] + s->targets_per_layer[2];
-  for (size_t i = 0; i < s->n; i++) held += s->group[i] >= IBV_GROUP_POLAR && s->group[i] <= IBV_GROUP_CYLINDER;
+  size_t held = vp->targets_per_layer[0] + vp->targets_per_layer[1] + vp->targets_per_layer[2];
+  for (size_t i = 0; i < s->n; i++) held += vp->group[i] >= IBV_GROUP_POLAR && vp->group[i] <= IBV_GROUP_CYLINDER;
   ck_assert_uint_eq(s->nt, held);
   double worst = 0, Emin = v.open_strain_circ.min < v.open_strain_radial.min ? v.open_strain_circ.min
                                                                                 : v.open_strain_radial.min;
@@ -119,14 +121,14 @@ START_TEST(structure_counts_and_spacing) {
   for (size_t q = 0; q < s->ns; q++) {
     double L = dist(s->X + 3 * s->ends[2 * q], s->X + 3 * s->ends[2 * q + 1]);
     ck_assert(s->ends[2 * q] < s->ends[2 * q + 1]);
-    if (s->kind[q] == IBV_KIND_CROSS_LAYER) worst = fmax(worst, fabs(L - 0.022));
-    if (s->kind[q] == IBV_KIND_PARTITION || s->kind[q] == IBV_KIND_CYLINDER)
+    if (vp->kind[q] == IBV_KIND_CROSS_LAYER) worst = fmax(worst, fabs(L - 0.022));
+    if (vp->kind[q] == IBV_KIND_PARTITION || vp->kind[q] == IBV_KIND_CYLINDER)
       ck_assert_double_eq_tol(L, s->rest[q], 1e-14);
-    if (s->group[s->ends[2 * q]] == IBV_GROUP_LEAFLET && s->kind[q] <= IBV_KIND_LEAFLET_RADIAL) {
+    if (vp->group[s->ends[2 * q]] == IBV_GROUP_LEAFLET && vp->kind[q] <= IBV_KIND_LEAFLET_RADIAL) {
       double E = L / s->rest[q] - 1; /* layer 1 sits at the open configuration itself */
       ck_assert_msg(E >= Emin - 1e-12 && E <= Emax + 1e-12, "spring %zu strain %g outside [%g, %g]", q, E, Emin,
                     Emax);
-      ck_assert(s->law[q] == (s->kind[q] ? IBV_SPRING_COLLAGEN_RADIAL : IBV_SPRING_COLLAGEN_CIRC));
+      ck_assert(s->law[q] == (vp->kind[q] ? IBV_SPRING_EXP_RADIAL : IBV_SPRING_EXP_CIRC));
     }
   }
   ck_assert_msg(worst < 1e-12, "cross-layer spacing off by %g cm", worst);
@@ -134,34 +136,65 @@ START_TEST(structure_counts_and_spacing) {
 }
 END_TEST
 
-/* Write the whole design, read /structure back: identical arrays. */
+/* One int32 dataset of the valve's parts, read with the library's HDF5 helper. */
+static int *read_part(hid_t file, const char *name, size_t *count) {
+  hsize_t dims[1] = {0};
+  int *buf = ibv_h5_read_dataset(file, name, H5T_NATIVE_INT, sizeof(int), 1, dims);
+  *count = (size_t)dims[0];
+  return buf;
+}
+
+/* Write the whole design, read /structure back with the one structure reader
+ * (ib/structure.h) and the valve's parts beside it: identical arrays. */
 START_TEST(structure_h5_round_trip) {
   ibv_valve v = make_valve(24);
   char path[1024];
   snprintf(path, sizeof path, "%s/test_structure_roundtrip.h5", ibv_test_tmpdir());
   ibv_err e;
   ck_assert_msg(ibv_h5_write_valve(path, &v, &e) == IBV_OK, "%s", e.msg);
-  ibv_valve_structure r;
-  ck_assert_msg(ibv_h5_read_structure(path, &r, &e) == IBV_OK, "%s", e.msg);
-  const ibv_valve_structure *s = &v.structure;
+  ibv_structure r;
+  ck_assert_msg(ibv_structure_read(path, &r, &e) == IBV_OK, "%s", e.msg);
+  const ibv_structure *s = &v.structure;
+  const ibv_valve_parts *vp = &v.parts;
   ck_assert_uint_eq(r.n, s->n);
   ck_assert_uint_eq(r.ns, s->ns);
   ck_assert_uint_eq(r.nt, s->nt);
-  ck_assert_uint_eq(r.nmeter, s->nmeter);
   ck_assert_mem_eq(r.X, s->X, 3 * s->n * sizeof(double));
-  ck_assert_mem_eq(r.group, s->group, s->n * sizeof(int));
   ck_assert_mem_eq(r.ends, s->ends, 2 * s->ns * sizeof(int));
   ck_assert_mem_eq(r.kappa, s->kappa, s->ns * sizeof(double));
   ck_assert_mem_eq(r.rest, s->rest, s->ns * sizeof(double));
   ck_assert_mem_eq(r.law, s->law, s->ns * sizeof(int));
-  ck_assert_mem_eq(r.kind, s->kind, s->ns * sizeof(int));
   ck_assert_mem_eq(r.tindex, s->tindex, s->nt * sizeof(int));
   ck_assert_mem_eq(r.tkappa, s->tkappa, s->nt * sizeof(double));
   ck_assert_mem_eq(r.tX, s->tX, 3 * s->nt * sizeof(double));
-  ck_assert_mem_eq(r.meter, s->meter, s->nmeter * sizeof(int));
   ck_assert(r.lambda_circ == s->lambda_circ && r.lambda_radial == s->lambda_radial);
-  ck_assert(r.layer_spacing == s->layer_spacing);
-  ibv_valve_structure_free(&r);
+  ibv_structure_free(&r);
+
+  hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  ck_assert(file >= 0);
+  size_t n_group, n_kind, n_meter;
+  int *group = read_part(file, "/structure/group", &n_group);
+  int *kind = read_part(file, "/structure/springs/kind", &n_kind);
+  int *meter = read_part(file, "/structure/meter", &n_meter);
+  double spacing = 0;
+  hid_t g = H5Gopen2(file, "structure", H5P_DEFAULT);
+  hid_t at = H5Aopen(g, "layer_spacing_cm", H5P_DEFAULT);
+  ck_assert(at >= 0 && H5Aread(at, H5T_NATIVE_DOUBLE, &spacing) >= 0);
+  H5Aclose(at);
+  H5Gclose(g);
+  H5Fclose(file);
+  ck_assert(group && kind && meter);
+  ck_assert_uint_eq(n_group, s->n);
+  ck_assert_uint_eq(n_kind, s->ns);
+  ck_assert_uint_eq(n_meter, vp->nmeter);
+  ck_assert_mem_eq(group, vp->group, s->n * sizeof(int));
+  ck_assert_mem_eq(kind, vp->kind, s->ns * sizeof(int));
+  ck_assert_mem_eq(meter, vp->meter, vp->nmeter * sizeof(int));
+  ck_assert(spacing == vp->layer_spacing);
+  free(group);
+  free(kind);
+  free(meter);
+
   int N, K;
   double *X;
   ck_assert_int_eq(ibv_h5_read_loaded(path, &N, &K, &X, &e), IBV_OK);
@@ -169,7 +202,7 @@ START_TEST(structure_h5_round_trip) {
   free(X);
   remove(path);
   ck_assert_int_eq(ibv_h5_write_valve("no/such/dir/x.h5", &v, &e), IBV_EIO);
-  ck_assert_int_eq(ibv_h5_read_structure("no/such/file.h5", &r, &e), IBV_EIO);
+  ck_assert_int_eq(ibv_structure_read("no/such/file.h5", &r, &e), IBV_EIO);
   ibv_valve_free(&v);
 }
 END_TEST

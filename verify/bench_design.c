@@ -51,8 +51,8 @@ int main(void) {
     ibv_design_params p;
     ibv_design_params_default(&p);
     p.N = 384;
-    ibv_law_params lp;
-    ibv_law_params_default(&lp);
+    ibv_constitutive_params lp;
+    ibv_constitutive_params_default(&lp);
     ibv_valve_structure_params sp;
     ibv_valve_structure_params_default(&sp);
     ibv_valve v;

@@ -111,8 +111,8 @@ static int build_valves(void) {
     ibv_design_params p;
     ibv_design_params_default(&p);
     p.N = refs[i].N;
-    ibv_law_params lp;
-    ibv_law_params_default(&lp);
+    ibv_constitutive_params lp;
+    ibv_constitutive_params_default(&lp);
     ibv_valve_structure_params sp;
     ibv_valve_structure_params_default(&sp);
     ibv_err e;
@@ -177,11 +177,11 @@ static int constitutive_case(void) {
     printf("  %-12s %12s %12s %8s  %s\n", "law", "sigma_c", "sigma_r", "ratio", "|F| new law");
     for (size_t m = 0; m < sizeof ref_moduli / sizeof ref_moduli[0]; m++) {
       double t0 = vh_now();
-      ibv_law_params lp;
+      ibv_constitutive_params lp;
       ibv_err e;
       ibv_leaflet ref;
       ibv_moduli mod;
-      if (ibv_law_params_variant(&lp, ref_moduli[m].variant, &e) ||
+      if (ibv_constitutive_variant(&lp, ref_moduli[m].variant, &e) ||
           ibv_reference_from_loaded(&ref, &v->design.loaded, &lp, &e) ||
           ibv_tangent_moduli(&ref, lp.thickness, NULL, NULL, &mod, &e)) {
         fprintf(stderr, "%s\n", e.msg);
@@ -256,51 +256,52 @@ static int open_case(void) {
     ok &= check_rel(cs, q, v->open_min_axis_distance, rf->open_min_axis, 1e-3, w);
 
     /* the thickened structure */
-    const ibv_valve_structure *s = &v->structure;
+    const ibv_structure *s = &v->structure;
+    const ibv_valve_parts *vp = &v->parts;
     double worst = 0;
     for (size_t k = 0; k < s->ns; k++) {
-      if (s->kind[k] != IBV_KIND_CROSS_LAYER) continue;
+      if (vp->kind[k] != IBV_KIND_CROSS_LAYER) continue;
       const double *a = s->X + 3 * s->ends[2 * k], *b = s->X + 3 * s->ends[2 * k + 1];
       double L = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
       worst = fmax(worst, fabs(L - 0.022));
     }
     w = v->t_structure;
     printf("    structure: %zu vertices, %zu springs, %zu targets; targets per layer %ld/%ld/%ld, split %ld/%ld/%ld\n",
-           s->n, s->ns, s->nt, s->targets_per_layer[0], s->targets_per_layer[1], s->targets_per_layer[2],
-           s->split_per_layer[0], s->split_per_layer[1], s->split_per_layer[2]);
+           s->n, s->ns, s->nt, vp->targets_per_layer[0], vp->targets_per_layer[1], vp->targets_per_layer[2],
+           vp->split_per_layer[0], vp->split_per_layer[1], vp->split_per_layer[2]);
     snprintf(q, sizeof q, "layer_spacing_error_N%d_cm", rf->N);
     ok &= vh_check(cs, q, worst, "<= 1e-12", worst <= 1e-12, w);
     int K = v->open.K, N = rf->N;
     long want_t[3] = {N + 3L * (K - 1), N + 9L * (K - 1), N + 9L * (K - 1)};
     for (int c = 0; c < 3; c++) {
       snprintf(q, sizeof q, "targets_layer%d_N%d", c + 1, N);
-      ok &= check_exact(cs, q, s->targets_per_layer[c], rf->targets[c] ? rf->targets[c] : want_t[c], w);
+      ok &= check_exact(cs, q, vp->targets_per_layer[c], rf->targets[c] ? rf->targets[c] : want_t[c], w);
     }
     snprintf(q, sizeof q, "cross_layer_springs_N%d", N);
-    ok &= check_exact(cs, q, s->springs_per_kind[IBV_KIND_CROSS_LAYER], 2L * N * K, w);
+    ok &= check_exact(cs, q, vp->springs_per_kind[IBV_KIND_CROSS_LAYER], 2L * N * K, w);
     snprintf(q, sizeof q, "polar_partition_points_layer1_N%d", N);
-    ok &= check_exact(cs, q, (long)ibv_valve_structure_count_group(s, IBV_GROUP_POLAR), rf->polar_pts, w);
+    ok &= check_exact(cs, q, (long)ibv_valve_parts_count_group(vp, IBV_GROUP_POLAR), rf->polar_pts, w);
     snprintf(q, sizeof q, "cartesian_partition_points_layer1_N%d", N);
-    ok &= check_exact(cs, q, (long)ibv_valve_structure_count_group(s, IBV_GROUP_CARTESIAN), rf->cart_pts, w);
+    ok &= check_exact(cs, q, (long)ibv_valve_parts_count_group(vp, IBV_GROUP_CARTESIAN), rf->cart_pts, w);
     snprintf(q, sizeof q, "cylinder_points_N%d", N);
-    ok &= check_exact(cs, q, (long)ibv_valve_structure_count_group(s, IBV_GROUP_CYLINDER), rf->cylinder_pts, w);
+    ok &= check_exact(cs, q, (long)ibv_valve_parts_count_group(vp, IBV_GROUP_CYLINDER), rf->cylinder_pts, w);
     snprintf(q, sizeof q, "cylinder_springs_N%d", N);
-    ok &= check_exact(cs, q, s->springs_per_kind[IBV_KIND_CYLINDER], rf->cylinder_springs, w);
+    ok &= check_exact(cs, q, vp->springs_per_kind[IBV_KIND_CYLINDER], rf->cylinder_springs, w);
     if (rf->cart_springs) {
       /* partition springs per layer = polar hoop + ray + Cartesian */
       long polar = rf->polar_pts + (rf->polar_pts - N);
       snprintf(q, sizeof q, "partition_springs_all_layers_N%d", N);
-      ok &= check_exact(cs, q, s->springs_per_kind[IBV_KIND_PARTITION], 3 * (polar + rf->cart_springs), w);
+      ok &= check_exact(cs, q, vp->springs_per_kind[IBV_KIND_PARTITION], 3 * (polar + rf->cart_springs), w);
     }
     for (int c = 0; c < 3; c++) {
       snprintf(q, sizeof q, "split_vertices_layer%d_N%d", c + 1, N);
       char bound[96];
       if (rf->split[c]) snprintf(bound, sizeof bound, "reported (reference ~%ld, rounding-sensitive)", rf->split[c]);
       else snprintf(bound, sizeof bound, "reported (no reference at this N)");
-      vh_check(cs, q, (double)s->split_per_layer[c], bound, 1, w);
+      vh_check(cs, q, (double)vp->split_per_layer[c], bound, 1, w);
     }
     snprintf(q, sizeof q, "tracers_N%d", N);
-    ok &= check_exact(cs, q, (long)ibv_valve_structure_count_group(s, IBV_GROUP_TRACER), 1024, w);
+    ok &= check_exact(cs, q, (long)ibv_valve_parts_count_group(vp, IBV_GROUP_TRACER), 1024, w);
   }
   if (tab) fclose(tab);
   return ok;

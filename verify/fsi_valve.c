@@ -82,8 +82,8 @@ int main(void) {
   ibv_design_params dp;
   ibv_design_params_default(&dp);
   dp.N = N;
-  ibv_law_params lp;
-  ibv_law_params_default(&lp);
+  ibv_constitutive_params lp;
+  ibv_constitutive_params_default(&lp);
   ibv_valve_structure_params sp;
   ibv_valve_structure_params_default(&sp);
   ibv_valve v;

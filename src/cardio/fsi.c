@@ -1,14 +1,13 @@
 /* fsi.c -- the cardiac simulation loop of fsi.h. */
 #include "cardio/fsi.h"
 
-#include <hdf5.h>
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "fluid/fluid.h"
 #include "base/grid.h"
+#include "base/h5util.h"
 #include "ib/ibstep.h"
 #include "ib/kernel.h"
 
@@ -128,49 +127,26 @@ void ibv_fsi_state_get(const ibv_fsi *f, ibv_fsi_state *st) { *st = f->st; }
 
 const double *ibv_fsi_positions(const ibv_fsi *f) { return f->ib ? ibv_ib_positions(f->ib) : NULL; }
 
-static int attr_double(hid_t obj, const char *name, double v) {
-  hid_t sp = H5Screate(H5S_SCALAR);
-  hid_t a = H5Acreate2(obj, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT);
-  herr_t st = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
-  if (a >= 0) H5Aclose(a);
-  H5Sclose(sp);
-  return st < 0;
+/* /fsi: the marker positions and the state attributes. */
+static int fill_snapshot(hid_t file, const void *ctx, ibv_err *err) {
+  (void)err;
+  const ibv_fsi *f = ctx;
+  hid_t g = H5Gcreate2(file, "fsi", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) return -1;
+  int fail = 0;
+  if (f->ib) {
+    hsize_t dims[2] = {f->s->n, 3};
+    fail |= ibv_h5_write_dataset(g, "X", H5T_NATIVE_DOUBLE, 2, dims, ibv_ib_positions(f->ib));
+  }
+  if (!fail) {
+    const char *name[5] = {"step", "t_s", "P_ao_dyn_cm2", "P_wk_dyn_cm2", "Q_ml_s"};
+    double val[5] = {(double)f->st.step, f->st.t, f->st.P_ao, f->st.P_wk, f->st.Q};
+    for (int q = 0; q < 5; q++) fail |= ibv_h5_write_attr(g, name[q], H5T_NATIVE_DOUBLE, 1, &val[q]);
+  }
+  H5Gclose(g);
+  return fail ? -1 : 0;
 }
 
 int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err) {
-  char tmp[4096];
-  if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
-    return ibv_fail(err, IBV_EINPUT, "%s: path too long", path);
-  int fail = 0;
-  H5E_BEGIN_TRY {
-    hid_t file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    hid_t g = file < 0 ? -1 : H5Gcreate2(file, "fsi", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    fail = g < 0;
-    if (!fail && f->ib) {
-      hsize_t dims[2] = {f->s->n, 3};
-      hid_t sp = H5Screate_simple(2, dims, NULL);
-      hid_t ds = H5Dcreate2(g, "X", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      fail |= ds < 0 || H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, ibv_ib_positions(f->ib)) < 0;
-      if (ds >= 0) H5Dclose(ds);
-      H5Sclose(sp);
-    }
-    if (!fail) {
-      fail |= attr_double(g, "step", (double)f->st.step);
-      fail |= attr_double(g, "t_s", f->st.t);
-      fail |= attr_double(g, "P_ao_dyn_cm2", f->st.P_ao);
-      fail |= attr_double(g, "P_wk_dyn_cm2", f->st.P_wk);
-      fail |= attr_double(g, "Q_ml_s", f->st.Q);
-    }
-    if (g >= 0) H5Gclose(g);
-    if (file >= 0 && H5Fclose(file) < 0) fail = 1;
-  } H5E_END_TRY;
-  if (fail) {
-    remove(tmp);
-    return ibv_fail(err, IBV_EIO, "%s: cannot write the snapshot", tmp);
-  }
-  if (rename(tmp, path) != 0) {
-    remove(tmp);
-    return ibv_fail(err, IBV_EIO, "%s: cannot rename %s into place", path, tmp);
-  }
-  return IBV_OK;
+  return ibv_h5_write_file(path, fill_snapshot, f, "snapshot", err);
 }

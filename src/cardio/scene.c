@@ -80,14 +80,14 @@ static int apply_variants(ibv_scene *sc, config_setting_t *g, const char *src, i
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: %s", src, config_setting_source_line(s), e2.msg);
   s = config_setting_get_member(g, "law");
   if (s && config_setting_type(s) == CONFIG_TYPE_STRING &&
-      ibv_law_params_variant(&sc->law, config_setting_get_string(s), &e2))
+      ibv_constitutive_variant(&sc->constitutive, config_setting_get_string(s), &e2))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: %s", src, config_setting_source_line(s), e2.msg);
   return IBV_OK;
 }
 
 static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_err *err) {
   ibv_design_params *p = &sc->design;
-  ibv_law_params *lp = &sc->law;
+  ibv_constitutive_params *lp = &sc->constitutive;
   int rc0 = apply_variants(sc, g, src, err);
   if (rc0) return rc0;
   const key keys[] = {
@@ -120,7 +120,7 @@ static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_
   ibv_err e2;
   if (ibv_design_params_check(p, &e2))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: %s", src, config_setting_source_line(g), e2.msg);
-  if (ibv_law_params_check(lp, &e2))
+  if (ibv_constitutive_params_check(lp, &e2))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: %s", src, config_setting_source_line(g), e2.msg);
   if ((sc->tune_free_edge > 0) != (sc->tune_height > 0) || sc->tune_free_edge < 0 || sc->tune_height < 0)
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: tune_free_edge and tune_height must both be > 0 (or both 0)",
@@ -200,7 +200,7 @@ static int read_config(ibv_scene *sc, config_t *cfg, const char *src, ibv_err *e
 static void scene_defaults(ibv_scene *sc, const char *name) {
   memset(sc, 0, sizeof *sc);
   ibv_design_params_default(&sc->design);
-  ibv_law_params_default(&sc->law);
+  ibv_constitutive_params_default(&sc->constitutive);
   strcpy(sc->geometry, "standard");
   strcpy(sc->law_variant, "standard");
   ibv_fsi_params_default(&sc->fsi);

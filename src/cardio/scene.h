@@ -61,7 +61,7 @@ typedef struct ibv_scene {
   int version;
   int has_design;
   ibv_design_params design;
-  ibv_law_params law;        /* the constitutive law (defaults: the paper's) */
+  ibv_constitutive_params constitutive; /* the constitutive law (defaults: the paper's) */
   char geometry[32];         /* geometry variant name */
   char law_variant[32];      /* law variant name */
   double tune_free_edge, tune_height; /* 0: no tuning */

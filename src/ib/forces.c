@@ -4,16 +4,16 @@
 #include <math.h>
 #include <string.h>
 
-static double standard_lambda(int law) { return law == IBV_LAW_CIRC ? IBV_LAMBDA_CIRC : IBV_LAMBDA_RADIAL; }
+static double standard_lambda(int law) { return law == IBV_SPRING_EXP_CIRC ? IBV_LAMBDA_CIRC : IBV_LAMBDA_RADIAL; }
 
 double ibv_spring_tension_rate(int law, double kappa, double rest, double lambda, double L) {
-  if (law == IBV_LAW_LINEAR) return kappa * (L - rest);
+  if (law == IBV_SPRING_LINEAR) return kappa * (L - rest);
   double E = L / rest - 1.0;
   return E >= 0.0 ? kappa * expm1(lambda * E) : 0.0;
 }
 
 double ibv_spring_energy_rate(int law, double kappa, double rest, double lambda, double L) {
-  if (law == IBV_LAW_LINEAR) return 0.5 * kappa * (L - rest) * (L - rest);
+  if (law == IBV_SPRING_LINEAR) return 0.5 * kappa * (L - rest) * (L - rest);
   double E = L / rest - 1.0;
   return E >= 0.0 ? kappa * (rest / lambda * expm1(lambda * E) - (L - rest)) : 0.0;
 }
@@ -36,7 +36,7 @@ int ibv_structure_forces(const ibv_structure *s, const double *X, int which, dou
       int a = s->ends[2 * e], b = s->ends[2 * e + 1];
       double D[3] = {X[3 * b] - X[3 * a], X[3 * b + 1] - X[3 * a + 1], X[3 * b + 2] - X[3 * a + 2]};
       double L = sqrt(D[0] * D[0] + D[1] * D[1] + D[2] * D[2]);
-      double lam = s->law[e] == IBV_LAW_CIRC ? s->lambda_circ : s->lambda_radial;
+      double lam = s->law[e] == IBV_SPRING_EXP_CIRC ? s->lambda_circ : s->lambda_radial;
       E += ibv_spring_energy_rate(s->law[e], s->kappa[e], s->rest[e], lam, L);
       if (L == 0.0) continue;
       double t = ibv_spring_tension_rate(s->law[e], s->kappa[e], s->rest[e], lam, L) / L;

@@ -25,7 +25,7 @@ int ibv_shape_rings(ibv_structure *s, double xc, double yc, double R, int ntheta
       s->ends[2 * v + 1] = (int)((size_t)l * ntheta + (i + 1) % ntheta);
       s->kappa[v] = kappa;
       s->rest[v] = rest;
-      s->law[v] = IBV_LAW_LINEAR;
+      s->law[v] = IBV_SPRING_LINEAR;
     }
   return IBV_OK;
 }
@@ -179,7 +179,7 @@ int ibv_shape_icosphere(ibv_structure *s, const double centre[3], double R, int 
     s->ends[2 * e + 1] = E[2 * e + 1];
     s->kappa[e] = kappa;
     s->rest[e] = rest;
-    s->law[e] = IBV_LAW_LINEAR;
+    s->law[e] = IBV_SPRING_LINEAR;
   }
   if (faces_out) {
     *faces_out = F;

@@ -199,31 +199,6 @@ static void spread_range(const ibv_grid *g, const ibv_kernel *k, int c0, int c1,
   }
 }
 
-int ibv_interp_component(const ibv_grid *g, const ibv_kernel *k, int c, const double *u,
-                         size_t nm, const double *X, double *v, ptrdiff_t v_stride,
-                         ibv_err *err) {
-  if (c < 0 || c > IBV_CELL) return ibv_fail(err, IBV_EINPUT, "component %d out of range", c);
-  if (c == IBV_CELL) return ibv_fail(err, IBV_EINPUT, "cell-centred interpolation not supported");
-  int st = check_markers(g, nm, X, err);
-  if (st) return st;
-  if (nm > 0 && (!u || !v)) return ibv_fail(err, IBV_EINPUT, "interpolation: null field");
-  const double *uu[1] = {u};
-  interp_range(g, k, c, c + 1, uu, nm, X, v, v_stride);
-  return IBV_OK;
-}
-
-int ibv_spread_component(const ibv_grid *g, const ibv_kernel *k, int c, size_t nm,
-                         const double *X, const double *v, ptrdiff_t v_stride, double *f,
-                         ibv_err *err) {
-  if (c < 0 || c > 2) return ibv_fail(err, IBV_EINPUT, "component %d out of range 0..2", c);
-  int st = check_markers(g, nm, X, err);
-  if (st) return st;
-  if (nm > 0 && (!f || !v)) return ibv_fail(err, IBV_EINPUT, "spreading: null field");
-  double *ff[1] = {f};
-  spread_range(g, k, c, c + 1, nm, X, v, v_stride, ff);
-  return IBV_OK;
-}
-
 int ibv_interp_velocity(const ibv_grid *g, const ibv_kernel *k, const double *const u[3],
                         size_t nm, const double *X, double *U, ibv_err *err) {
   int st = check_markers(g, nm, X, err);

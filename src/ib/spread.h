@@ -54,13 +54,4 @@ int ibv_interp_velocity(const ibv_grid *g, const ibv_kernel *k, const double *co
 int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const double *X,
                      const double *F, double *const f[3], ibv_err *err);
 
-/* The same operators for one velocity component c (0, 1, 2),
- * with v[m] the scalar marker values: the building blocks of the two above,
- * public so the tests can exercise each staggering alone. */
-int ibv_interp_component(const ibv_grid *g, const ibv_kernel *k, int c, const double *u,
-                         size_t nm, const double *X, double *v, ptrdiff_t v_stride,
-                         ibv_err *err);
-int ibv_spread_component(const ibv_grid *g, const ibv_kernel *k, int c, size_t nm,
-                         const double *X, const double *v, ptrdiff_t v_stride, double *f,
-                         ibv_err *err);
 #endif

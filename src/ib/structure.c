@@ -1,11 +1,10 @@
 /* structure.c -- allocation, checks and the HDF5 reader and writer of structure.h.
  *
  * The HDF5 library's own error printing is switched off around every call
- * sequence here (and restored afterwards), so that failures come back only
- * through ibv_err. */
+ * sequence here (ibv_h5_quiet_*, and restored afterwards), so that failures
+ * come back only through ibv_err. */
 #include "ib/structure.h"
 
-#include <hdf5.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -59,13 +58,13 @@ int ibv_structure_check(const ibv_structure *s, ibv_err *err) {
     if (a < 0 || b < 0 || (size_t)a >= s->n || (size_t)b >= s->n || a == b)
       return ibv_fail(err, IBV_EINPUT, "structure: spring %zu joins vertices %d and %d (n = %zu)",
                       e, a, b, s->n);
-    if (law != IBV_LAW_LINEAR && law != IBV_LAW_CIRC && law != IBV_LAW_RADIAL)
+    if (law != IBV_SPRING_LINEAR && law != IBV_SPRING_EXP_CIRC && law != IBV_SPRING_EXP_RADIAL)
       return ibv_fail(err, IBV_EINPUT, "structure: spring %zu has unknown law id %d (0, 2, 3)", e,
                       law);
     if (!isfinite(s->kappa[e]) || s->kappa[e] < 0 || !isfinite(s->rest[e]) || s->rest[e] < 0)
       return ibv_fail(err, IBV_EINPUT, "structure: spring %zu has kappa %g, rest length %g", e,
                       s->kappa[e], s->rest[e]);
-    if (law != IBV_LAW_LINEAR && !(s->rest[e] > 0))
+    if (law != IBV_SPRING_LINEAR && !(s->rest[e] > 0))
       return ibv_fail(err, IBV_EINPUT,
                       "structure: exponential spring %zu needs a positive rest length", e);
   }
@@ -209,10 +208,8 @@ static int read_open(hid_t f, ibv_structure *s, ibv_err *err) {
 int ibv_structure_read(const char *path, ibv_structure *s, ibv_err *err) {
   memset(s, 0, sizeof *s);
   if (!path) return ibv_fail(err, IBV_EINPUT, "structure file: no path");
-  H5E_auto2_t old_fn;
-  void *old_data;
-  H5Eget_auto2(H5E_DEFAULT, &old_fn, &old_data);
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  ibv_h5_quiet q;
+  ibv_h5_quiet_begin(&q);
   int st;
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0)
@@ -221,22 +218,17 @@ int ibv_structure_read(const char *path, ibv_structure *s, ibv_err *err) {
     st = read_open(f, s, err);
     H5Fclose(f);
   }
-  H5Eset_auto2(H5E_DEFAULT, old_fn, old_data);
+  ibv_h5_quiet_end(&q);
   if (!st) st = ibv_structure_check(s, err);
   if (st) ibv_structure_free(s);
   return st;
 }
 
-static int write_ds(hid_t loc, const char *name, hid_t ftype, hid_t mtype, size_t rows, int cols,
+static int write_ds(hid_t loc, const char *name, hid_t type, size_t rows, int cols,
                     const void *data, ibv_err *err) {
   hsize_t dims[2] = {(hsize_t)rows, (hsize_t)cols};
-  hid_t sp = H5Screate_simple(cols ? 2 : 1, dims, NULL);
-  hid_t ds = sp < 0 ? -1 : H5Dcreate2(loc, name, ftype, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  herr_t h = -1;
-  if (ds >= 0) h = rows ? H5Dwrite(ds, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
-  if (ds >= 0) H5Dclose(ds);
-  if (sp >= 0) H5Sclose(sp);
-  if (h < 0) return ibv_fail(err, IBV_EIO, "structure file: cannot write %s", name);
+  if (ibv_h5_write_dataset(loc, name, type, cols ? 2 : 1, dims, data))
+    return ibv_fail(err, IBV_EIO, "structure file: cannot write %s", name);
   return IBV_OK;
 }
 
@@ -246,36 +238,39 @@ static int write_open(hid_t f, const ibv_structure *s, ibv_err *err) {
   hid_t g = H5Gcreate2(f, "/structure", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) return ibv_fail(err, IBV_EIO, "structure file: cannot create /structure");
   int st = IBV_OK, ver = IBV_STRUCTURE_LAYOUT_VERSION;
-  hid_t asp = H5Screate(H5S_SCALAR);
-  hid_t at = H5Acreate2(g, "layout_version", H5T_STD_I32LE, asp, H5P_DEFAULT, H5P_DEFAULT);
-  if (at < 0 || H5Awrite(at, H5T_NATIVE_INT, &ver) < 0)
+  if (ibv_h5_write_attr(g, "layout_version", H5T_NATIVE_INT, 1, &ver))
     st = ibv_fail(err, IBV_EIO, "structure file: cannot write layout_version");
-  if (at >= 0) H5Aclose(at);
   const char *rate_name[2] = {"lambda_circ", "lambda_radial"};
   const double rate[2] = {s->lambda_circ, s->lambda_radial};
-  for (int q = 0; q < 2 && !st; q++) {
-    hid_t ra = H5Acreate2(g, rate_name[q], H5T_IEEE_F64LE, asp, H5P_DEFAULT, H5P_DEFAULT);
-    if (ra < 0 || H5Awrite(ra, H5T_NATIVE_DOUBLE, &rate[q]) < 0)
+  for (int q = 0; q < 2 && !st; q++)
+    if (ibv_h5_write_attr(g, rate_name[q], H5T_NATIVE_DOUBLE, 1, &rate[q]))
       st = ibv_fail(err, IBV_EIO, "structure file: cannot write %s", rate_name[q]);
-    if (ra >= 0) H5Aclose(ra);
-  }
-  H5Sclose(asp);
   hid_t gs = -1, gt = -1;
-  if (!st) st = write_ds(g, "X", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s->n, 3, s->X, err);
+  if (!st) st = write_ds(g, "X", H5T_NATIVE_DOUBLE, s->n, 3, s->X, err);
   if (!st && (gs = H5Gcreate2(g, "springs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)) < 0)
     st = ibv_fail(err, IBV_EIO, "structure file: cannot create springs");
-  if (!st) st = write_ds(gs, "ends", H5T_STD_I64LE, H5T_NATIVE_INT, s->ns, 2, s->ends, err);
-  if (!st) st = write_ds(gs, "kappa", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s->ns, 0, s->kappa, err);
-  if (!st) st = write_ds(gs, "rest", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s->ns, 0, s->rest, err);
-  if (!st) st = write_ds(gs, "law", H5T_STD_I32LE, H5T_NATIVE_INT, s->ns, 0, s->law, err);
+  if (!st) st = write_ds(gs, "ends", H5T_NATIVE_INT, s->ns, 2, s->ends, err);
+  if (!st) st = write_ds(gs, "kappa", H5T_NATIVE_DOUBLE, s->ns, 0, s->kappa, err);
+  if (!st) st = write_ds(gs, "rest", H5T_NATIVE_DOUBLE, s->ns, 0, s->rest, err);
+  if (!st) st = write_ds(gs, "law", H5T_NATIVE_INT, s->ns, 0, s->law, err);
   if (!st && (gt = H5Gcreate2(g, "targets", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)) < 0)
     st = ibv_fail(err, IBV_EIO, "structure file: cannot create targets");
-  if (!st) st = write_ds(gt, "index", H5T_STD_I64LE, H5T_NATIVE_INT, s->nt, 0, s->tindex, err);
-  if (!st) st = write_ds(gt, "kappa", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s->nt, 0, s->tkappa, err);
-  if (!st) st = write_ds(gt, "X", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s->nt, 3, s->tX, err);
+  if (!st) st = write_ds(gt, "index", H5T_NATIVE_INT, s->nt, 0, s->tindex, err);
+  if (!st) st = write_ds(gt, "kappa", H5T_NATIVE_DOUBLE, s->nt, 0, s->tkappa, err);
+  if (!st) st = write_ds(gt, "X", H5T_NATIVE_DOUBLE, s->nt, 3, s->tX, err);
   if (gs >= 0) H5Gclose(gs);
   if (gt >= 0) H5Gclose(gt);
   H5Gclose(g);
+  return st;
+}
+
+int ibv_structure_write_h5(hid_t file, const ibv_structure *s, ibv_err *err) {
+  int st = ibv_structure_check(s, err);
+  if (st) return st;
+  ibv_h5_quiet q;
+  ibv_h5_quiet_begin(&q);
+  st = write_open(file, s, err);
+  ibv_h5_quiet_end(&q);
   return st;
 }
 
@@ -283,10 +278,8 @@ int ibv_structure_write(const char *path, const ibv_structure *s, int append, ib
   if (!path) return ibv_fail(err, IBV_EINPUT, "structure file: no path");
   int st = ibv_structure_check(s, err);
   if (st) return st;
-  H5E_auto2_t old_fn;
-  void *old_data;
-  H5Eget_auto2(H5E_DEFAULT, &old_fn, &old_data);
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  ibv_h5_quiet q;
+  ibv_h5_quiet_begin(&q);
   hid_t f = append ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT)
                    : H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0)
@@ -296,6 +289,6 @@ int ibv_structure_write(const char *path, const ibv_structure *s, int append, ib
     st = write_open(f, s, err);
     if (H5Fclose(f) < 0 && !st) st = ibv_fail(err, IBV_EIO, "structure file %s: close failed", path);
   }
-  H5Eset_auto2(H5E_DEFAULT, old_fn, old_data);
+  ibv_h5_quiet_end(&q);
   return st;
 }

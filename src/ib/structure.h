@@ -1,15 +1,19 @@
 /* structure.h -- the immersed structure: vertices, springs and target points,
- * and its HDF5 file layout (read and written here; the valve design exports it).
+ * and its HDF5 file layout (the one reader and the one writer of it; the valve
+ * design file carries it too, with the valve's own extra objects beside it).
  *
  * A structure is a set of n vertices (markers) X (cm) joined by springs and
  * tied to fixed target points; it is neutrally buoyant and has no contact
  * model. Forces and energies are in forces.h.
  *
- * Spring laws (ids as in SPEC A12 / IBAMR's spring function ids), with L the
- * current length, R the rest length and E = L/R - 1 the strain:
- *   IBV_LAW_LINEAR  0  tension tau = kappa (L - R),           kappa in dyn/cm
- *   IBV_LAW_CIRC    2  tau = kappa (exp(lambda_c E) - 1), E >= 0; 0 for E < 0
- *   IBV_LAW_RADIAL  3  the same with lambda_r;                kappa in dyn
+ * Spring laws (enum ibv_spring_law; the ids are IBAMR's spring function ids,
+ * SPEC A12), with L the current length, R the rest length and E = L/R - 1 the
+ * strain:
+ *   IBV_SPRING_LINEAR      0  tension tau = kappa (L - R), also in compression;
+ *                             kappa in dyn/cm
+ *   IBV_SPRING_EXP_CIRC    2  tau = kappa (exp(lambda_c E) - 1), E >= 0; 0 for E < 0;
+ *                             kappa in dyn
+ *   IBV_SPRING_EXP_RADIAL  3  the same with lambda_r
  * Targets: F = kappa_t (X_target - X), kappa_t in dyn/cm.
  *
  * HDF5 layout, version 1 (every dataset row-major, C order):
@@ -19,7 +23,7 @@
  *                                                  master != slave
  *   /structure/springs/kappa      float64 (ns)     stiffness: dyn/cm (law 0) or dyn (laws 2, 3)
  *   /structure/springs/rest       float64 (ns)     rest length R, cm (> 0 for laws 2, 3)
- *   /structure/springs/law        integer (ns)     law id 0, 2 or 3
+ *   /structure/springs/law        integer (ns)     spring law id 0, 2 or 3
  *   /structure/targets/index      integer (nt)     0-based vertex index
  *   /structure/targets/kappa      float64 (nt)     target stiffness, dyn/cm
  *   /structure/targets/X          float64 (nt, 3)  fixed target positions, cm
@@ -27,17 +31,22 @@
  *                                 the rates of laws 2 and 3 (the half- and
  *                                 double-rate valve variants change them);
  *                                 absent means IBV_LAMBDA_CIRC / _RADIAL
- * Integer datasets may be stored as any HDF5 integer type (int32 or int64).
- * The springs or targets group may be absent (none of them). Other objects
- * under /structure (meter, vertex groups, ...) are ignored by the reader. */
+ * The writer stores integers as int32 and both rate attributes; the reader
+ * accepts any HDF5 integer type (int32 or int64). The springs or targets group
+ * may be absent (none of them). Other objects under /structure (the valve's
+ * vertex groups, spring kinds and meter, valve_structure.h) are ignored by
+ * the reader. */
 #ifndef IBV_STRUCTURE_H
 #define IBV_STRUCTURE_H
 #include <stddef.h>
 
+#include "base/h5util.h"
 #include "base/ibv.h"
 
-enum ibv_spring_law { IBV_LAW_LINEAR = 0, IBV_LAW_CIRC = 2, IBV_LAW_RADIAL = 3 };
+enum ibv_spring_law { IBV_SPRING_LINEAR = 0, IBV_SPRING_EXP_CIRC = 2, IBV_SPRING_EXP_RADIAL = 3 };
 
+/* The standard rates of the exponential laws 2 and 3: the collagen-like law of
+ * the valve leaflets (constitutive.h), fits to May-Newman's data. */
 #define IBV_LAMBDA_CIRC 57.456509400487398   /* lambda_c of law 2 (SPEC A6) */
 #define IBV_LAMBDA_RADIAL 22.397200094241359 /* lambda_r of law 3 (SPEC A6) */
 #define IBV_STRUCTURE_LAYOUT_VERSION 1
@@ -49,7 +58,7 @@ typedef struct ibv_structure {
   int *ends;       /* ns x 2 vertex indices (master, slave) */
   double *kappa;   /* ns stiffnesses (units by law) */
   double *rest;    /* ns rest lengths, cm */
-  int *law;        /* ns law ids (enum ibv_spring_law) */
+  int *law;        /* ns spring law ids (enum ibv_spring_law) */
   size_t nt;       /* target points */
   int *tindex;     /* nt vertex indices */
   double *tkappa;  /* nt stiffnesses, dyn/cm */
@@ -64,14 +73,19 @@ int ibv_structure_alloc(ibv_structure *s, size_t n, size_t ns, size_t nt, ibv_er
 /* Free the arrays and zero the record. */
 void ibv_structure_free(ibv_structure *s);
 
-/* Check indices, law ids, finiteness, positive rest lengths of the exponential
+/* Check indices, spring law ids, finiteness, positive rest lengths of the exponential
  * laws and non-negative stiffnesses. */
 int ibv_structure_check(const ibv_structure *s, ibv_err *err);
 
 /* Read /structure from an HDF5 file (layout above) and check it. */
 int ibv_structure_read(const char *path, ibv_structure *s, ibv_err *err);
 
-/* Write s as /structure into path. append = 0 creates (truncates) the file;
- * append = 1 adds /structure to an existing file (fails if it is present). */
+/* Check s and write it as /structure into path. append = 0 creates
+ * (truncates) the file; append = 1 adds /structure to an existing file (fails
+ * if it is present). */
 int ibv_structure_write(const char *path, const ibv_structure *s, int append, ibv_err *err);
+
+/* The same into an open file (no /structure in it yet), for writers of files
+ * that carry more than the structure (the valve design file, h5io.h). */
+int ibv_structure_write_h5(hid_t file, const ibv_structure *s, ibv_err *err);
 #endif

@@ -218,8 +218,8 @@ static int write_figure_data(const char *dir, const ibv_valve *v) {
                 "#  no force in compression), E* = 0.15 circ, 0.54 radial\n"
                 "# E standard_circ standard_radial linear_circ linear_radial half_circ half_radial double_circ double_radial\n");
   const char *laws[4] = {"standard", "linear", "half_rate", "double_rate"};
-  ibv_law_params lp[4];
-  for (int q = 0; q < 4; q++) { ibv_err e; ibv_law_params_variant(&lp[q], laws[q], &e); }
+  ibv_constitutive_params lp[4];
+  for (int q = 0; q < 4; q++) { ibv_err e; ibv_constitutive_variant(&lp[q], laws[q], &e); }
   for (int s = 0; s <= 140; s++) {
     double E = -0.1 + 0.005 * s;
     fprintf(f[3], "%.4f", E);
@@ -325,7 +325,7 @@ static int cmd_design(int argc, char **argv) {
     fprintf(stderr, "ibvalve design: command line: %s\n", err.msg);
     return 2;
   }
-  if (law && ibv_law_params_variant(&scene.law, law, &err)) {
+  if (law && ibv_constitutive_variant(&scene.constitutive, law, &err)) {
     fprintf(stderr, "ibvalve design: command line: %s\n", err.msg);
     return 2;
   }
@@ -373,7 +373,7 @@ static int cmd_design(int argc, char **argv) {
   ibv_valve_structure_params sp;
   ibv_valve_structure_params_default(&sp);
   double t_start = ibv_wall();
-  if ((rc = ibv_valve_design_progress(&v, &scene.design, &scene.law, &sp, 1, quiet ? NULL : show_progress,
+  if ((rc = ibv_valve_design_progress(&v, &scene.design, &scene.constitutive, &sp, 1, quiet ? NULL : show_progress,
                                       &t_start, &err))) {
     fprintf(stderr, "ibvalve design: %s\n", err.msg);
     return 1;

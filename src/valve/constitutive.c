@@ -9,20 +9,20 @@
 
 #include "valve/equilibrium.h"
 
-const char *const ibv_law_variant_names[] = {"standard",  "linear",     "half_rate",
-                                             "double_rate", "low_strain", "high_strain", NULL};
+const char *const ibv_constitutive_variant_names[] = {"standard",    "linear",     "half_rate",
+                                                      "double_rate", "low_strain", "high_strain", NULL};
 
-void ibv_law_params_default(ibv_law_params *lp) {
+void ibv_constitutive_params_default(ibv_constitutive_params *lp) {
   lp->linear = 0;
   lp->strain_circ = 0.15;
   lp->strain_radial = 0.54;
-  lp->lambda_circ = IBV_COLLAGEN_LAMBDA_CIRC;
-  lp->lambda_radial = IBV_COLLAGEN_LAMBDA_RADIAL;
+  lp->lambda_circ = IBV_LAMBDA_CIRC;
+  lp->lambda_radial = IBV_LAMBDA_RADIAL;
   lp->thickness = 0.044;
 }
 
-int ibv_law_params_variant(ibv_law_params *lp, const char *name, ibv_err *err) {
-  ibv_law_params_default(lp);
+int ibv_constitutive_variant(ibv_constitutive_params *lp, const char *name, ibv_err *err) {
+  ibv_constitutive_params_default(lp);
   if (!strcmp(name, "standard")) return IBV_OK;
   if (!strcmp(name, "linear")) { lp->linear = 1; return IBV_OK; }
   if (!strcmp(name, "half_rate")) { lp->lambda_circ *= 0.5; lp->lambda_radial *= 0.5; return IBV_OK; }
@@ -35,7 +35,7 @@ int ibv_law_params_variant(ibv_law_params *lp, const char *name, ibv_err *err) {
                   "high_strain", name);
 }
 
-int ibv_law_params_check(const ibv_law_params *lp, ibv_err *err) {
+int ibv_constitutive_params_check(const ibv_constitutive_params *lp, ibv_err *err) {
   struct { const char *name; double v; } pos[] = {
       {"strain_circ", lp->strain_circ},   {"strain_radial", lp->strain_radial},
       {"lambda_circ", lp->lambda_circ},   {"lambda_radial", lp->lambda_radial},
@@ -86,10 +86,10 @@ static ibv_link collagen_link(const ibv_link *old, double L, double f, double E,
   return l;
 }
 
-int ibv_reference_from_loaded(ibv_leaflet *ref, const ibv_leaflet *loaded, const ibv_law_params *lp,
+int ibv_reference_from_loaded(ibv_leaflet *ref, const ibv_leaflet *loaded, const ibv_constitutive_params *lp,
                               ibv_err *err) {
   memset(ref, 0, sizeof *ref);
-  int rc = ibv_law_params_check(lp, err);
+  int rc = ibv_constitutive_params_check(lp, err);
   if (rc) return rc;
   if ((rc = ibv_leaflet_copy(ref, loaded, err))) return rc;
   size_t np = (size_t)loaded->N * loaded->K;

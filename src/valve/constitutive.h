@@ -41,36 +41,40 @@
  * kappa (linear). */
 #ifndef IBV_CONSTITUTIVE_H
 #define IBV_CONSTITUTIVE_H
+#include "ib/structure.h"
 #include "valve/design.h"
 #include "valve/leaflet.h"
 
-#define IBV_COLLAGEN_LAMBDA_CIRC 57.456509400487398   /* lambda_c (SPEC A6) */
-#define IBV_COLLAGEN_LAMBDA_RADIAL 22.397200094241359 /* lambda_r (SPEC A6) */
+/* The standard rates lambda_c, lambda_r are IBV_LAMBDA_CIRC and
+ * IBV_LAMBDA_RADIAL (ib/structure.h): the rates of the exponential springs
+ * the valve's links become in the immersed structure. */
 
-/* The constitutive law of a design and its variants (SPEC A11). */
-typedef struct ibv_law_params {
+/* The constitutive law of a design: the paper's law or one of its variants
+ * (SPEC A11). The links of the leaflet mesh then carry IBV_LINK_EXP or
+ * IBV_LINK_LINEAR (leaflet.h). */
+typedef struct ibv_constitutive_params {
   int linear;            /* 0: exponential law (paper), 1: linear law with no compression */
   double strain_circ;    /* E_c prescribed in the loaded configuration (0.15) */
   double strain_radial;  /* E_r (0.54); the open configuration's stretch is 1 + E_r */
   double lambda_circ;    /* exponential rate lambda_c (57.456509400487398) */
   double lambda_radial;  /* exponential rate lambda_r (22.397200094241359) */
   double thickness;      /* leaflet thickness h, cm, of the modulus estimate (0.044) */
-} ibv_law_params;
+} ibv_constitutive_params;
 
 /* The paper's standard law. */
-void ibv_law_params_default(ibv_law_params *lp);
+void ibv_constitutive_params_default(ibv_constitutive_params *lp);
 
 /* The named variants of the paper (SPEC A11): "standard", "linear",
  * "half_rate" (lambda / 2), "double_rate" (lambda * 2), "low_strain"
  * (0.10 / 0.36) and "high_strain" (0.20 / 0.72). Unknown name: IBV_EINPUT
  * with the list of names. */
-int ibv_law_params_variant(ibv_law_params *lp, const char *name, ibv_err *err);
+int ibv_constitutive_variant(ibv_constitutive_params *lp, const char *name, ibv_err *err);
 
 /* The variant names, NULL-terminated. */
-extern const char *const ibv_law_variant_names[];
+extern const char *const ibv_constitutive_variant_names[];
 
 /* Positive strains, rates and thickness. */
-int ibv_law_params_check(const ibv_law_params *lp, ibv_err *err);
+int ibv_constitutive_params_check(const ibv_constitutive_params *lp, ibv_err *err);
 
 /* Tension tau and dtau/dE of an exponential or linear link at strain E
  * (0 for E < 0 or any other law). */
@@ -79,7 +83,7 @@ double ibv_collagen_tension(const ibv_link *link, double E, double *dtau_dE);
 /* The reference configuration: ref becomes a copy of loaded (same positions,
  * boundary sets and pressure) in which every used link has the law of lp with
  * R = L/(1 + E) and kappa = f/(exp(lambda E) - 1) (or f/E). */
-int ibv_reference_from_loaded(ibv_leaflet *ref, const ibv_leaflet *loaded, const ibv_law_params *lp,
+int ibv_reference_from_loaded(ibv_leaflet *ref, const ibv_leaflet *loaded, const ibv_constitutive_params *lp,
                               ibv_err *err);
 
 /* min/max/mean of kappa over the used circumferential (radial = 0) or radial links. */

@@ -23,7 +23,7 @@
  *   /reference/kappa    float64 (2, K, N)  kappa: dyn (force multiplying
  *                       exp(lambda E) - 1, or E for the linear law), not /3
  *   /reference/lambda   float64 (2, K, N)  exponential rate (0: linear or unused)
- *   /reference/law      int32   (2, K, N)  ibv_law: 0 none, 2 exponential, 3 linear
+ *   /reference/law      int32   (2, K, N)  ibv_link_law: 0 none, 2 exponential, 3 linear
  *   /reference/sigma_circ, sigma_radial  float64 (K, N)  tangent moduli, dyn/cm^2 (SPEC A9)
  *   attributes of /reference: strain_circ, strain_radial, thickness_cm,
  *     free_edge_length_cm, height_cm (sums of R), residual_new_law_dyn,
@@ -32,29 +32,24 @@
  *   /open/dirichlet     uint8 (K, N)       held points of the FSI model (annulus,
  *                       commissure columns; the free edge is released)
  *   attributes of /open: newton_iterations (int), residual_history (float64 array)
- *   /structure          the immersed structure (valve_structure.h), the layout of
- *                       the FSI reader's src/ib/structure.h (branch ib), version 1:
- *     attributes        layout_version int32 = 1; lambda_circ, lambda_radial
- *                       (rates of laws 2, 3; a reader with fixed rates must check
- *                       them: the half/double-rate variants change them);
- *                       layer_spacing_cm float64
- *     X                 float64 (n, 3)   initial vertex positions, cm
+ *   /structure          the immersed structure, the layout of ib/structure.h
+ *                       (version 1, written by ibv_structure_write_h5: X,
+ *                       springs/{ends, kappa, rest, law}, targets/{index,
+ *                       kappa, X}, attributes layout_version, lambda_circ,
+ *                       lambda_radial; the linear variant has no exponential
+ *                       springs and writes both rates as 0), with
+ *                       ends[s][0] < ends[s][1]; and the valve's parts
+ *                       (valve_structure.h) beside it, which the structure
+ *                       reader ignores:
+ *     attribute         layer_spacing_cm float64
  *     group             int32 (n)        vertex group: 1,2,3 leaflet grid points
  *                       of layer 1,2,3; 11,12,13 split vertices; 21,22,23 polar
  *                       partition; 31,32,33 Cartesian partition; 40 cylinder
  *                       scaffold; 50 passive tracers (no springs, no targets)
  *     meter             int32 (nm)       flow-meter polygon: vertex indices in
  *                       order around the first polar ring of layer 1
- *     springs/ends      int32 (ns, 2)    0-based vertex indices, ends[s][0] < ends[s][1]
- *     springs/kappa     float64 (ns)     dyn/cm (law 0: tension kappa (L - R)),
- *                       dyn (laws 2, 3: tension kappa (exp(lambda E) - 1), E >= 0)
- *     springs/rest      float64 (ns)     rest length R, cm
- *     springs/law       int32 (ns)       0 linear, 2 collagen circ, 3 collagen radial
  *     springs/kind      int32 (ns)       0 leaflet circ, 1 leaflet radial,
  *                       2 cross-layer, 3 partition, 4 cylinder
- *     targets/index     int32 (nt)       0-based vertex index
- *     targets/kappa     float64 (nt)     dyn/cm
- *     targets/X         float64 (nt, 3)  target positions, cm
  *
  * The file is written under a temporary name (<path>.tmp) and renamed when
  * complete, so an interrupted run never leaves a truncated design behind. */
@@ -66,12 +61,11 @@
 
 int ibv_h5_write_design(const char *path, const ibv_design *d, ibv_err *err);
 
-/* The whole design: /loaded, /reference, /open and (if built) /structure. */
+/* The whole design: /loaded, /reference, /open and (if built) /structure
+ * with the valve's parts. */
 int ibv_h5_write_valve(const char *path, const ibv_valve *v, ibv_err *err);
 
-/* Read /structure back into s (arrays malloc'ed; free with ibv_valve_structure_free).
- * The report counts (targets_per_layer, ...) are not stored and stay 0. */
-int ibv_h5_read_structure(const char *path, ibv_valve_structure *s, ibv_err *err);
+/* /structure is read back by ibv_structure_read (ib/structure.h). */
 
 /* Read /loaded/X back: *X is malloc'ed (3 N K doubles), caller frees. */
 int ibv_h5_read_loaded(const char *path, int *N, int *K, double **X, ibv_err *err);

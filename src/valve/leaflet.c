@@ -197,3 +197,20 @@ double ibv_leaflet_free_edge(const ibv_leaflet *lf) {
   }
   return s;
 }
+
+void ibv_leaflet_normals(const ibv_leaflet *lf, double *normals) {
+  const double *X = lf->X;
+  for (int k = 0; k < lf->K; k++)
+    for (int j = 0; j < lf->N; j++) {
+      const double *e = X + 3 * ibv_pt(lf, j + 1, k), *w = X + 3 * ibv_pt(lf, j - 1, k);
+      const double *up = X + 3 * ibv_pt(lf, j, k < lf->K - 1 ? k + 1 : k);
+      const double *dn = X + 3 * ibv_pt(lf, j, k > 0 ? k - 1 : k);
+      double A[3], B[3], n[3];
+      for (int d = 0; d < 3; d++) { A[d] = e[d] - w[d]; B[d] = up[d] - dn[d]; }
+      n[0] = A[1] * B[2] - A[2] * B[1];
+      n[1] = A[2] * B[0] - A[0] * B[2];
+      n[2] = A[0] * B[1] - A[1] * B[0];
+      double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (int d = 0; d < 3; d++) normals[3 * ibv_pt(lf, j, k) + d] = n[d] / len;
+    }
+}

@@ -45,17 +45,23 @@ void ibv_design_params_default(ibv_design_params *p);
  * pressure > 0. On failure err names the offending key. */
 int ibv_design_params_check(const ibv_design_params *p, ibv_err *err);
 
-/* Constitutive law of one link. */
-typedef enum ibv_law {
+/* Constitutive law of one link of the leaflet mesh (the equilibrium problem,
+ * equilibrium.h). Not the spring law of the immersed structure
+ * (enum ibv_spring_law, ib/structure.h): IBV_LINK_LINEAR carries no
+ * compression and its kappa is a force, while IBV_SPRING_LINEAR acts both ways
+ * with kappa in dyn/cm; the ids (stored in /reference/law, h5io.h) are not
+ * spring law ids either. The valve structure builder converts one into the
+ * other (valve_structure.h). */
+typedef enum ibv_link_law {
   IBV_LINK_NONE = 0,        /* link not used (both ends Dirichlet) */
   IBV_LINK_DECREASING = 1,  /* tension du*alpha*L^2/(L^2 + (a du)^2): p1 = alpha, p2 = a */
   IBV_LINK_EXP = 2,         /* kappa (exp(lambda (L/R - 1)) - 1), L >= R, else 0: p1 = kappa, p2 = R */
   IBV_LINK_LINEAR = 3       /* kappa (L/R - 1), L >= R, else 0: p1 = kappa, p2 = R */
-} ibv_law;
+} ibv_link_law;
 
 typedef struct ibv_link {
-  ibv_law law;
-  double p1, p2;   /* see ibv_law */
+  ibv_link_law law;
+  double p1, p2;   /* see ibv_link_law */
   double lambda;   /* exponential rate (IBV_LINK_EXP only) */
 } ibv_link;
 
@@ -102,4 +108,9 @@ double ibv_annulus_z(const ibv_leaflet *lf, double h1, int j);
  * and the free-edge arc length of leaflet 0 from commissure to commissure. */
 double ibv_leaflet_height(const ibv_leaflet *lf);
 double ibv_leaflet_free_edge(const ibv_leaflet *lf);
+
+/* Unit normals unit(A x B) at every grid point (3 N K, layout of X), with
+ * A = X(j+1,k) - X(j-1,k) (periodic) and B = X(j,k+1) - X(j,k-1), one-sided
+ * at k = 0 and k = K-1: the directions of the thickening (valve_structure.h). */
+void ibv_leaflet_normals(const ibv_leaflet *lf, double *normals);
 #endif

@@ -14,7 +14,8 @@ void ibv_valve_free(ibv_valve *v) {
   ibv_design_free(&v->design);
   ibv_leaflet_free(&v->reference);
   ibv_leaflet_free(&v->open);
-  ibv_valve_structure_free(&v->structure);
+  ibv_structure_free(&v->structure);
+  ibv_valve_parts_free(&v->parts);
   free(v->sigma_c);
   free(v->sigma_r);
   memset(v, 0, sizeof *v);
@@ -65,20 +66,20 @@ static void newton_progress(void *ctx, int iteration, double residual, double st
   sp->fn(sp->ctx, sp->stage, iteration, residual, step);
 }
 
-int ibv_valve_design(ibv_valve *v, const ibv_design_params *p, const ibv_law_params *lp,
+int ibv_valve_design(ibv_valve *v, const ibv_design_params *p, const ibv_constitutive_params *lp,
                      const ibv_valve_structure_params *sp, int with_structure, ibv_err *err) {
   return ibv_valve_design_progress(v, p, lp, sp, with_structure, NULL, NULL, err);
 }
 
-int ibv_valve_design_progress(ibv_valve *v, const ibv_design_params *p, const ibv_law_params *lp,
+int ibv_valve_design_progress(ibv_valve *v, const ibv_design_params *p, const ibv_constitutive_params *lp,
                               const ibv_valve_structure_params *sp, int with_structure,
                               ibv_valve_progress progress, void *ctx, ibv_err *err) {
   memset(v, 0, sizeof *v);
   stage_progress loaded_stage = {progress, ctx, "loaded"}, open_stage = {progress, ctx, "open"};
   double t0 = ibv_wall();
-  int rc = ibv_law_params_check(lp, err);
+  int rc = ibv_constitutive_params_check(lp, err);
   if (rc) return rc;
-  v->law = *lp;
+  v->constitutive = *lp;
   v->structure_params = *sp;
   v->with_structure = with_structure;
   if ((rc = ibv_design_loaded_progress(&v->design, p, NULL, progress ? newton_progress : NULL, &loaded_stage, err)))
@@ -127,7 +128,7 @@ int ibv_valve_design_progress(ibv_valve *v, const ibv_design_params *p, const ib
 
   if (with_structure) {
     t1 = ibv_wall();
-    if ((rc = ibv_valve_structure_build(&v->structure, &v->open, ibv_tension_base(p), sp, err))) goto fail;
+    if ((rc = ibv_valve_structure_build(&v->structure, &v->parts, &v->open, ibv_tension_base(p), sp, err))) goto fail;
     v->t_structure = ibv_wall() - t1;
   }
   v->t_total = ibv_wall() - t0;
@@ -140,7 +141,7 @@ fail:
 void ibv_valve_report(const ibv_valve *v, FILE *out) {
   const ibv_design *d = &v->design;
   const ibv_design_params *p = &d->params;
-  const ibv_law_params *lp = &v->law;
+  const ibv_constitutive_params *lp = &v->constitutive;
   const ibv_leaflet *lf = &d->loaded;
   double tb = ibv_tension_base(p);
   fprintf(out, "ibvalve design: N = %d (K = %d), p = %.4g mmHg, tension_base %.6g dyn\n", lf->N, lf->K,
@@ -171,21 +172,22 @@ void ibv_valve_report(const ibv_valve *v, FILE *out) {
           v->open_strain_circ.min, v->open_strain_circ.max, v->open_strain_circ.mean, v->open_strain_radial.min,
           v->open_strain_radial.max, v->open_strain_radial.mean, v->open_min_axis_distance);
   if (v->with_structure) {
-    const ibv_valve_structure *s = &v->structure;
+    const ibv_structure *s = &v->structure;
+    const ibv_valve_parts *vp = &v->parts;
     fprintf(out, "  structure   %zu vertices, %zu springs, %zu targets (layer spacing %.4g cm)\n", s->n, s->ns,
-            s->nt, s->layer_spacing);
+            s->nt, vp->layer_spacing);
     fprintf(out, "              leaflet targets per layer %ld/%ld/%ld; split vertices %ld/%ld/%ld\n",
-            s->targets_per_layer[0], s->targets_per_layer[1], s->targets_per_layer[2], s->split_per_layer[0],
-            s->split_per_layer[1], s->split_per_layer[2]);
+            vp->targets_per_layer[0], vp->targets_per_layer[1], vp->targets_per_layer[2], vp->split_per_layer[0],
+            vp->split_per_layer[1], vp->split_per_layer[2]);
     fprintf(out, "              springs: leaflet circ %ld, radial %ld, cross-layer %ld, partition %ld, cylinder %ld\n",
-            s->springs_per_kind[IBV_KIND_LEAFLET_CIRC], s->springs_per_kind[IBV_KIND_LEAFLET_RADIAL],
-            s->springs_per_kind[IBV_KIND_CROSS_LAYER], s->springs_per_kind[IBV_KIND_PARTITION],
-            s->springs_per_kind[IBV_KIND_CYLINDER]);
+            vp->springs_per_kind[IBV_KIND_LEAFLET_CIRC], vp->springs_per_kind[IBV_KIND_LEAFLET_RADIAL],
+            vp->springs_per_kind[IBV_KIND_CROSS_LAYER], vp->springs_per_kind[IBV_KIND_PARTITION],
+            vp->springs_per_kind[IBV_KIND_CYLINDER]);
     fprintf(out, "              partition polar %zu + Cartesian %zu per layer 1, cylinder %zu, tracers %zu, "
                  "meter %zu\n",
-            ibv_valve_structure_count_group(s, IBV_GROUP_POLAR), ibv_valve_structure_count_group(s, IBV_GROUP_CARTESIAN),
-            ibv_valve_structure_count_group(s, IBV_GROUP_CYLINDER), ibv_valve_structure_count_group(s, IBV_GROUP_TRACER),
-            s->nmeter);
+            ibv_valve_parts_count_group(vp, IBV_GROUP_POLAR), ibv_valve_parts_count_group(vp, IBV_GROUP_CARTESIAN),
+            ibv_valve_parts_count_group(vp, IBV_GROUP_CYLINDER), ibv_valve_parts_count_group(vp, IBV_GROUP_TRACER),
+            vp->nmeter);
   }
   fprintf(out, "  time        loaded %.2f, law %.2f, open %.2f, structure %.2f, total %.2f s\n", v->t_loaded, v->t_law,
           v->t_open, v->t_structure, v->t_total);

@@ -20,7 +20,7 @@
 
 typedef struct ibv_valve {
   ibv_design design;               /* steps 1-2 (params, loaded leaflet, Newton, morphology, tensions) */
-  ibv_law_params law;
+  ibv_constitutive_params constitutive; /* the constitutive law and its variant */
   ibv_leaflet reference;           /* loaded positions, collagen-law links */
   double residual_new_law;         /* |F|_2 of the collagen law at the loaded configuration, dyn */
   ibv_stats kappa_circ, kappa_radial;
@@ -32,20 +32,21 @@ typedef struct ibv_valve {
   ibv_stats open_strain_circ, open_strain_radial; /* strains of the used links in the open configuration */
   double open_min_axis_distance;   /* cm */
   ibv_valve_structure_params structure_params;
-  ibv_valve_structure structure;
+  ibv_structure structure;         /* step 7: the immersed structure (what the FSI reads) ... */
+  ibv_valve_parts parts;           /* ... and which part of the valve each vertex and spring is */
   int with_structure;
   double t_loaded, t_law, t_open, t_structure, t_total; /* seconds */
 } ibv_valve;
 
 /* Run the pipeline. with_structure = 0 stops after step 6. On failure v holds
  * nothing that needs freeing. */
-int ibv_valve_design(ibv_valve *v, const ibv_design_params *p, const ibv_law_params *lp,
+int ibv_valve_design(ibv_valve *v, const ibv_design_params *p, const ibv_constitutive_params *lp,
                      const ibv_valve_structure_params *sp, int with_structure, ibv_err *err);
 
 /* The same, calling progress (may be NULL) after every Newton step of the
  * loaded ("loaded") and open ("open") solves. */
 typedef void (*ibv_valve_progress)(void *ctx, const char *stage, int iteration, double residual, double step);
-int ibv_valve_design_progress(ibv_valve *v, const ibv_design_params *p, const ibv_law_params *lp,
+int ibv_valve_design_progress(ibv_valve *v, const ibv_design_params *p, const ibv_constitutive_params *lp,
                               const ibv_valve_structure_params *sp, int with_structure,
                               ibv_valve_progress progress, void *ctx, ibv_err *err);
 void ibv_valve_free(ibv_valve *v);

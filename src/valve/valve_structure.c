@@ -15,17 +15,16 @@ void ibv_valve_structure_params_default(ibv_valve_structure_params *sp) {
   sp->tracer_top = 3.0;
 }
 
-void ibv_valve_structure_free(ibv_valve_structure *s) {
-  free(s->X); free(s->group);
-  free(s->ends); free(s->kappa); free(s->rest); free(s->law); free(s->kind);
-  free(s->tindex); free(s->tkappa); free(s->tX);
-  free(s->meter);
-  memset(s, 0, sizeof *s);
+void ibv_valve_parts_free(ibv_valve_parts *parts) {
+  free(parts->group);
+  free(parts->kind);
+  free(parts->meter);
+  memset(parts, 0, sizeof *parts);
 }
 
-size_t ibv_valve_structure_count_group(const ibv_valve_structure *s, int group) {
+size_t ibv_valve_parts_count_group(const ibv_valve_parts *parts, int group) {
   size_t c = 0;
-  for (size_t i = 0; i < s->n; i++) c += s->group[i] == group;
+  for (size_t i = 0; i < parts->n; i++) c += parts->group[i] == group;
   return c;
 }
 
@@ -35,60 +34,65 @@ static void *grow(void *p, size_t count, size_t size, int *fail) {
   return q ? q : p;
 }
 
-/* The builder keeps a failure flag; every add is a no-op after a failure. */
+/* The builder grows the arrays of s and parts (capacities cap_*) and keeps a
+ * failure flag; every add is a no-op after a failure. */
 typedef struct builder {
-  ibv_valve_structure *s;
+  ibv_structure *s;
+  ibv_valve_parts *parts;
+  size_t cap_n, cap_s, cap_t;
   int fail;
 } builder;
 
 static long add_vertex(builder *b, const double *x, int group) {
-  ibv_valve_structure *s = b->s;
+  ibv_structure *s = b->s;
   if (b->fail) return -1;
-  if (s->n == s->cap_n) {
-    size_t cap = s->cap_n ? 2 * s->cap_n : 4096;
+  if (s->n == b->cap_n) {
+    size_t cap = b->cap_n ? 2 * b->cap_n : 4096;
     s->X = grow(s->X, 3 * cap, sizeof(double), &b->fail);
-    s->group = grow(s->group, cap, sizeof(int), &b->fail);
+    b->parts->group = grow(b->parts->group, cap, sizeof(int), &b->fail);
     if (b->fail) return -1;
-    s->cap_n = cap;
+    b->cap_n = cap;
   }
   memcpy(s->X + 3 * s->n, x, 3 * sizeof(double));
-  s->group[s->n] = group;
+  b->parts->group[s->n] = group;
+  b->parts->n = s->n + 1;
   return (long)s->n++;
 }
 
 static void add_spring(builder *b, long i, long j, double kappa, double rest, int law, int kind) {
-  ibv_valve_structure *s = b->s;
+  ibv_structure *s = b->s;
   if (b->fail) return;
-  if (s->ns == s->cap_s) {
-    size_t cap = s->cap_s ? 2 * s->cap_s : 8192;
+  if (s->ns == b->cap_s) {
+    size_t cap = b->cap_s ? 2 * b->cap_s : 8192;
     s->ends = grow(s->ends, 2 * cap, sizeof(int), &b->fail);
     s->kappa = grow(s->kappa, cap, sizeof(double), &b->fail);
     s->rest = grow(s->rest, cap, sizeof(double), &b->fail);
     s->law = grow(s->law, cap, sizeof(int), &b->fail);
-    s->kind = grow(s->kind, cap, sizeof(int), &b->fail);
+    b->parts->kind = grow(b->parts->kind, cap, sizeof(int), &b->fail);
     if (b->fail) return;
-    s->cap_s = cap;
+    b->cap_s = cap;
   }
   s->ends[2 * s->ns] = (int)(i < j ? i : j);
   s->ends[2 * s->ns + 1] = (int)(i < j ? j : i);
   s->kappa[s->ns] = kappa;
   s->rest[s->ns] = rest;
   s->law[s->ns] = law;
-  s->kind[s->ns] = kind;
-  s->springs_per_kind[kind]++;
+  b->parts->kind[s->ns] = kind;
+  b->parts->springs_per_kind[kind]++;
+  b->parts->ns = s->ns + 1;
   s->ns++;
 }
 
 static void add_target(builder *b, long i, double kappa) {
-  ibv_valve_structure *s = b->s;
+  ibv_structure *s = b->s;
   if (b->fail) return;
-  if (s->nt == s->cap_t) {
-    size_t cap = s->cap_t ? 2 * s->cap_t : 4096;
+  if (s->nt == b->cap_t) {
+    size_t cap = b->cap_t ? 2 * b->cap_t : 4096;
     s->tindex = grow(s->tindex, cap, sizeof(int), &b->fail);
     s->tkappa = grow(s->tkappa, cap, sizeof(double), &b->fail);
     s->tX = grow(s->tX, 3 * cap, sizeof(double), &b->fail);
     if (b->fail) return;
-    s->cap_t = cap;
+    b->cap_t = cap;
   }
   s->tindex[s->nt] = (int)i;
   s->tkappa[s->nt] = kappa;
@@ -106,23 +110,6 @@ static void add_linear_net_spring(builder *b, long i, long j, double k_rel, int 
   if (b->fail) return;
   double R = dist3(b->s->X + 3 * i, b->s->X + 3 * j);
   add_spring(b, i, j, k_rel / R / layers, R, IBV_SPRING_LINEAR, kind);
-}
-
-void ibv_leaflet_normals(const ibv_leaflet *lf, double *normals) {
-  const double *X = lf->X;
-  for (int k = 0; k < lf->K; k++)
-    for (int j = 0; j < lf->N; j++) {
-      const double *e = X + 3 * ibv_pt(lf, j + 1, k), *w = X + 3 * ibv_pt(lf, j - 1, k);
-      const double *up = X + 3 * ibv_pt(lf, j, k < lf->K - 1 ? k + 1 : k);
-      const double *dn = X + 3 * ibv_pt(lf, j, k > 0 ? k - 1 : k);
-      double A[3], B[3], n[3];
-      for (int d = 0; d < 3; d++) { A[d] = e[d] - w[d]; B[d] = up[d] - dn[d]; }
-      n[0] = A[1] * B[2] - A[2] * B[1];
-      n[1] = A[2] * B[0] - A[0] * B[2];
-      n[2] = A[0] * B[1] - A[1] * B[0];
-      double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      for (int d = 0; d < 3; d++) normals[3 * ibv_pt(lf, j, k) + d] = n[d] / len;
-    }
 }
 
 int ibv_split_link(const double *a, const double *b, double R, double ds, double *mid, double *R_sub) {
@@ -150,8 +137,8 @@ static void add_leaflet_link(builder *b, const ibv_link *link, long ia, long ib,
   if (!mid) { b->fail = 1; return; }
   int n = ibv_split_link(a, bb, R, ds, mid, &R_sub);
   int kind = radial ? IBV_KIND_LEAFLET_RADIAL : IBV_KIND_LEAFLET_CIRC;
-  int law = link->law == IBV_LINK_LINEAR ? IBV_SPRING_LINEAR : radial ? IBV_SPRING_COLLAGEN_RADIAL
-                                                                     : IBV_SPRING_COLLAGEN_CIRC;
+  int law = link->law == IBV_LINK_LINEAR ? IBV_SPRING_LINEAR : radial ? IBV_SPRING_EXP_RADIAL
+                                                                     : IBV_SPRING_EXP_CIRC;
   /* collagen: kappa is a force and does not scale with length; linear:
      tension kappa E = kappa_w (L - R) needs kappa_w = kappa / R */
   double kappa = link->law == IBV_LINK_LINEAR ? link->p1 / R_sub / layers : link->p1 / layers;
@@ -162,8 +149,8 @@ static void add_leaflet_link(builder *b, const ibv_link *link, long ia, long ib,
     prev = v;
   }
   add_spring(b, prev, ib, kappa, R_sub, law, kind);
-  if (n > 1) b->s->split_per_layer[layer] += n - 1;
-  b->s->leaflet_springs[layer][radial]++;
+  if (n > 1) b->parts->split_per_layer[layer] += n - 1;
+  b->parts->leaflet_springs[layer][radial]++;
   free(mid);
 }
 
@@ -177,7 +164,8 @@ static int inside_polygon(int n, const double *px, const double *py, double x, d
 
 static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals, double tension_base,
                         const ibv_valve_structure_params *sp, long *grid_base) {
-  ibv_valve_structure *s = b->s;
+  ibv_structure *s = b->s;
+  ibv_valve_parts *parts = b->parts;
   int N = lf->N, K = lf->K, Ne = lf->N_each, layers = sp->layers;
   double r = lf->radius, ds = 2 * IBV_PI * r / N, Lb = sp->box_half_width;
   double k_rel = tension_base * lf->du;
@@ -195,7 +183,7 @@ static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals
     grid_base[c] = (long)s->n;
     for (int i = 0; i < N * K; i++) {
       double x[3];
-      for (int d = 0; d < 3; d++) x[d] = lf->X[3 * i + d] - c * s->layer_spacing * normals[3 * i + d];
+      for (int d = 0; d < 3; d++) x[d] = lf->X[3 * i + d] - c * parts->layer_spacing * normals[3 * i + d];
       add_vertex(b, x, IBV_GROUP_LEAFLET + c);
     }
     memcpy(held, lf->dirichlet, (size_t)N * K);
@@ -216,7 +204,7 @@ static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals
         }
       }
     for (int i = 0; i < N * K; i++)
-      if (held[i]) { add_target(b, grid_base[c] + i, k_target); s->targets_per_layer[c]++; }
+      if (held[i]) { add_target(b, grid_base[c] + i, k_target); parts->targets_per_layer[c]++; }
     /* 3. polar partition */
     double z = -c * ds;
     int rings = (int)floor((Lb - r) / ds);
@@ -234,10 +222,10 @@ static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals
         if (q + 1 < rings) add_linear_net_spring(b, v, v + N, k_rel, layers, IBV_KIND_PARTITION);
       }
     if (c == 0 && rings > 0 && !b->fail) {
-      s->meter = malloc(sizeof(int) * (size_t)N);
-      if (!s->meter) { b->fail = 1; break; }
-      s->nmeter = (size_t)N;
-      for (int j = 0; j < N; j++) s->meter[j] = (int)(pbase + j);
+      parts->meter = malloc(sizeof(int) * (size_t)N);
+      if (!parts->meter) { b->fail = 1; break; }
+      parts->nmeter = (size_t)N;
+      for (int j = 0; j < N; j++) parts->meter[j] = (int)(pbase + j);
     }
     /* 4. Cartesian partition */
     int nx = (int)ceil(2 * Lb / ds);
@@ -268,9 +256,11 @@ static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals
   return b->fail;
 }
 
-int ibv_valve_structure_build(ibv_valve_structure *s, const ibv_leaflet *open, double tension_base,
-                              const ibv_valve_structure_params *sp, ibv_err *err) {
+int ibv_valve_structure_build(ibv_structure *s, ibv_valve_parts *parts, const ibv_leaflet *open,
+                              double tension_base, const ibv_valve_structure_params *sp,
+                              ibv_err *err) {
   memset(s, 0, sizeof *s);
+  memset(parts, 0, sizeof *parts);
   if (sp->layers < 2 || sp->layers > 3)
     return ibv_fail(err, IBV_EINPUT, "structure: layers = %d: expected 2 or 3", sp->layers);
   if (!(sp->thickness > 0) || !(sp->box_half_width > open->radius) || !(sp->cross_layer_factor > 0) ||
@@ -280,7 +270,7 @@ int ibv_valve_structure_build(ibv_valve_structure *s, const ibv_leaflet *open, d
   for (int d = 0; d < 3; d++)
     if (sp->tracers[d] < 0) return ibv_fail(err, IBV_EINPUT, "structure: tracer counts must be >= 0");
   int N = open->N, K = open->K, layers = sp->layers;
-  s->layer_spacing = sp->thickness / (layers - 1);
+  parts->layer_spacing = sp->thickness / (layers - 1);
   for (int i = 0; i < N * K; i++) {
     const ibv_link *l = &open->circ[i];
     if (l->law == IBV_LINK_EXP) s->lambda_circ = l->lambda;
@@ -290,7 +280,7 @@ int ibv_valve_structure_build(ibv_valve_structure *s, const ibv_leaflet *open, d
   double *normals = malloc(sizeof(double) * 3 * (size_t)N * K);
   if (!normals) return ibv_fail(err, IBV_ENOMEM, "structure: out of memory");
   ibv_leaflet_normals(open, normals);
-  builder b = {s, 0};
+  builder b = {s, parts, 0, 0, 0, 0};
   long grid_base[3] = {0, 0, 0};
   build_layers(&b, open, normals, tension_base, sp, grid_base);
   free(normals);
@@ -298,7 +288,7 @@ int ibv_valve_structure_build(ibv_valve_structure *s, const ibv_leaflet *open, d
   double k_cross = sp->cross_layer_factor * tension_base / layers;
   for (int c = 0; c + 1 < layers; c++)
     for (int i = 0; i < N * K; i++)
-      add_spring(&b, grid_base[c] + i, grid_base[c + 1] + i, k_cross, s->layer_spacing, IBV_SPRING_LINEAR,
+      add_spring(&b, grid_base[c] + i, grid_base[c + 1] + i, k_cross, parts->layer_spacing, IBV_SPRING_LINEAR,
                  IBV_KIND_CROSS_LAYER);
   /* cylinder scaffold */
   /* z_max = (pi/3) r evaluated in this order: (z_max/ds) is then 63.99999999999999
@@ -335,7 +325,8 @@ int ibv_valve_structure_build(ibv_valve_structure *s, const ibv_leaflet *open, d
       }
   if (b.fail) {
     int law_missing = b.fail == 2;
-    ibv_valve_structure_free(s);
+    ibv_structure_free(s);
+    ibv_valve_parts_free(parts);
     return law_missing ? ibv_fail(err, IBV_EINPUT, "structure: a leaflet link has no collagen law "
                                                    "(build from the open configuration of the reference)")
                        : ibv_fail(err, IBV_ENOMEM, "structure: out of memory");

@@ -2,6 +2,13 @@
  * leaflets, partition, cylinder scaffold, targets, flow meter and tracers
  * (paper, "Summary of construction"; SPEC A8, A12).
  *
+ * The builder produces an ibv_structure (ib/structure.h: vertices, springs,
+ * targets, the one type the FSI solver reads) and an ibv_valve_parts record:
+ * which part of the valve every vertex and spring belongs to, the flow-meter
+ * polygon, the layer spacing and the counts the report prints. The design
+ * file stores both (h5io.h): the structure as /structure, the parts as extra
+ * objects under it that the structure reader ignores.
+ *
  * Input: the open configuration (open_config.h) with its free edge released,
  * so that its Dirichlet set is the annulus row and the commissure columns, and
  * its links carrying the reference law (constitutive.h).
@@ -25,9 +32,11 @@
  *
  * Leaflet springs of layer c: for every grid point, the circumferential link
  * to (j+1,k) and the radial link to (j,k+1), if that neighbour exists and not
- * both ends are held. Law id 2 (circumferential) or 3 (radial), kappa/layers,
- * rest length R; with the linear law, id 0 and kappa_written = kappa/(layers R)
- * dyn/cm (a linear spring that also acts in compression, as the paper's FSI).
+ * both ends are held. A link of law IBV_LINK_EXP becomes a spring of law
+ * IBV_SPRING_EXP_CIRC (circumferential) or IBV_SPRING_EXP_RADIAL (radial),
+ * kappa/layers, rest length R; a link of law IBV_LINK_LINEAR becomes
+ * IBV_SPRING_LINEAR with kappa_written = kappa/(layers R) dyn/cm (a linear
+ * spring that also acts in compression, as the paper's FSI).
  * Splitting: a link of current length L >= 2 ds (ds = 2 pi r / N) becomes
  * n = floor(L/ds) equal springs through n-1 new vertices on the segment,
  * each of rest length (L/n)/(1 + E), E = L/R - 1, so the strain is kept.
@@ -53,14 +62,10 @@
 #define IBV_VALVE_STRUCTURE_H
 #include <stddef.h>
 
+#include "ib/structure.h"
 #include "valve/leaflet.h"
 
-#define IBV_VALVE_STRUCTURE_LAYOUT_VERSION 1 /* of /structure in the HDF5 file (h5io.h) */
-
-/* Spring law ids of the structure file (the FSI reader's ids, SPEC A12). */
-enum { IBV_SPRING_LINEAR = 0, IBV_SPRING_COLLAGEN_CIRC = 2, IBV_SPRING_COLLAGEN_RADIAL = 3 };
-
-/* What a spring is (for counts and plots; the solver needs only the law). */
+/* What a spring is (for counts and plots; the solver needs only its law). */
 enum {
   IBV_KIND_LEAFLET_CIRC = 0, IBV_KIND_LEAFLET_RADIAL = 1, IBV_KIND_CROSS_LAYER = 2,
   IBV_KIND_PARTITION = 3, IBV_KIND_CYLINDER = 4, IBV_KIND_COUNT = 5
@@ -87,41 +92,33 @@ typedef struct ibv_valve_structure_params {
 
 void ibv_valve_structure_params_default(ibv_valve_structure_params *sp);
 
-typedef struct ibv_valve_structure {
-  size_t n;          /* vertices */
-  double *X;         /* n x 3 initial positions, cm */
+/* The valve's labels of its immersed structure s, and the report counts. */
+typedef struct ibv_valve_parts {
+  size_t n;          /* vertices (= s.n) */
   int *group;        /* n group ids (IBV_GROUP_*) */
-  size_t ns;         /* springs */
-  int *ends;         /* ns x 2 vertex indices, ends[2s] < ends[2s+1] */
-  double *kappa;     /* ns: dyn/cm (law 0) or dyn (laws 2, 3) */
-  double *rest;      /* ns rest lengths, cm */
-  int *law;          /* ns law ids IBV_SPRING_* */
-  int *kind;         /* ns IBV_KIND_* */
-  size_t nt;         /* targets */
-  int *tindex;       /* nt vertex indices */
-  double *tkappa;    /* nt stiffnesses, dyn/cm */
-  double *tX;        /* nt x 3 target positions, cm */
+  size_t ns;         /* springs (= s.ns) */
+  int *kind;         /* ns spring kinds (IBV_KIND_*) */
   size_t nmeter;     /* vertices of the flow-meter polygon */
   int *meter;        /* nmeter vertex indices, in order around the ring */
-  double lambda_circ, lambda_radial; /* rates of laws 2 and 3 */
-  double layer_spacing;              /* d, cm */
-  /* counts for the report */
+  double layer_spacing;  /* d, cm */
+  /* counts for the report (not stored in the file) */
   long targets_per_layer[3], split_per_layer[3], leaflet_springs[3][2];
   long springs_per_kind[IBV_KIND_COUNT];
-  size_t cap_n, cap_s, cap_t;        /* allocated capacities */
-} ibv_valve_structure;
+} ibv_valve_parts;
 
-/* Unit normals unit(A x B) at every grid point (3 N K), as in the thickening. */
-void ibv_leaflet_normals(const ibv_leaflet *lf, double *normals);
+/* Build the structure s and its parts from the released open configuration.
+ * tension_base in dyn; the rates of the exponential springs are those of the
+ * open configuration's links. Every spring has ends[2e] < ends[2e+1]. On
+ * failure s and parts hold nothing that needs freeing. */
+int ibv_valve_structure_build(ibv_structure *s, ibv_valve_parts *parts, const ibv_leaflet *open,
+                              double tension_base, const ibv_valve_structure_params *sp,
+                              ibv_err *err);
 
-/* Build the structure from the released open configuration. tension_base in
- * dyn, lambda_circ/radial the rates of the collagen law. */
-int ibv_valve_structure_build(ibv_valve_structure *s, const ibv_leaflet *open, double tension_base,
-                              const ibv_valve_structure_params *sp, ibv_err *err);
-void ibv_valve_structure_free(ibv_valve_structure *s);
+/* Free the arrays of parts and zero the record. */
+void ibv_valve_parts_free(ibv_valve_parts *parts);
 
 /* Count the vertices of one group. */
-size_t ibv_valve_structure_count_group(const ibv_valve_structure *s, int group);
+size_t ibv_valve_parts_count_group(const ibv_valve_parts *parts, int group);
 
 /* Split a link from a to b (current length L, rest length R) into n =
  * floor(L/ds) pieces when n >= 2 (else n = 1): writes the n - 1 interior
