@@ -121,7 +121,7 @@ static int read_scene(ibv_scene *scene, const design_args *o) {
   }
   if ((o->geometry && ibv_geometry_variant_apply(&scene->design, o->geometry, &scene->tune_free_edge,
                                                  &scene->tune_height, &err)) ||
-      (o->law && ibv_law_params_variant(&scene->law, o->law, &err))) {
+      (o->law && ibv_constitutive_variant(&scene->constitutive, o->law, &err))) {
     fprintf(stderr, "ibvalve design: command line: %s\n", err.msg);
     return 2;
   }
@@ -198,7 +198,7 @@ static int design_valve(const ibv_scene *scene, const design_args *o) {
   ibv_valve_params vp;
   ibv_valve_params_default(&vp);
   vp.loaded = scene->design;
-  vp.law = scene->law;
+  vp.constitutive = scene->constitutive;
   double t_start = ibv_wall();
   if (!o->quiet) {
     vp.progress = show_progress;

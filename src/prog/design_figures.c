@@ -118,8 +118,8 @@ int figures_write_data(const char *dir, const ibv_valve *v) {
                 "#  no force in compression), E* = 0.15 circ, 0.54 radial\n"
                 "# E standard_circ standard_radial linear_circ linear_radial half_circ half_radial double_circ double_radial\n");
   const char *laws[4] = {"standard", "linear", "half_rate", "double_rate"};
-  ibv_law_params lp[4];
-  for (int q = 0; q < 4; q++) { ibv_err e; ibv_law_params_variant(&lp[q], laws[q], &e); }
+  ibv_constitutive_params lp[4];
+  for (int q = 0; q < 4; q++) { ibv_err e; ibv_constitutive_variant(&lp[q], laws[q], &e); }
   for (int s = 0; s <= 140; s++) {
     double E = -0.1 + 0.005 * s;
     fprintf(f[3], "%.4f", E);

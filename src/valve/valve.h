@@ -20,7 +20,7 @@
 
 typedef struct ibv_valve {
   ibv_loaded loaded;               /* steps 1-2 (params, loaded leaflet, Newton, morphology, tensions) */
-  ibv_law_params law;
+  ibv_constitutive_params constitutive; /* the constitutive law and its variant */
   ibv_leaflet reference;           /* loaded positions, collagen-law links */
   double residual_new_law;         /* |F|_2 of the collagen law at the loaded configuration, dyn */
   ibv_stats kappa_circ, kappa_radial;
@@ -32,7 +32,8 @@ typedef struct ibv_valve {
   ibv_stats open_strain_circ, open_strain_radial; /* strains of the used links in the open configuration */
   double open_min_axis_distance;   /* cm */
   ibv_valve_structure_params structure_params;
-  ibv_valve_structure structure;
+  ibv_structure structure;         /* step 7: the immersed structure (what the FSI reads) ... */
+  ibv_valve_parts parts;           /* ... and which part of the valve each vertex and spring is */
   int with_structure;
   double t_loaded, t_law, t_open, t_structure, t_total; /* seconds */
 } ibv_valve;
@@ -45,7 +46,7 @@ typedef void (*ibv_valve_progress)(void *ctx, const char *stage, int iteration, 
  * standard valve at N = 192, with structure, no progress report. */
 typedef struct ibv_valve_params {
   ibv_loaded_params loaded;             /* steps 1-2 */
-  ibv_law_params law;                   /* steps 3-4 */
+  ibv_constitutive_params constitutive; /* steps 3-4 */
   ibv_valve_structure_params structure; /* step 7 */
   int with_structure;                   /* 0: stop after step 6 (1) */
   ibv_valve_progress progress;          /* may be NULL (NULL) */

@@ -1,7 +1,7 @@
 /* variants.h -- the valve variants of the paper as parameter sets: the
  * geometry variants (different decreasing-tension a, b; some tuned to a
  * target morphology with tuning.h). The constitutive-law variants are
- * ibv_law_params_variant (constitutive.h). */
+ * ibv_constitutive_variant (constitutive.h). */
 #ifndef IBV_VARIANTS_H
 #define IBV_VARIANTS_H
 #include "valve/loaded.h"
