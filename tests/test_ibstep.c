@@ -124,6 +124,39 @@ START_TEST(test_guard) {
 }
 END_TEST
 
+/* The step with the stencil workspace and with the one-shot operators
+ * (ibv_ib_set_oneshot) gives bitwise the same positions: the same weights
+ * and the same order of every sum. A stretched ring next to the x walls. */
+START_TEST(test_oneshot_same) {
+  const int per[3] = {0, 0, 1};
+  ibv_structure s;
+  ck_assert_int_eq(ibv_shape_rings(&s, 0.5, 0.5, 0.42, 60, 2, 0.0, 0.125, 50.0, 0.0, NULL), IBV_OK);
+  ibv_kernel k;
+  ibv_kernel_from_name("IB_5", &k, NULL);
+  double *Xa = malloc(3 * s.n * sizeof(double));
+  for (int oneshot = 0; oneshot < 2; oneshot++) {
+    ibv_fluid *fl = make_fluid(16, per);
+    ibv_ib *ib;
+    ibv_err err;
+    ck_assert_int_eq(ibv_ib_create(&ib, fl, &s, &k, &err), IBV_OK);
+    ibv_ib_set_oneshot(ib, oneshot);
+    const double body[3] = {0, 0, 5.0};
+    for (int t = 0; t < 5; t++) ck_assert_msg(ibv_ib_step(ib, 1e-3, body, &err) == IBV_OK, "%s", err.msg);
+    if (!oneshot)
+      memcpy(Xa, ibv_ib_positions(ib), 3 * s.n * sizeof(double));
+    else
+      ck_assert(memcmp(Xa, ibv_ib_positions(ib), 3 * s.n * sizeof(double)) == 0);
+    ibv_ib_times tm;
+    ibv_ib_get_times(ib, &tm);
+    ck_assert_int_eq(tm.steps, 5);
+    ibv_ib_free(ib);
+    ibv_fluid_free(fl);
+  }
+  free(Xa);
+  ibv_structure_free(&s);
+}
+END_TEST
+
 static Suite *ibstep_suite(void) {
   Suite *s = suite_create("ibstep");
   TCase *tc = tcase_create("ibstep");
@@ -131,6 +164,7 @@ static Suite *ibstep_suite(void) {
   tcase_add_test(tc, test_shapes);
   tcase_add_test(tc, test_rest_and_advection);
   tcase_add_test(tc, test_guard);
+  tcase_add_test(tc, test_oneshot_same);
   suite_add_tcase(s, tc);
   return s;
 }

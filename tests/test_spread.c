@@ -11,7 +11,10 @@
  * 4. Markers outside the walls or not finite are refused.
  * 5. Threads: with enough markers for the parallel paths, 1 and 3 threads give
  *    bitwise the same spread field (each thread owns whole y rows and visits
- *    the markers in order) and the same interpolated velocities. */
+ *    the markers in order) and the same interpolated velocities.
+ * 6. The stencil workspace (weights computed once) gives bitwise the one-shot
+ *    operators' results, on 1 and 3 threads, for every kernel, on a grid with
+ *    walls, the periodic seam and a z slab narrower than the support. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -224,6 +227,57 @@ START_TEST(test_threads) {
 }
 END_TEST
 
+START_TEST(test_stencil_same) {
+  ibv_kernel k;
+  ibv_kernel_from_id(_i, &k, NULL);
+  ibv_grid g;
+  make_grid(&g, 12, 11, 3, 0, 0, 1);
+  enum { NM = 6000 };
+  double *X = malloc(3 * NM * sizeof(double)), *F = malloc(3 * NM * sizeof(double));
+  double *U1 = malloc(3 * NM * sizeof(double)), *U2 = malloc(3 * NM * sizeof(double));
+  unsigned seed = 77u;
+  for (int m = 0; m < NM; m++)
+    for (int d = 0; d < 3; d++) {
+      X[3 * m + d] = g.lo[d] + g.n[d] * g.h * urand(&seed);
+      F[3 * m + d] = urand(&seed) - 0.5;
+    }
+  X[0] = g.lo[0]; /* on a wall */
+  X[4] = g.lo[1] + g.n[1] * g.h;
+  field3 u = field_alloc(&g), f1 = field_alloc(&g), f2 = field_alloc(&g);
+  for (int c = 0; c < 3; c++)
+    for (size_t q = 0; q < ibv_grid_size(&g, c); q++) u.u[c][q] = urand(&seed);
+  int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  ck_assert_int_eq(ibv_spread_force(&g, &k, NM, X, F, f1.u, NULL), IBV_OK);
+  ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)u.u, NM, X, U1, NULL), IBV_OK);
+  ibv_stencil *st;
+  ck_assert_int_eq(ibv_stencil_create(&st, &g, &k, NM, NULL), IBV_OK);
+  for (int th = 1; th <= 3; th += 2) {
+    omp_set_num_threads(th);
+    for (int c = 0; c < 3; c++) memset(f2.u[c], 0, ibv_grid_size(&g, c) * sizeof(double));
+    ck_assert_int_eq(ibv_stencil_set(st, NM, X, NULL), IBV_OK);
+    ibv_stencil_spread(st, F, f2.u);
+    ibv_stencil_interp(st, (const double *const *)u.u, U2);
+    for (int c = 0; c < 3; c++)
+      ck_assert(memcmp(f1.u[c], f2.u[c], ibv_grid_size(&g, c) * sizeof(double)) == 0);
+    ck_assert(memcmp(U1, U2, 3 * NM * sizeof(double)) == 0);
+  }
+  omp_set_num_threads(saved);
+  ibv_err err;
+  ck_assert_int_eq(ibv_stencil_set(st, NM + 1, X, &err), IBV_EINPUT);
+  X[2] = NAN;
+  ck_assert_int_eq(ibv_stencil_set(st, NM, X, &err), IBV_EINPUT);
+  ibv_stencil_free(st);
+  field_free(&u);
+  field_free(&f1);
+  field_free(&f2);
+  free(X);
+  free(F);
+  free(U1);
+  free(U2);
+}
+END_TEST
+
 static Suite *spread_suite(void) {
   Suite *s = suite_create("spread");
   TCase *tc = tcase_create("spread");
@@ -233,6 +287,7 @@ static Suite *spread_suite(void) {
   tcase_add_loop_test(tc, test_conservation, 0, IBV_KERNEL_COUNT);
   tcase_add_test(tc, test_refuse);
   tcase_add_test(tc, test_threads);
+  tcase_add_loop_test(tc, test_stencil_same, 0, IBV_KERNEL_COUNT);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -23,6 +23,8 @@
 
 #include "harness.h"
 #include "ib/ibstep.h"
+#include "valve/h5io.h"
+#include "valve/valve.h"
 #include "ib/shapes.h"
 #include "ib/spread.h"
 
@@ -179,7 +181,99 @@ static void step_cost(const char *label, int N, size_t nm) {
   ibv_fluid_free(fl);
 }
 
+/* The IB phases of the real FSI step: the design pipeline's valve (N = 192,
+ * partition, scaffold and targets, as `ibvalve design` writes it) on the
+ * coarse grid with the fsi scene's fluid (straightener, flux meter), IB_5,
+ * 2 threads, a constant drive (P_lv - P_ao)/H at t = 0. After `warm` steps
+ * from rest, `steps` steps are timed phase by phase (ibv_ib_get_times);
+ * each row is seconds per step. The whole run is repeated with the one-shot
+ * path (ibv_ib_set_oneshot: the operators of spread.h recomputing the kernel
+ * weights for each use), so the pair before/after comes from the same
+ * machine state; the reference of each new-path row is its one-shot value,
+ * and the IB part's reference is the fluid step (target ratio <= 1). */
+static void valve_phases(int Nvalve, int nx, int warm, int steps) {
+  ibv_design_params dp;
+  ibv_design_params_default(&dp);
+  dp.N = Nvalve;
+  ibv_law_params lp;
+  ibv_law_params_default(&lp);
+  ibv_valve_structure_params sp;
+  ibv_valve_structure_params_default(&sp);
+  ibv_valve v;
+  ibv_err e;
+  char path[1024];
+  const char *dir = getenv("IBV_RESULTS");
+  snprintf(path, sizeof path, "%s/bench-valve-N%d.h5", dir && *dir ? dir : "verify/results", Nvalve);
+  ibv_structure s;
+  if (ibv_valve_design(&v, &dp, &lp, &sp, 1, &e) || ibv_h5_write_valve(path, &v, &e) ||
+      ibv_structure_read(path, &s, &e)) {
+    fprintf(stderr, "bench_ib valve: %s\n", e.msg);
+    return;
+  }
+  ibv_valve_free(&v);
+  remove(path);
+  omp_set_num_threads(2);
+  ibv_grid g;
+  int n[3] = {nx, nx, 2 * nx}, per[3] = {0, 0, 1};
+  double L = 2.25, lo[3] = {-L, -L, -4.0};
+  ibv_grid_init(&g, n, 2 * L / nx, lo, per, NULL);
+  ibv_kernel k;
+  ibv_kernel_from_name("IB_5", &k, NULL);
+  /* drive at t = 0: P_lv 21 mmHg against P_ao 120 mmHg over H = 9 cm */
+  double body[3] = {0, 0, (21.06 - 120.0) * 1333.22 / 9.0}, dt = 2.4e-5;
+  ibv_ib_times tm[2];
+  for (int path_old = 1; path_old >= 0; path_old--) {
+    ibv_fluid_params p;
+    ibv_fluid_params_default(&p);
+    p.fft_estimate = 1;
+    p.threads = 2;
+    p.straightener = 1;
+    p.meter = 1;
+    p.meter_radius = 1.25;
+    ibv_fluid *fl;
+    ibv_ib *ib;
+    if (ibv_fluid_create(&fl, &g, &p, &e) || ibv_ib_create(&ib, fl, &s, &k, &e)) {
+      fprintf(stderr, "bench_ib valve: %s\n", e.msg);
+      return;
+    }
+    ibv_ib_set_oneshot(ib, path_old);
+    for (int q = 0; q < warm + steps; q++) {
+      if (q == warm) ibv_ib_reset_times(ib);
+      if (ibv_ib_step(ib, dt, body, &e)) {
+        fprintf(stderr, "bench_ib valve: %s\n", e.msg);
+        break;
+      }
+    }
+    ibv_ib_get_times(ib, &tm[path_old]);
+    ibv_ib_free(ib);
+    ibv_fluid_free(fl);
+  }
+  const char *names[7] = {"interp_Xn", "forces", "weights_Xh", "spread", "fluid_step", "guard_uavg", "interp_Xh"};
+  double ph[2][7], ib_part[2];
+  for (int o = 0; o < 2; o++) {
+    double *t = ph[o], sn = (double)(tm[o].steps > 0 ? tm[o].steps : 1);
+    t[0] = tm[o].interp_n / sn, t[1] = tm[o].forces / sn, t[2] = tm[o].weights / sn, t[3] = tm[o].spread / sn;
+    t[4] = tm[o].fluid / sn, t[5] = tm[o].guard / sn, t[6] = tm[o].interp_h / sn;
+    ib_part[o] = t[0] + t[1] + t[2] + t[3] + t[5] + t[6];
+  }
+  char name[160];
+  for (int q = 0; q < 7; q++) {
+    snprintf(name, sizeof name, "ib_phase_%s_valve%d_%d_oneshot_2thr", names[q], Nvalve, nx);
+    vh_bench(name, ph[1][q], "s/step", 0);
+    snprintf(name, sizeof name, "ib_phase_%s_valve%d_%d_2thr", names[q], Nvalve, nx);
+    vh_bench(name, ph[0][q], "s/step", ph[1][q]);
+  }
+  snprintf(name, sizeof name, "ib_part_valve%d_%d_%zuk_oneshot_2thr", Nvalve, nx, s.n / 1000);
+  vh_bench(name, ib_part[1], "s/step", ph[1][4]);
+  snprintf(name, sizeof name, "ib_part_valve%d_%d_%zuk_2thr", Nvalve, nx, s.n / 1000);
+  vh_bench(name, ib_part[0], "s/step", ph[0][4]);
+  ibv_structure_free(&s);
+}
+
 int main(void) {
+  const char *only = getenv("IBV_BENCH_IB_VALVE_ONLY"); /* 1: just the valve phases */
+  valve_phases(192, 48, 20, 30);
+  if (only && *only == '1') return 0;
   run("coarse48", 48, 90000);
   run("fine96", 96, 320000);
   step_cost("coarse48", 48, 90000);

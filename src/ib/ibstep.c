@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "ib/forces.h"
 #include "ib/spread.h"
@@ -20,7 +21,19 @@ struct ibv_ib {
   double *uavg[3];          /* (u^n + u^{n+1})/2 */
   long step;
   double cfl;
+  ibv_ib_times times;       /* phase clocks (ibv_ib_get_times) */
+  int oneshot;              /* 1: the one-shot operators (ibv_ib_set_oneshot) */
+  ibv_stencil *st;          /* kernel weights of X^n, then of X^{n+1/2} */
 };
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+void ibv_ib_set_oneshot(ibv_ib *ib, int on) { ib->oneshot = on != 0; }
+void ibv_ib_get_times(const ibv_ib *ib, ibv_ib_times *t) { *t = ib->times; }
+void ibv_ib_reset_times(ibv_ib *ib) { memset(&ib->times, 0, sizeof ib->times); }
 
 void ibv_ib_free(ibv_ib *ib) {
   if (!ib) return;
@@ -29,6 +42,7 @@ void ibv_ib_free(ibv_ib *ib) {
   free(ib->Xn);
   free(ib->U);
   free(ib->F);
+  ibv_stencil_free(ib->st);
   for (int c = 0; c < 3; c++) {
     free(ib->un[c]);
     free(ib->f[c]);
@@ -55,8 +69,13 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
   ib->Xn = malloc(b);
   ib->U = malloc(b);
   ib->F = malloc(b);
-  int ok = ib->X && ib->Xh && ib->Xn && ib->U && ib->F;
   const ibv_grid *g = ibv_fluid_grid(fl);
+  int rc = ibv_stencil_create(&ib->st, g, k, s->n, err);
+  if (rc) {
+    ibv_ib_free(ib);
+    return rc;
+  }
+  int ok = ib->X && ib->Xh && ib->Xn && ib->U && ib->F;
   for (int c = 0; c < 3; c++) {
     size_t m = ibv_grid_size(g, c);
     ib->un[c] = malloc(m * sizeof(double));
@@ -158,20 +177,36 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   double *u[3];
   for (int c = 0; c < 3; c++) u[c] = ibv_fluid_velocity(ib->fl, c);
   int st;
+  ibv_ib_times *tm = &ib->times;
+  double t0 = now(), t1;
   /* X^{n+1/2} = X^n + dt/2 J(X^n) u^n */
-  st = ibv_interp_velocity(g, &ib->k, (const double *const *)u, n, ib->X, ib->U, err);
+  if (ib->oneshot)
+    st = ibv_interp_velocity(g, &ib->k, (const double *const *)u, n, ib->X, ib->U, err);
+  else if (!(st = ibv_stencil_set(ib->st, n, ib->X, err)))
+    ibv_stencil_interp(ib->st, (const double *const *)u, ib->U);
   if (st) return st;
   for (size_t q = 0; q < 3 * n; q++) ib->Xh[q] = ib->X[q] + 0.5 * dt * ib->U[q];
   if (bad_marker(g, ib->Xh, n) < n) return blowup(ib, dt, "a half-step position left the box or is not finite", u, err);
+  t1 = now(), tm->interp_n += t1 - t0, t0 = t1;
   /* F^{n+1/2} and f = S F */
   st = ibv_structure_forces(ib->s, ib->Xh, IBV_FORCE_ALL, ib->F, NULL, err);
   if (st) return st;
+  t1 = now(), tm->forces += t1 - t0, t0 = t1;
+  if (!ib->oneshot) {
+    st = ibv_stencil_set(ib->st, n, ib->Xh, err);
+    if (st) return st;
+  }
+  t1 = now(), tm->weights += t1 - t0, t0 = t1;
   for (int c = 0; c < 3; c++) {
     memset(ib->f[c], 0, ibv_grid_size(g, c) * sizeof(double));
     memcpy(ib->un[c], u[c], ibv_grid_size(g, c) * sizeof(double));
   }
-  st = ibv_spread_force(g, &ib->k, n, ib->Xh, ib->F, ib->f, err);
+  if (ib->oneshot)
+    st = ibv_spread_force(g, &ib->k, n, ib->Xh, ib->F, ib->f, err);
+  else
+    ibv_stencil_spread(ib->st, ib->F, ib->f);
   if (st) return st;
+  t1 = now(), tm->spread += t1 - t0, t0 = t1;
   ibv_fluid_forcing fo;
   memset(&fo, 0, sizeof fo);
   for (int c = 0; c < 3; c++) {
@@ -180,6 +215,7 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   }
   st = ibv_fluid_step(ib->fl, dt, &fo, err);
   if (st) return st;
+  t1 = now(), tm->fluid += t1 - t0, t0 = t1;
   /* guard on u^{n+1} */
   int wc, wijk[3];
   double umax = max_speed(g, u, &wc, wijk);
@@ -191,7 +227,11 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
     size_t m = ibv_grid_size(g, c);
     for (size_t q = 0; q < m; q++) ib->uavg[c][q] = 0.5 * (ib->un[c][q] + u[c][q]);
   }
-  st = ibv_interp_velocity(g, &ib->k, (const double *const *)ib->uavg, n, ib->Xh, ib->U, err);
+  t1 = now(), tm->guard += t1 - t0, t0 = t1;
+  if (ib->oneshot)
+    st = ibv_interp_velocity(g, &ib->k, (const double *const *)ib->uavg, n, ib->Xh, ib->U, err);
+  else
+    ibv_stencil_interp(ib->st, (const double *const *)ib->uavg, ib->U);
   if (st) return st;
   for (size_t q = 0; q < 3 * n; q++) ib->Xn[q] = ib->X[q] + dt * ib->U[q];
   if (bad_marker(g, ib->Xn, n) < n) return blowup(ib, dt, "a marker left the box or is not finite", u, err);
@@ -199,5 +239,7 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   ib->X = ib->Xn;
   ib->Xn = t;
   ib->step++;
+  t1 = now(), tm->interp_h += t1 - t0;
+  tm->steps++;
   return IBV_OK;
 }

@@ -45,5 +45,24 @@ double ibv_ib_last_cfl(const ibv_ib *ib);
 /* Elastic energy of the structure at the current positions (erg). */
 double ibv_ib_energy(const ibv_ib *ib);
 
+/* Wall-clock seconds spent in each phase of ibv_ib_step, summed over the
+ * steps since creation (or the last reset): interpolation at X^n and the
+ * half-step update, forces at X^{n+1/2}, kernel weights at X^{n+1/2},
+ * spreading (with clearing the force field), the fluid step, the guard scan
+ * on u^{n+1} (with forming (u^n + u^{n+1})/2), the interpolation at
+ * X^{n+1/2} and the final update. For profiles; they cost two clock reads
+ * per phase. */
+typedef struct ibv_ib_times {
+  double interp_n, forces, weights, spread, fluid, guard, interp_h;
+  long steps;
+} ibv_ib_times;
+/* on = 1: interpolate and spread with the one-shot operators of spread.h
+ * (kernel weights recomputed for each use), the path before the stencil
+ * workspace; kept for comparisons (make bench, test_ibstep). Default 0. */
+void ibv_ib_set_oneshot(ibv_ib *ib, int on);
+
+void ibv_ib_get_times(const ibv_ib *ib, ibv_ib_times *t);
+void ibv_ib_reset_times(ibv_ib *ib);
+
 void ibv_ib_free(ibv_ib *ib);
 #endif

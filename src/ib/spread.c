@@ -67,6 +67,16 @@ static void axis_stencil(const ibv_grid *g, const ibv_kernel *k, int a, int norm
   int first;
   double w[IBV_KERNEL_MAXW];
   ibv_kernel_weights(k, s, &first, w);
+  /* inside the stored points (no wrap, no ghost, no wall face) the map is the
+   * identity with sign +1; the general map gives the same */
+  int lo = normal && !g->periodic[a] ? 1 : 0, hi = normal && !g->periodic[a] ? g->n[a] - 1 : g->n[a] - 1;
+  if (first >= lo && first + k->width - 1 <= hi) {
+    for (int m = 0; m < k->width; m++) {
+      st->idx[m] = first + m;
+      st->w[m] = w[m];
+    }
+    return;
+  }
   for (int m = 0; m < k->width; m++) {
     int sg;
     st->idx[m] = map_index(first + m, g->n[a], g->periodic[a], normal, &sg);
@@ -242,4 +252,270 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
     return ibv_fail(err, IBV_EINPUT, "spreading: null field");
   spread_range(g, k, 0, 3, nm, X, F, 3, f);
   return IBV_OK;
+}
+
+/* ---- The stencil workspace (spread.h). -------------------------------
+ *
+ * Per marker m and per axis a and staggering nrm (slot 2a + nrm) the W signed
+ * weights and stored indices of axis_stencil, in one block of 6 W doubles
+ * and one of 6 W ints. The sums are the ones of gather and scatter above,
+ * term by term and in the same order, so the stored path and the one-shot
+ * path agree bitwise; what changes is that the weights are computed once
+ * per position set, no thread computes them twice, and the hot loops are
+ * written so that two rows go through the SIMD unit at once. */
+#include <stdlib.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+/* Loops over the kernel width are unrolled where the width is a constant
+ * (the dispatch on W below instantiates each kernel width). */
+#if defined(__GNUC__) && !defined(__clang__)
+#define IBV_UNROLL _Pragma("GCC unroll 6")
+#else
+#define IBV_UNROLL
+#endif
+#if defined(__GNUC__)
+#define IBV_INLINE static inline __attribute__((always_inline))
+#else
+#define IBV_INLINE static inline
+#endif
+
+struct ibv_stencil {
+  ibv_grid g;
+  ibv_kernel k;
+  size_t cap, nm;
+  double *w; /* cap x 6 x W signed weights */
+  int *idx;  /* cap x 6 x W stored indices */
+};
+
+/* Below this many markers the operators run on one thread. Measured with
+ * verify/bench_ib (valve and random markers, 2 cores): a parallel region
+ * costs a few microseconds when the cores are idle, a marker about 0.1 us
+ * per operator, so a few thousand markers pay for a second thread. */
+#define IBV_STENCIL_CUTOFF 4096
+size_t ibv_stencil_thread_cutoff(void) { return IBV_STENCIL_CUTOFF; }
+
+void ibv_stencil_free(ibv_stencil *st) {
+  if (!st) return;
+  free(st->w);
+  free(st->idx);
+  free(st);
+}
+
+int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k, size_t capacity,
+                       ibv_err *err) {
+  *out = NULL;
+  if (!g || !k) return ibv_fail(err, IBV_EINPUT, "stencil: null argument");
+  ibv_stencil *st = calloc(1, sizeof *st);
+  if (!st) return ibv_fail(err, IBV_ENOMEM, "stencil: out of memory");
+  st->g = *g;
+  st->k = *k;
+  st->cap = capacity;
+  size_t per = 6 * (size_t)k->width * (capacity > 0 ? capacity : 1);
+  st->w = malloc(per * sizeof(double));
+  st->idx = malloc(per * sizeof(int));
+  if (!st->w || !st->idx) {
+    ibv_stencil_free(st);
+    return ibv_fail(err, IBV_ENOMEM, "stencil: out of memory for %zu markers", capacity);
+  }
+  *out = st;
+  return IBV_OK;
+}
+
+int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
+  if (nm > st->cap)
+    return ibv_fail(err, IBV_EINPUT, "stencil: %zu markers, capacity %zu", nm, st->cap);
+  int rc = check_markers(&st->g, nm, X, err);
+  if (rc) return rc;
+  const ibv_grid *g = &st->g;
+  const ibv_kernel *k = &st->k;
+  const int W = k->width;
+  double *w = st->w;
+  int *idx = st->idx;
+#pragma omp parallel for schedule(static) if (nm >= IBV_STENCIL_CUTOFF)
+  for (size_t m = 0; m < nm; m++)
+    for (int a = 0; a < 3; a++)
+      for (int nrm = 0; nrm < 2; nrm++) {
+        axis_st as;
+        axis_stencil(g, k, a, nrm, X[3 * m + a], &as);
+        size_t b = (6 * m + 2 * (size_t)a + (size_t)nrm) * (size_t)W;
+        for (int o = 0; o < W; o++) {
+          w[b + (size_t)o] = as.w[o];
+          idx[b + (size_t)o] = as.idx[o];
+        }
+      }
+  st->nm = nm;
+  return IBV_OK;
+}
+
+/* gather() with the weights of slots sx, sy, sz: rows p and p+1 of a plane
+ * go through the two lanes of one SSE2 register, each lane summing over x
+ * in the order gather() does, so the result is bitwise gather()'s. */
+IBV_INLINE double gather_st(size_t n0, size_t n01, int W, const double *u, const double *wx,
+                        const int *ix, const double *wy, const int *iy, const double *wz,
+                        const int *iz) {
+  double sum = 0.0;
+  int cx = 1;
+  for (int o = 1; o < W; o++) cx &= ix[o] == ix[0] + o;
+  IBV_UNROLL
+  for (int q = 0; q < W; q++) {
+    if (wz[q] == 0.0) continue;
+    const double *plane = u + n01 * (size_t)iz[q];
+    double s2 = 0.0;
+    int p = 0;
+#if defined(__SSE2__)
+    IBV_UNROLL
+    for (; p + 1 < W; p += 2) {
+      const double *r0 = plane + n0 * (size_t)iy[p], *r1 = plane + n0 * (size_t)iy[p + 1];
+      __m128d s1 = _mm_setzero_pd();
+      if (cx) { /* consecutive x indices: fixed offsets from the first */
+        r0 += ix[0];
+        r1 += ix[0];
+        IBV_UNROLL
+        for (int o = 0; o < W; o++) {
+          __m128d v = _mm_loadh_pd(_mm_load_sd(r0 + o), r1 + o);
+          s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_set1_pd(wx[o]), v));
+        }
+      } else {
+        IBV_UNROLL
+        for (int o = 0; o < W; o++) {
+          __m128d v = _mm_loadh_pd(_mm_load_sd(r0 + ix[o]), r1 + ix[o]);
+          s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_set1_pd(wx[o]), v));
+        }
+      }
+      double lo = _mm_cvtsd_f64(s1), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(s1, s1));
+      s2 += wy[p] * lo;
+      s2 += wy[p + 1] * hi;
+    }
+#endif
+    IBV_UNROLL
+    for (; p < W; p++) {
+      const double *row = plane + n0 * (size_t)iy[p];
+      double s1 = 0.0;
+      IBV_UNROLL
+      for (int o = 0; o < W; o++) s1 += wx[o] * row[ix[o]];
+      s2 += wy[p] * s1;
+    }
+    sum += wz[q] * s2;
+  }
+  return sum;
+}
+
+IBV_INLINE void interp_marker(const ibv_stencil *st, int W, const size_t n0[3],
+                                 const size_t n01[3], const double *const u[3], size_t m,
+                                 double *U) {
+  const double *w = st->w + 6 * (size_t)W * m;
+  const int *ix = st->idx + 6 * (size_t)W * m;
+  for (int c = 0; c < 3; c++) {
+    size_t bx = (size_t)(0 + (c == 0)) * W, by = (size_t)(2 + (c == 1)) * W,
+           bz = (size_t)(4 + (c == 2)) * W;
+    U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + bx, ix + bx, w + by, ix + by,
+                                     w + bz, ix + bz);
+  }
+}
+
+void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double *U) {
+  const ibv_grid *g = &st->g;
+  const int W = st->k.width;
+  const size_t nm = st->nm;
+  size_t n0[3], n01[3];
+  for (int c = 0; c < 3; c++) {
+    n0[c] = (size_t)ibv_grid_count(g, c, 0);
+    n01[c] = n0[c] * (size_t)ibv_grid_count(g, c, 1);
+  }
+#pragma omp parallel for schedule(static) if (nm >= IBV_STENCIL_CUTOFF)
+  for (size_t m = 0; m < nm; m++) {
+    switch (W) { /* a constant width for each instance of interp_marker */
+      case 5: interp_marker(st, 5, n0, n01, u, m, U); break;
+      case 4: interp_marker(st, 4, n0, n01, u, m, U); break;
+      case 6: interp_marker(st, 6, n0, n01, u, m, U); break;
+      default: interp_marker(st, W, n0, n01, u, m, U); break;
+    }
+  }
+}
+
+/* scatter() with stored weights; where the x indices are consecutive (a
+ * marker away from the x walls) two neighbouring points are updated by one
+ * SSE2 operation. Every point still receives one addition per marker, so the
+ * sums are bitwise scatter()'s. */
+IBV_INLINE void scatter_st(size_t n0, size_t n01, int W, double *f, double val, const double *swx,
+                       const int *ix, const double *wy, const int *iy, const double *wz,
+                       const int *iz, int jlo, int jhi) {
+  double wx[IBV_KERNEL_MAXW];
+  for (int o = 0; o < W; o++) wx[o] = swx[o] * val;
+  int contig = 1;
+  for (int o = 1; o < W; o++) contig &= ix[o] == ix[0] + o;
+  IBV_UNROLL
+  for (int p = 0; p < W; p++) {
+    if (wy[p] == 0.0 || iy[p] < jlo || iy[p] >= jhi) continue;
+    double *line = f + n0 * (size_t)iy[p];
+    IBV_UNROLL
+    for (int q = 0; q < W; q++) {
+      double wyz = wy[p] * wz[q];
+      if (wyz == 0.0) continue;
+      double *row = line + n01 * (size_t)iz[q];
+      int o = 0;
+#if defined(__SSE2__)
+      if (contig) {
+        double *r = row + ix[0];
+        __m128d vw = _mm_set1_pd(wyz);
+        IBV_UNROLL
+        for (; o + 1 < W; o += 2) {
+          __m128d t = _mm_mul_pd(_mm_loadu_pd(wx + o), vw);
+          _mm_storeu_pd(r + o, _mm_add_pd(_mm_loadu_pd(r + o), t));
+        }
+      }
+#endif
+      IBV_UNROLL
+      for (; o < W; o++) row[ix[o]] += wx[o] * wyz;
+    }
+  }
+}
+
+IBV_INLINE void spread_marker(const ibv_stencil *st, int W, const size_t n0[3],
+                                 const size_t n01[3], const double *F, double inv_h3,
+                                 const int jlo[3], const int jhi[3], size_t m, double *const f[3]) {
+  const double *w = st->w + 6 * (size_t)W * m;
+  const int *ix = st->idx + 6 * (size_t)W * m;
+  for (int c = 0; c < 3; c++) {
+    size_t bx = (size_t)(0 + (c == 0)) * W, by = (size_t)(2 + (c == 1)) * W,
+           bz = (size_t)(4 + (c == 2)) * W;
+    scatter_st(n0[c], n01[c], W, f[c], F[3 * m + (size_t)c] * inv_h3, w + bx, ix + bx, w + by,
+               ix + by, w + bz, ix + bz, jlo[c], jhi[c]);
+  }
+}
+
+void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[3]) {
+  const ibv_grid *g = &st->g;
+  const int W = st->k.width;
+  const size_t nm = st->nm;
+  const double inv_h3 = 1.0 / (g->h * g->h * g->h);
+  size_t n0[3], n01[3];
+  int ny[3];
+  for (int c = 0; c < 3; c++) {
+    n0[c] = (size_t)ibv_grid_count(g, c, 0);
+    ny[c] = ibv_grid_count(g, c, 1);
+    n01[c] = n0[c] * (size_t)ny[c];
+  }
+#pragma omp parallel if (nm >= IBV_STENCIL_CUTOFF)
+  {
+    int nth = 1, tid = 0;
+#ifdef _OPENMP
+    nth = omp_get_num_threads();
+    tid = omp_get_thread_num();
+#endif
+    int jlo[3], jhi[3];
+    for (int c = 0; c < 3; c++) {
+      jlo[c] = (int)((long)ny[c] * tid / nth);
+      jhi[c] = (int)((long)ny[c] * (tid + 1) / nth);
+    }
+    for (size_t m = 0; m < nm; m++) {
+      switch (W) {
+        case 5: spread_marker(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+        case 4: spread_marker(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+        case 6: spread_marker(st, 6, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+        default: spread_marker(st, W, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+      }
+    }
+  }
 }

@@ -63,4 +63,31 @@ int ibv_interp_component(const ibv_grid *g, const ibv_kernel *k, int c, const do
 int ibv_spread_component(const ibv_grid *g, const ibv_kernel *k, int c, size_t nm,
                          const double *X, const double *v, ptrdiff_t v_stride, double *f,
                          ibv_err *err);
+
+/* The stencil workspace: the kernel weights and stored indices of one set of
+ * marker positions, computed once and used by any number of interpolations
+ * and spreadings at those positions (the midpoint step spreads and
+ * interpolates at X^{n+1/2}). Allocated once for up to `capacity` markers;
+ * ibv_stencil_set allocates nothing. Memory: 6 w (8 + 4) bytes per marker
+ * (w the kernel width; 360 B for IB_5).
+ *
+ * The results are bitwise those of ibv_interp_velocity and ibv_spread_force
+ * at the same positions (the same weights, the same order of every sum:
+ * interpolation sums x, then y, then z per marker; spreading adds into each
+ * grid point in marker order), and the same for any thread count.
+ * Threads: ibv_stencil_set and the interpolation are parallel over markers;
+ * the spreading splits the y rows between the threads as above. */
+typedef struct ibv_stencil ibv_stencil;
+
+int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k, size_t capacity,
+                       ibv_err *err);
+/* Weights at the nm <= capacity positions X (nm x 3); refuses markers
+ * outside the walls or not finite, as the operators above. */
+int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err);
+/* U[3m+c] = (J u)_c and f[c] += (S F)_c at the positions of the last set. */
+void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double *U);
+void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[3]);
+/* Markers below which one thread does the work (measured, spread.c). */
+size_t ibv_stencil_thread_cutoff(void);
+void ibv_stencil_free(ibv_stencil *st);
 #endif
