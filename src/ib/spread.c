@@ -288,11 +288,16 @@ struct ibv_stencil {
   int *idx;  /* cap x 6 x W stored indices */
 };
 
-/* Below this many markers the operators run on one thread. Measured with
- * verify/bench_ib (valve and random markers, 2 cores): a parallel region
- * costs a few microseconds when the cores are idle, a marker about 0.1 us
- * per operator, so a few thousand markers pay for a second thread. */
-#define IBV_STENCIL_CUTOFF 4096
+/* Below this many markers the operators run on one thread. Measured on the
+ * shared 2-core machine (load 9, /tmp-style microbenchmark: set + spread +
+ * interp of random markers on 48x48x96, best of 7, 1 against 2 threads):
+ * 2 threads lost below 8192 markers with either OMP_WAIT_POLICY and won
+ * (1.0-1.5x) from 16384 on; on idle cores the crossover is far lower (a
+ * region costs microseconds, a marker about 0.5 us), but the machine is
+ * never idle, so the cut-off stays at 16384. */
+#ifndef IBV_STENCIL_CUTOFF
+#define IBV_STENCIL_CUTOFF 16384
+#endif
 size_t ibv_stencil_thread_cutoff(void) { return IBV_STENCIL_CUTOFF; }
 
 void ibv_stencil_free(ibv_stencil *st) {
