@@ -192,20 +192,16 @@ static void step_cost(const char *label, int N, size_t nm) {
  * machine state; the reference of each new-path row is its one-shot value,
  * and the IB part's reference is the fluid step (target ratio <= 1). */
 static void valve_phases(int Nvalve, int nx, int warm, int steps) {
-  ibv_design_params dp;
-  ibv_design_params_default(&dp);
-  dp.N = Nvalve;
-  ibv_law_params lp;
-  ibv_law_params_default(&lp);
-  ibv_valve_structure_params sp;
-  ibv_valve_structure_params_default(&sp);
+  ibv_valve_params vp;
+  ibv_valve_params_default(&vp);
+  vp.loaded.N = Nvalve;
   ibv_valve v;
   ibv_err e;
   char path[1024];
   const char *dir = getenv("IBV_RESULTS");
   snprintf(path, sizeof path, "%s/bench-valve-N%d.h5", dir && *dir ? dir : "verify/results", Nvalve);
   ibv_structure s;
-  if (ibv_valve_design(&v, &dp, &lp, &sp, 1, &e) || ibv_h5_write_valve(path, &v, &e) ||
+  if (ibv_valve_design(&v, &vp, &e) || ibv_h5_write_valve(path, &v, &e) ||
       ibv_structure_read(path, &s, &e)) {
     fprintf(stderr, "bench_ib valve: %s\n", e.msg);
     return;
