@@ -11,6 +11,7 @@
 
 #include "args.h"
 #include "cardio/scene.h"
+#include "fluid/fluid.h"
 #include "commands.h"
 #include "design_figures.h"
 #include "valve/h5io.h"
@@ -215,9 +216,14 @@ static int design_valve(const ibv_scene *scene, const design_args *o) {
   if (rc) fprintf(stderr, "ibvalve design: %s\n", err.msg);
   else if (!o->quiet) printf("  wrote       %s\n", o->out);
   if (!rc && o->data_dir) {
-    rc = figures_write_data(o->data_dir, &v);
+    ibv_fluid_params fp;
+    ibv_fluid_params_default(&fp);
+    figures_box box = {scene->fsi.half_width, scene->fsi.z_lo, fp.straightener_height};
+    rc = figures_write_data(o->data_dir, &v) || figures_write_paper(o->data_dir, &v, &box);
     if (!rc && !o->quiet)
-      printf("  wrote       %s/{loaded,open,vertex_maps,constitutive_curves}.dat, figures.gp\n", o->data_dir);
+      printf("  wrote       %s/{loaded,open,vertex_maps,constitutive_curves}.dat, figures.gp,\n"
+             "              %s/{annulus,leaflet0,leaflet0_columns,loaded_columns,setup}.dat, numbers.tsv\n",
+             o->data_dir, o->data_dir);
   }
   if (!rc && o->png) rc = plot_png(&v.loaded.leaflet, o->png, &v.loaded.params, o->quiet);
   ibv_valve_free(&v);

@@ -14,4 +14,16 @@ int figures_plot_loaded(const ibv_leaflet *lf, const char *png, const char *head
 /* Write loaded.dat, open.dat, vertex_maps.dat, constitutive_curves.dat and
  * figures.gp (figures/program/design-data.gp) into dir (created if needed). */
 int figures_write_data(const char *dir, const ibv_valve *v);
+
+/* The FSI box the set-up schematic is drawn in (from the scene's fsi group). */
+typedef struct figures_box {
+  double half_width;   /* L, cm */
+  double z_lo;         /* bottom of the box, cm; the box is [-L, L]^2 x [z_lo, z_lo + 4L] */
+  double straightener; /* thickness of the flow-straightener slab above z_lo, cm */
+} figures_box;
+
+/* The data of the paper's construction figures and table (make paper), into dir:
+ * annulus.dat, leaflet0.dat, leaflet0_columns.dat, loaded_columns.dat,
+ * setup.dat (with a structure) and numbers.tsv; see each file's header. */
+int figures_write_paper(const char *dir, const ibv_valve *v, const figures_box *box);
 #endif
