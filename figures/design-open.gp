@@ -3,7 +3,7 @@ set terminal pdfcairo size 6.5in,2.8in font ',9' noenhanced
 set output out.'/design-open.pdf'
 set multiplot layout 1,2
 set logscale y
-set format y '10^{%T}'
+set format y '1e%T'
 set xlabel 'Newton iteration'
 set ylabel '|F|_2 (dyn)'
 f = results.'/design-open.dat'

@@ -2,7 +2,7 @@
 set terminal pdfcairo size 5.5in,3.5in font ',8' noenhanced
 set output out.'/error-vs-time.pdf'
 set logscale xy
-set format xy '10^{%T}'
+set format xy '1e%T'
 set xlabel 'wall time (s)'
 set ylabel 'error'
 set key outside right font ',6'

@@ -3,7 +3,7 @@ set terminal pdfcairo size 6.5in,3.2in font ',8' noenhanced
 set output out.'/fluid.pdf'
 set multiplot layout 1,2
 set logscale xy
-set format xy '10^{%T}'
+set format xy '1e%T'
 set key left top font ',6'
 d = results.'/'
 set xlabel 'h (cm)'

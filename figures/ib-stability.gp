@@ -3,7 +3,7 @@ set terminal pdfcairo size 6.5in,2.8in font ',9' noenhanced
 set output out.'/ib-stability.pdf'
 set multiplot layout 1,2
 set logscale xy
-set format xy '10^{%T}'
+set format xy '1e%T'
 set xlabel 'tension T (dyn/cm)'
 set ylabel 'dt (s)'
 f = results.'/stiff-stability.dat'

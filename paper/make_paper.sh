@@ -2,13 +2,20 @@
 # make_paper.sh : rebuild every figure and table of paper/ibvalve.tex from source.
 #
 #   1. run the verification suite (SCALE=ci unless SCALE=full is set), which
-#      writes verify/results/*.dat and summary.tsv, and the benchmarks;
-#   2. design the standard valve at the paper's N = 384, draw it and write
-#      its figure data (paper/build/design384);
-#   3. run every figures/*.gp with gnuplot (results='verify/results',
+#      writes verify/results/*.dat and summary.tsv, and the benchmarks
+#      (PAPER_QUICK=1 skips this step and uses what verify/results holds);
+#   2. the lambda fit and the Windkessel recipe (build/verify/paper_inputs);
+#   3. design the standard valve at the paper's N = 384, draw it and write
+#      its figure data and numbers (paper/build/design384);
+#   4. the side-by-side table of the paper's numbers and ours
+#      (paper/paper_numbers.sh -> verify/results/paper_numbers.tsv); with
+#      FSI_BEATS=PREFIX_beats.tsv (from `ibvalve analyze PREFIX_bc.dat`) the
+#      FSI rows are filled from that run, FSI_N names its resolution;
+#   5. run every figures/*.gp with gnuplot (results='verify/results',
 #      out='figures/out'); the first line '# caption: ...' is its caption;
-#   4. turn summary.tsv and bench.tsv into LaTeX tables;
-#   5. pdflatex twice -> paper/ibvalve.pdf.
+#      the paper's figures (paper_figures below) lead, the rest follow;
+#   6. turn summary.tsv and bench.tsv into LaTeX tables;
+#   7. pdflatex twice -> paper/ibvalve.pdf.
 # A failing verification case does not stop the paper: it shows as FAIL in
 # the summary table, and the script exits non-zero at the end.
 set -u
@@ -16,12 +23,23 @@ cd "$(dirname "$0")/.."
 results=verify/results out=figures/out build=paper/build
 mkdir -p "$out" "$build"
 status=0
-make verify SCALE="${SCALE:-ci}" || { echo "make_paper: verification reported failures (see the summary table)"; status=1; }
+t0=$(date +%s)
+if [ "${PAPER_QUICK:-0}" = 1 ]; then
+  echo "make_paper: PAPER_QUICK=1, using the verification results already in $results"
+  mkdir -p "$results"; [ -f "$results/summary.tsv" ] || printf 'case\tquantity\tmeasured\tbound\tstatus\twall_s\n' > "$results/summary.tsv"
+else
+  make verify SCALE="${SCALE:-ci}" || { echo "make_paper: verification reported failures (see the summary table)"; status=1; }
+  make bench || { echo "make_paper: benchmarks failed"; status=1; }
+fi
 cp "$results/summary.tsv" "$build/summary.tsv" 2>/dev/null
-make bench || { echo "make_paper: benchmarks failed"; status=1; }
+make -s build/verify/paper_inputs && build/verify/paper_inputs > "$build/paper_inputs.txt" ||
+  { echo "make_paper: lambda fit / Windkessel recipe failed"; status=1; }
 bin/ibvalve design --N 384 --out "$build/valve_N384.h5" --png "$out/loaded_N384.png" --data "$build/design384" \
   > "$build/design_N384.txt" ||
   { echo "make_paper: design at N = 384 failed"; status=1; }
+sh paper/paper_numbers.sh paper/paper_values.tsv "$build/design384/numbers.tsv" "$results/paper-inputs.dat" 384 \
+  "$results/paper_numbers.tsv" "$build/paper_numbers.tex" "${FSI_BEATS:-}" "${FSI_N:--}" ||
+  { echo "make_paper: side-by-side table failed"; status=1; }
 
 # error against run time: one block per case, for figures/error-vs-time.gp
 cases=$(tail -n +2 "$results/error_time.tsv" 2>/dev/null | cut -f1 | awk '!seen[$0]++' | tr '\n' ' ')
@@ -31,18 +49,24 @@ for c in $cases; do
   printf '\n\n' >> "$results/error_time_blocks.dat"
 done
 
-# figures
-: > "$build/figures.tex"
+# figures: the paper's construction figures first (paper_figures.tex), then the verification figures
+paper_figures="aortic-annulus aortic-closed aortic-valve-tension aortic-valve-tangent-mod setup-schematic lambda-fit construction"
+: > "$build/figures.tex"; : > "$build/paper_figures.tex"
 for gp in figures/*.gp; do
   name=$(basename "$gp" .gp)
+  dest="$build/figures.tex"
+  case " $paper_figures " in *" $name "*) dest="$build/paper_figures.tex" ;; esac
   if gnuplot -e "results='$results'; out='$out'; cases='$cases'; design='$build/design384'" "$gp"; then
     caption=$(sed -n '1s/^# caption: //p' "$gp")
-    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/%s.pdf}\\caption{%s}\\end{figure}\n' \
-      "$out" "$name" "$caption" >> "$build/figures.tex"
+    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/%s.pdf}\\caption{%s}\\label{fig:%s}\\end{figure}\n' \
+      "$out" "$name" "$caption" "$name" >> "$dest"
   else
     echo "make_paper: figure $gp failed"; status=1
   fi
 done
+# the paper's figures in the paper's order
+: > "$build/paper_figures_ordered.tex"
+for name in $paper_figures; do grep -F "{fig:$name}" "$build/paper_figures.tex" >> "$build/paper_figures_ordered.tex"; done
 
 # tables: LaTeX-escape underscores, '%', '#', '&' and '<=' style bounds
 tex_escape() { sed -e 's/\\/\\textbackslash /g' -e 's/[{}$&#_%]/\\&/g' -e 's/\^/\\^{}/g' -e 's/~/\\~{}/g' \
@@ -64,5 +88,5 @@ sed -e 's/^/    /' "$build/design_N384.txt" > "$build/design_N384.verb" 2>/dev/n
                 pdflatex -interaction=nonstopmode -halt-on-error ../ibvalve.tex > latex.log) ||
   { echo "make_paper: pdflatex failed, see $build/latex.log"; tail -20 "$build/latex.log"; exit 1; }
 cp "$build/ibvalve.pdf" paper/ibvalve.pdf
-echo "make_paper: wrote paper/ibvalve.pdf"
+echo "make_paper: wrote paper/ibvalve.pdf and $results/paper_numbers.tsv in $(( $(date +%s) - t0 )) s"
 exit $status

@@ -222,7 +222,7 @@ static int design_valve(const ibv_scene *scene, const design_args *o) {
     rc = figures_write_data(o->data_dir, &v) || figures_write_paper(o->data_dir, &v, &box);
     if (!rc && !o->quiet)
       printf("  wrote       %s/{loaded,open,vertex_maps,constitutive_curves}.dat, figures.gp,\n"
-             "              %s/{annulus,leaflet0,leaflet0_columns,loaded_columns,setup}.dat, numbers.tsv\n",
+             "              %s/{annulus,leaflet0,leaflet0_mesh8,loaded_mesh8,setup}.dat, numbers.tsv\n",
              o->data_dir, o->data_dir);
   }
   if (!rc && o->png) rc = plot_png(&v.loaded.leaflet, o->png, &v.loaded.params, o->quiet);

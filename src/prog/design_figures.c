@@ -149,34 +149,34 @@ static FILE *open_in(const char *dir, const char *name) {
   return f;
 }
 
-/* annulus.dat: index 0 the annulus of each leaflet (x y z leaflet, one block
- * each), index 1 the three commissure columns, index 2 the commissure tips. */
+/* annulus.dat: indices 0-2 the annulus of each leaflet (x y z leaflet, each
+ * its own data set), index 3-5 the commissure columns, index 6 the tips. */
 static void write_annulus(FILE *f, const ibv_leaflet *lf) {
   fprintf(f, "# the annulus (row k = 0) and commissures of the loaded configuration, cm\n"
-             "# index 0: annulus, one block per leaflet m (columns j = m N_each .. (m+1) N_each): x y z m\n"
-             "# index 1: commissure columns j = m N_each, k = 0 .. K-1 (the Dirichlet attachment lines): x y z m\n"
-             "# index 2: commissure tips (k = K-1): x y z m\n");
+             "# index 0-2: annulus of leaflet m = 0, 1, 2 (columns j = m N_each .. (m+1) N_each): x y z m\n"
+             "# index 3-5: commissure columns j = m N_each, k = 0 .. K-1 (the Dirichlet attachment lines): x y z m\n"
+             "# index 6: commissure tips (k = K-1): x y z m\n");
   for (int m = 0; m < 3; m++) {
     for (int j = m * lf->N_each; j <= (m + 1) * lf->N_each; j++) {
       const double *x = lf->X + 3 * ibv_pt(lf, j, 0);
       fprintf(f, "%.6f %.6f %.6f %d\n", x[0], x[1], x[2], m);
     }
-    fprintf(f, "\n");
+    fprintf(f, "\n\n");
   }
-  fprintf(f, "\n");
   for (int m = 0; m < 3; m++) {
     for (int k = 0; k < lf->K; k++) {
       const double *x = lf->X + 3 * ibv_pt(lf, m * lf->N_each, k);
       fprintf(f, "%.6f %.6f %.6f %d\n", x[0], x[1], x[2], m);
     }
-    fprintf(f, "\n");
+    fprintf(f, "\n\n");
   }
-  fprintf(f, "\n");
   for (int m = 0; m < 3; m++) {
     const double *x = lf->X + 3 * ibv_pt(lf, m * lf->N_each, lf->K - 1);
     fprintf(f, "%.6f %.6f %.6f %d\n", x[0], x[1], x[2], m);
   }
 }
+
+static void write_mesh(FILE *f, const ibv_leaflet *lf, int j0, int j1, int stride);
 
 /* Mean of the values of the links at point (j,k) of leaflet 0 that carry a law:
  * circumferential links to j-1, j+1 inside the leaflet (radial = 0) or radial
@@ -194,8 +194,8 @@ static double point_mean(const ibv_leaflet *lf, const double *vals, int j, int k
   return n ? s / n : NAN;
 }
 
-/* leaflet0.dat (rows k as blocks) and leaflet0_columns.dat (columns j as
- * blocks): leaflet 0, j = 0 .. N_each, at the loaded positions, with the
+/* leaflet0.dat (rows k as blocks) and leaflet0_mesh8.dat (its every-8th
+ * curves): leaflet 0, j = 0 .. N_each, at the loaded positions, with the
  * point values the tension and modulus figures colour by. */
 static void write_leaflet0(FILE *f, FILE *fc, const ibv_valve *v, const double *gc, const double *gr) {
   const ibv_leaflet *lf = &v->loaded.leaflet;
@@ -234,28 +234,32 @@ static void write_leaflet0(FILE *f, FILE *fc, const ibv_valve *v, const double *
     }
     fprintf(f, "\n");
   }
-  fprintf(fc, "# leaflet 0 of the loaded configuration by columns: j k x y z (a blank line after each column j)\n");
-  for (int j = 0; j <= Ne; j++) {
-    for (int k = 0; k < lf->K; k++) {
-      const double *x = lf->X + 3 * ibv_pt(lf, j, k);
-      fprintf(fc, "%d %d %.8f %.8f %.8f\n", j, k, x[0], x[1], x[2]);
-    }
-    fprintf(fc, "\n");
-  }
+  write_mesh(fc, lf, 0, Ne, 8);
   free(tc);
   free(tr);
   free(sr);
 }
 
-/* loaded_columns.dat: all three leaflets by columns (j = 0 .. N, N = 0). */
-static void write_columns(FILE *f, const ibv_leaflet *lf) {
-  fprintf(f, "# loaded configuration by columns: j k x y z (a blank line after each column j = 0 .. N)\n");
-  for (int j = 0; j <= lf->N; j++) {
+/* *_mesh8.dat: every stride-th fibre (row k, and the free edge) and cross-fibre
+ * (column j) of columns j0 .. j1, each curve at full resolution and its own
+ * data set (two blank lines after each), for line overlays. */
+static void write_mesh(FILE *f, const ibv_leaflet *lf, int j0, int j1, int stride) {
+  fprintf(f, "# every %dth fibre (rows k, index by index) then every %dth cross-fibre (columns j = %d .. %d): x y z\n",
+          stride, stride, j0, j1);
+  for (int k = 0; k < lf->K; k++) {
+    if (k % stride && k != lf->K - 1) continue;
+    for (int j = j0; j <= j1; j++) {
+      const double *x = lf->X + 3 * ibv_pt(lf, j, k);
+      fprintf(f, "%.6f %.6f %.6f\n", x[0], x[1], x[2]);
+    }
+    fprintf(f, "\n\n");
+  }
+  for (int j = j0; j <= j1; j += stride) {
     for (int k = 0; k < lf->K; k++) {
       const double *x = lf->X + 3 * ibv_pt(lf, j, k);
-      fprintf(f, "%d %d %.8f %.8f %.8f\n", j, k, x[0], x[1], x[2]);
+      fprintf(f, "%.6f %.6f %.6f\n", x[0], x[1], x[2]);
     }
-    fprintf(f, "\n");
+    fprintf(f, "\n\n");
   }
 }
 
@@ -418,11 +422,11 @@ int figures_write_paper(const char *dir, const ibv_valve *v, const figures_box *
   int bad = 0;
   FILE *f;
   if ((f = open_in(dir, "annulus.dat"))) { write_annulus(f, lf); bad |= fclose(f) != 0; } else bad = 1;
-  FILE *fc = open_in(dir, "leaflet0_columns.dat");
+  FILE *fc = open_in(dir, "leaflet0_mesh8.dat");
   if ((f = open_in(dir, "leaflet0.dat")) && fc) write_leaflet0(f, fc, v, gc, gr); else bad = 1;
   if (f) bad |= fclose(f) != 0;
   if (fc) bad |= fclose(fc) != 0;
-  if ((f = open_in(dir, "loaded_columns.dat"))) { write_columns(f, lf); bad |= fclose(f) != 0; } else bad = 1;
+  if ((f = open_in(dir, "loaded_mesh8.dat"))) { write_mesh(f, lf, 0, lf->N, 8); bad |= fclose(f) != 0; } else bad = 1;
   if (v->with_structure) {
     if ((f = open_in(dir, "setup.dat"))) { write_setup(f, v, box); bad |= fclose(f) != 0; } else bad = 1;
   }

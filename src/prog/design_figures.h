@@ -23,7 +23,7 @@ typedef struct figures_box {
 } figures_box;
 
 /* The data of the paper's construction figures and table (make paper), into dir:
- * annulus.dat, leaflet0.dat, leaflet0_columns.dat, loaded_columns.dat,
+ * annulus.dat, leaflet0.dat, leaflet0_mesh8.dat, loaded_mesh8.dat,
  * setup.dat (with a structure) and numbers.tsv; see each file's header. */
 int figures_write_paper(const char *dir, const ibv_valve *v, const figures_box *box);
 #endif
