@@ -41,7 +41,7 @@ FILENAME == ARGV[4] {
     if (key ~ /^fsi:/ && beats != "" && (c in lo)) {
       ours = sprintf("%.4g-%.4g", lo[c], hi[c]); split(paper, pr, "-")
       st = (lo[c] >= pr[1] && hi[c] <= pr[2]) ? "in range" : "outside"; rel = "-"
-    } else if (key ~ /^fig:/) { ours = "not yet run"; st = "not yet run"; rel = "-"; how = "ibvalve fsi (fine grid, 3 beats)" }
+    } else if (key ~ /^fig:/) { ours = "not yet run"; st = "not yet run"; rel = "-"; n = "-"; how = "ibvalve fsi (fine grid, 3 beats)" }
     else { ours = "not yet run"; st = "not yet run"; rel = "-" }
   } else if (!(key in v)) { ours = "missing"; st = "missing"; rel = "-" }
   else {
