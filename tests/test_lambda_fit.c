@@ -46,10 +46,10 @@ START_TEST(may_newman_rates) {
      authors' Matlab fit stopped at its own tolerance) */
   ck_assert_double_eq_tol(fc.lambda, 57.46, 0.005);
   ck_assert_double_eq_tol(fr.lambda, 22.40, 0.005);
-  ck_assert_double_eq_tol(fc.lambda / IBV_COLLAGEN_LAMBDA_CIRC, 1.0, 1e-5);
-  ck_assert_double_eq_tol(fr.lambda / IBV_COLLAGEN_LAMBDA_RADIAL, 1.0, 1e-5);
+  ck_assert_double_eq_tol(fc.lambda / IBV_LAMBDA_CIRC, 1.0, 1e-5);
+  ck_assert_double_eq_tol(fr.lambda / IBV_LAMBDA_RADIAL, 1.0, 1e-5);
   /* the constants are no better a fit than ours */
-  ck_assert(ibv_exp_fit_profile(circ.E, circ.stress, circ.n, 1, IBV_COLLAGEN_LAMBDA_CIRC, NULL) >= fc.rss * (1 - 1e-12));
+  ck_assert(ibv_exp_fit_profile(circ.E, circ.stress, circ.n, 1, IBV_LAMBDA_CIRC, NULL) >= fc.rss * (1 - 1e-12));
   ck_assert(fc.r2 > 0.95 && fr.r2 > 0.99);
 }
 END_TEST

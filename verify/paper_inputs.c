@@ -7,7 +7,7 @@
  * data of specimen P35 (verify/data/may_newman_2009_P35_digitized.txt, the
  * first point of each curve replaced by (0, 0) as the authors do). We fit
  * them again (src/valve/lambda_fit.h: variable projection, global in lambda)
- * and compare with the constants the code uses (IBV_COLLAGEN_LAMBDA_*).
+ * and compare with the constants the code uses (IBV_LAMBDA_*).
  * Failure: a fitted rate more than 1e-4 (relative) from its constant, or a
  * constant whose residual is not within 1e-6 of the fit's minimum.
  *
@@ -40,7 +40,7 @@ static int lambda_case(FILE *num) {
   }
   ibv_exp_fit fit[2];
   const ibv_stress_curve *cv[2] = {&circ, &rad};
-  const double constant[2] = {IBV_COLLAGEN_LAMBDA_CIRC, IBV_COLLAGEN_LAMBDA_RADIAL};
+  const double constant[2] = {IBV_LAMBDA_CIRC, IBV_LAMBDA_RADIAL};
   const char *dir[2] = {"circ", "radial"};
   int ok = 1;
   for (int d = 0; d < 2; d++)

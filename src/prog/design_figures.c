@@ -11,7 +11,7 @@
 
 #include "valve/constitutive.h"
 #include "valve/equilibrium.h"
-#include "valve/moduli_f499232.h"
+#include "valve/moduli_diagonal.h"
 
 /* the scripts of figures/program, embedded by tools/embed.sh (Makefile) */
 extern const char ibv_embed_valve_view_gp[], ibv_embed_design_data_gp[];
@@ -266,7 +266,8 @@ static void write_mesh(FILE *f, const ibv_leaflet *lf, int j0, int j1, int strid
 /* setup.dat: the simulation set-up of paper Fig. "schematic" from the
  * structure that goes into the design file (/structure) and the FSI box. */
 static void write_setup(FILE *f, const ibv_valve *v, const figures_box *box) {
-  const ibv_valve_structure *s = &v->structure;
+  const ibv_structure *s = &v->structure;
+  const ibv_valve_parts *vp = &v->parts;
   double L = box->half_width, z0 = box->z_lo, z1 = box->z_lo + 4 * box->half_width, zs = box->z_lo + box->straightener;
   fprintf(f, "# simulation set-up: the FSI box [-L, L]^2 x [z_lo, z_lo + 4L] (L = %g, z_lo = %g cm), the flow\n"
              "# straightener slab z_lo .. z_lo + %g cm, and vertices of the design's /structure (layer 0), cm\n"
@@ -287,15 +288,15 @@ static void write_setup(FILE *f, const ibv_valve *v, const figures_box *box) {
   const int stride[3] = {4, 3, 4};
   for (int q = 0; q < 3; q++) {
     if (q == 2) { /* the meter ring first: index 4 */
-      for (size_t m = 0; m <= s->nmeter && s->nmeter; m++) {
-        const double *x = s->X + 3 * (size_t)s->meter[m % s->nmeter];
+      for (size_t m = 0; m <= vp->nmeter && vp->nmeter; m++) {
+        const double *x = s->X + 3 * (size_t)vp->meter[m % vp->nmeter];
         fprintf(f, "%.6f %.6f %.6f\n", x[0], x[1], x[2]);
       }
       fprintf(f, "\n\n");
     }
     long c = 0;
     for (size_t i = 0; i < s->n; i++) {
-      if (s->group[i] != want[q][0] && s->group[i] != want[q][1]) continue;
+      if (vp->group[i] != want[q][0] && vp->group[i] != want[q][1]) continue;
       if (c++ % stride[q]) continue;
       const double *x = s->X + 3 * i;
       fprintf(f, "%.6f %.6f %.6f\n", x[0], x[1], x[2]);
@@ -307,28 +308,28 @@ static void write_setup(FILE *f, const ibv_valve *v, const figures_box *box) {
 /* The mean tangent moduli of every law variant, from the same loaded
  * configuration (model.md §C14), by both estimators. */
 static void write_variant_moduli(FILE *f, const ibv_valve *v) {
-  for (int q = 0; ibv_law_variant_names[q]; q++) {
-    ibv_law_params lp;
+  for (int q = 0; ibv_constitutive_variant_names[q]; q++) {
+    ibv_constitutive_params lp;
     ibv_err e;
     ibv_leaflet ref;
     ibv_moduli m, m2;
-    if (ibv_law_params_variant(&lp, ibv_law_variant_names[q], &e) ||
+    if (ibv_constitutive_variant(&lp, ibv_constitutive_variant_names[q], &e) ||
         ibv_reference_from_loaded(&ref, &v->loaded.leaflet, &lp, &e))
       continue;
     if (!ibv_tangent_moduli(&ref, lp.thickness, NULL, NULL, &m, &e)) {
       fprintf(f, "modulus_circ_%s\t%.6e\tdyn/cm^2\tmean circumferential tangent modulus, law %s\n",
-              ibv_law_variant_names[q], m.circ_mean, ibv_law_variant_names[q]);
-      fprintf(f, "modulus_radial_%s\t%.6e\tdyn/cm^2\tmean radial tangent modulus, law %s\n", ibv_law_variant_names[q],
-              m.radial_mean, ibv_law_variant_names[q]);
-      fprintf(f, "modulus_ratio_%s\t%.6g\t1\tratio of the means, law %s\n", ibv_law_variant_names[q], m.ratio,
-              ibv_law_variant_names[q]);
+              ibv_constitutive_variant_names[q], m.circ_mean, ibv_constitutive_variant_names[q]);
+      fprintf(f, "modulus_radial_%s\t%.6e\tdyn/cm^2\tmean radial tangent modulus, law %s\n", ibv_constitutive_variant_names[q],
+              m.radial_mean, ibv_constitutive_variant_names[q]);
+      fprintf(f, "modulus_ratio_%s\t%.6g\t1\tratio of the means, law %s\n", ibv_constitutive_variant_names[q], m.ratio,
+              ibv_constitutive_variant_names[q]);
     }
-    if (!ibv_tangent_moduli_f499232(&ref, lp.thickness, &m2, &e)) {
-      fprintf(f, "modulus_circ_%s_f499232\t%.6e\tdyn/cm^2\tthe same by the f499232 estimator\n",
-              ibv_law_variant_names[q], m2.circ_mean);
-      fprintf(f, "modulus_radial_%s_f499232\t%.6e\tdyn/cm^2\tthe same by the f499232 estimator\n",
-              ibv_law_variant_names[q], m2.radial_mean);
-      fprintf(f, "modulus_ratio_%s_f499232\t%.6g\t1\tthe same by the f499232 estimator\n", ibv_law_variant_names[q],
+    if (!ibv_tangent_moduli_diagonal(&ref, lp.thickness, &m2, &e)) {
+      fprintf(f, "modulus_circ_%s_diagonal\t%.6e\tdyn/cm^2\tthe same by the diagonal estimator (authors' published code)\n",
+              ibv_constitutive_variant_names[q], m2.circ_mean);
+      fprintf(f, "modulus_radial_%s_diagonal\t%.6e\tdyn/cm^2\tthe same by the diagonal estimator (authors' published code)\n",
+              ibv_constitutive_variant_names[q], m2.radial_mean);
+      fprintf(f, "modulus_ratio_%s_diagonal\t%.6g\t1\tthe same by the diagonal estimator (authors' published code)\n", ibv_constitutive_variant_names[q],
               m2.ratio);
     }
     ibv_leaflet_free(&ref);
@@ -382,16 +383,16 @@ static void write_numbers(FILE *f, const ibv_valve *v, const figures_box *box) {
   NUM("tension_radial_min", "%.6e", d->radial_tension.min, "dyn", "radial link tension, min");
   NUM("tension_radial_max", "%.6e", d->radial_tension.max, "dyn", "radial link tension, max");
   NUM("tension_radial_mean", "%.6e", d->radial_tension.mean, "dyn", "radial link tension, mean");
-  NUM("strain_circ", "%.6g", v->law.strain_circ, "1", "prescribed loaded strain E_c");
-  NUM("strain_radial", "%.6g", v->law.strain_radial, "1", "prescribed loaded strain E_r");
-  NUM("lambda_circ", "%.15g", v->law.lambda_circ, "1", "exponential rate lambda_c (constant in the code)");
-  NUM("lambda_radial", "%.15g", v->law.lambda_radial, "1", "exponential rate lambda_r (constant in the code)");
-  NUM("lambda_circ_half", "%.6g", v->law.lambda_circ / 2, "1", "half-rate variant lambda_c");
-  NUM("lambda_radial_half", "%.6g", v->law.lambda_radial / 2, "1", "half-rate variant lambda_r");
-  NUM("lambda_circ_double", "%.6g", v->law.lambda_circ * 2, "1", "double-rate variant lambda_c");
-  NUM("lambda_radial_double", "%.6g", v->law.lambda_radial * 2, "1", "double-rate variant lambda_r");
-  NUM("thickness", "%.6g", v->law.thickness, "cm", "leaflet thickness h");
-  NUM("layer_spacing", "%.6g", v->structure.layer_spacing, "cm", "distance between the three layers");
+  NUM("strain_circ", "%.6g", v->constitutive.strain_circ, "1", "prescribed loaded strain E_c");
+  NUM("strain_radial", "%.6g", v->constitutive.strain_radial, "1", "prescribed loaded strain E_r");
+  NUM("lambda_circ", "%.15g", v->constitutive.lambda_circ, "1", "exponential rate lambda_c (constant in the code)");
+  NUM("lambda_radial", "%.15g", v->constitutive.lambda_radial, "1", "exponential rate lambda_r (constant in the code)");
+  NUM("lambda_circ_half", "%.6g", v->constitutive.lambda_circ / 2, "1", "half-rate variant lambda_c");
+  NUM("lambda_radial_half", "%.6g", v->constitutive.lambda_radial / 2, "1", "half-rate variant lambda_r");
+  NUM("lambda_circ_double", "%.6g", v->constitutive.lambda_circ * 2, "1", "double-rate variant lambda_c");
+  NUM("lambda_radial_double", "%.6g", v->constitutive.lambda_radial * 2, "1", "double-rate variant lambda_r");
+  NUM("thickness", "%.6g", v->constitutive.thickness, "cm", "leaflet thickness h");
+  NUM("layer_spacing", "%.6g", v->parts.layer_spacing, "cm", "distance between the three layers");
   NUM("layers", "%d", v->structure_params.layers, "1", "leaflet layers");
   NUM("annulus_length", "%.6f", ann, "cm", "3-D length of the annulus polygon (row k = 0)");
   NUM("structure_target_mesh", "%.6g", target, "cm", "target structure mesh width, half the fine fluid mesh");

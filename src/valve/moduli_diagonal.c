@@ -1,5 +1,5 @@
-/* moduli_f499232.c -- the f499232 tangent-modulus estimator (moduli_f499232.h). */
-#include "valve/moduli_f499232.h"
+/* moduli_diagonal.c -- the diagonal tangent-modulus estimator (moduli_diagonal.h). */
+#include "valve/moduli_diagonal.h"
 
 #include <string.h>
 
@@ -10,7 +10,7 @@ static double dtau(const ibv_link *link, double L) {
   return d;
 }
 
-int ibv_tangent_moduli_f499232(const ibv_leaflet *ref, double thickness, ibv_moduli *out, ibv_err *err) {
+int ibv_tangent_moduli_diagonal(const ibv_leaflet *ref, double thickness, ibv_moduli *out, ibv_err *err) {
   memset(out, 0, sizeof *out);
   if (!(thickness > 0)) return ibv_fail(err, IBV_EINPUT, "tangent moduli: thickness = %g must be > 0", thickness);
   const double *X = ref->X;
@@ -45,7 +45,7 @@ int ibv_tangent_moduli_f499232(const ibv_leaflet *ref, double thickness, ibv_mod
       if (sc != 0) { sum_c += sc; out->circ_count++; }
       if (sr != 0) { sum_r += sr; out->radial_count++; }
     }
-  if (!out->circ_count) return ibv_fail(err, IBV_EINPUT, "tangent moduli (f499232): no unknown points");
+  if (!out->circ_count) return ibv_fail(err, IBV_EINPUT, "tangent moduli (diagonal estimator): no unknown points");
   out->circ_mean = sum_c / (double)out->circ_count;
   out->radial_mean = sum_r / (double)out->radial_count;
   out->ratio = out->circ_mean / out->radial_mean;
