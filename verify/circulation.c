@@ -83,7 +83,7 @@ static int sine_case(void) {
       double t = i * dt, Q = Q0 * sin(omega * t);
       ibv_rcr_step(&w, Q, dt);
       double P = Ph * exp(-t / tau) + amp * (sin(omega * t) - omega * tau * cos(omega * t));
-      err = fmax(err, fabs(w.P_ao - (P + w.R_p * Q)) / P0);
+      err = vh_max(err, fabs(w.P_ao - (P + w.R_p * Q)) / P0);
     }
     errs[q] = err;
     double order = q ? vh_order(errs[q - 1], dts[q - 1], errs[q], dts[q]) : NAN;
@@ -115,7 +115,7 @@ static int lv_case(void) {
       return 0;
     }
     double diff = fabs(series[l].a0 - ref.a0);
-    for (int n = 0; n < 600; n++) diff = fmax(diff, fmax(fabs(series[l].a[n] - ref.a[n]), fabs(series[l].b[n] - ref.b[n])));
+    for (int n = 0; n < 600; n++) diff = vh_max(diff, vh_max(fabs(series[l].a[n] - ref.a[n]), fabs(series[l].b[n] - ref.b[n])));
     double pmax = -1e9, tmax = 0;
     for (int i = 0; i < 8000; i++) {
       double t = i * 1e-4, p = ibv_fourier_eval(&series[l], t, 599);

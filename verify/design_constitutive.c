@@ -262,7 +262,7 @@ static int open_case(void) {
       if (s->kind[k] != IBV_KIND_CROSS_LAYER) continue;
       const double *a = s->X + 3 * s->ends[2 * k], *b = s->X + 3 * s->ends[2 * k + 1];
       double L = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-      worst = fmax(worst, fabs(L - 0.022));
+      worst = vh_max(worst, fabs(L - 0.022));
     }
     w = v->t_structure;
     printf("    structure: %zu vertices, %zu springs, %zu targets; targets per layer %ld/%ld/%ld, split %ld/%ld/%ld\n",
@@ -364,7 +364,7 @@ static int tuning_case(void) {
     ibv_design d;
     ibv_err e;
     if (ibv_design_loaded(&d, &p, &e) == IBV_OK) { /* cold start: the tuned parameters alone reproduce it */
-      double mis = fmax(fabs(d.free_edge - 3.5), fabs(d.height - 1.95));
+      double mis = vh_max(fabs(d.free_edge - 3.5), fabs(d.height - 1.95));
       snprintf(q, sizeof q, "plus2mm_height_N%d_misfit_cold_start_cm", Nh);
       ok &= vh_check(cs, q, mis, "<= 1e-5", mis <= 1e-5, rep.t_total);
       ibv_design_free(&d);

@@ -120,7 +120,7 @@ static void selfconv(const ibv_leaflet *c, const ibv_leaflet *f, double norms[3]
       const double *a = c->X + 3 * ibv_pt(c, j, k), *b = f->X + 3 * ibv_pt(f, 2 * j, 2 * k);
       for (int q = 0; q < 3; q++) {
         double d = fabs(a[q] - b[q]);
-        l1 += d; l2 += d * d; linf = fmax(linf, d);
+        l1 += d; l2 += d * d; linf = vh_max(linf, d);
       }
     }
   norms[0] = l1 * c->du * c->du;

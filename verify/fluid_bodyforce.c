@@ -99,8 +99,8 @@ int main(void) {
     for (int c = 0; c < 3; c++) {
       const double *ua = ibv_fluid_velocity(fa, c), *ub = ibv_fluid_velocity(fb, c);
       for (size_t id = 0; id < ibv_grid_size(&g, c); id++) {
-        du = fmax(du, fabs(ua[id] - ub[id]));
-        um = fmax(um, fabs(ua[id]));
+        du = vh_max(du, fabs(ua[id] - ub[id]));
+        um = vh_max(um, fabs(ua[id]));
       }
     }
     const double *pa = ibv_fluid_pressure(fa), *pb = ibv_fluid_pressure(fb);
@@ -108,11 +108,11 @@ int main(void) {
     for (size_t id = 0; id < nc; id++) mean += pb[id] - pa[id] - saw[id];
     mean /= (double)nc;
     double dp = 0;
-    for (size_t id = 0; id < nc; id++) dp = fmax(dp, fabs(pb[id] - pa[id] - saw[id] - mean));
+    for (size_t id = 0; id < nc; id++) dp = vh_max(dp, fabs(pb[id] - pa[id] - saw[id] - mean));
     double db = drop(&g, pb), dd = db - drop(&g, pa) - P;
-    max_du = fmax(max_du, du / um);
-    max_dp = fmax(max_dp, dp / P);
-    max_drop = fmax(max_drop, fabs(dd) / P);
+    max_du = vh_max(max_du, du / um);
+    max_dp = vh_max(max_dp, dp / P);
+    max_drop = vh_max(max_drop, fabs(dd) / P);
     if (s % 5 == 0) printf("  %5d %8.4f %12.3e %12.3e %12.3e %10.5f\n", s, s * dt, du / um, dp / P, dd / P, db);
     if (tab) fprintf(tab, "%d %.6g %.4e %.4e %.4e %.8g %.4f\n", s, s * dt, du / um, dp / P, dd / P, db,
                      vh_now() - t0);

@@ -55,7 +55,7 @@ static inline void fc_errors(ibv_fluid *fl, fc_exact_fn f, void *ctx, double t, 
           double x[3], u[3], p;
           fc_point(g, c, i, j, k, x);
           f(x, t, u, &p, ctx);
-          e = fmax(e, fabs(a[ibv_grid_index(g, c, i, j, k)] - u[c]));
+          e = vh_max(e, fabs(a[ibv_grid_index(g, c, i, j, k)] - u[c]));
         }
   }
   *eu = e;
@@ -77,7 +77,7 @@ static inline void fc_errors(ibv_fluid *fl, fc_exact_fn f, void *ctx, double t, 
   m /= (double)np;
   me /= (double)np;
   e = 0;
-  for (size_t id = 0; id < np; id++) e = fmax(e, fabs((pp[id] - m) - (pe[id] - me)));
+  for (size_t id = 0; id < np; id++) e = vh_max(e, fabs((pp[id] - m) - (pe[id] - me)));
   free(pe);
   *ep = e;
 }

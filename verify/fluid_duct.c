@@ -138,11 +138,11 @@ static double w_error(ibv_fluid *fl, const double *ref, double *uv) {
   for (int k = 0; k < g->n[2]; k++)
     for (int j = 0; j < g->n[1]; j++)
       for (int i = 0; i < g->n[0]; i++)
-        e = fmax(e, fabs(w[ibv_grid_index(g, 2, i, j, k)] - ref[i + (size_t)g->n[0] * j]));
+        e = vh_max(e, fabs(w[ibv_grid_index(g, 2, i, j, k)] - ref[i + (size_t)g->n[0] * j]));
   double m = 0;
   for (int c = 0; c < 2; c++) {
     const double *u = ibv_fluid_velocity(fl, c);
-    for (size_t id = 0; id < ibv_grid_size(g, c); id++) m = fmax(m, fabs(u[id]));
+    for (size_t id = 0; id < ibv_grid_size(g, c); id++) m = vh_max(m, fabs(u[id]));
   }
   if (uv) *uv = m;
   return e;
@@ -173,9 +173,9 @@ int main(void) {
       memcpy(prev, ibv_fluid_velocity(fl, 2), nw * sizeof *prev);
       march(fl, h, 1);
       double res = 0; /* |w^{n+1} - w^n| / dt after one more step of dt = h */
-      for (size_t id = 0; id < nw; id++) res = fmax(res, fabs(ibv_fluid_velocity(fl, 2)[id] - prev[id]) / h);
+      for (size_t id = 0; id < nw; id++) res = vh_max(res, fabs(ibv_fluid_velocity(fl, 2)[id] - prev[id]) / h);
       free(prev);
-      resmax = fmax(resmax, res);
+      resmax = vh_max(resmax, res);
       double *ref = malloc((size_t)N * N * sizeof *ref);
       for (int j = 0; j < N; j++)
         for (int i = 0; i < N; i++)
@@ -183,7 +183,7 @@ int main(void) {
       double uv;
       e[r] = w_error(fl, ref, &uv);
       hs[r] = h;
-      uvmax = fmax(uvmax, uv);
+      uvmax = vh_max(uvmax, uv);
       free(ref);
       ibv_fluid_free(fl);
       double wall = vh_now() - t0;

@@ -113,7 +113,7 @@ int main(void) {
       st = ibv_fluid_step(fl, dt, NULL, &err);
       double En = ibv_fluid_kinetic_energy(fl);
       if (!(En <= E)) increases++;
-      Emax = fmax(Emax, En);
+      Emax = vh_max(Emax, En);
       E = En;
     }
     ibv_fluid_free(fl);

@@ -188,9 +188,9 @@ static int time_sweep(int conv, const char *label, tg_ctx *ctx, FILE *tab) {
     }
     mp /= (double)np;
     mr /= (double)np;
-    for (size_t j = 0; j < nu; j++) eu[i] = fmax(eu[i], fabs(u[j] - ur[j]));
+    for (size_t j = 0; j < nu; j++) eu[i] = vh_max(eu[i], fabs(u[j] - ur[j]));
     for (size_t j = 0; j < np; j++)
-      ep[i] = fmax(ep[i], fabs((p[j] - mp) - ((1 - wb) * pr_prev[j] + wb * pr[j] - mr)));
+      ep[i] = vh_max(ep[i], fabs((p[j] - mp) - ((1 - wb) * pr_prev[j] + wb * pr[j] - mr)));
     double ou = i ? vh_order(eu[i - 1], dts[i - 1], eu[i], dts[i]) : NAN;
     double op = i ? vh_order(ep[i - 1], dts[i - 1], ep[i], dts[i]) : NAN;
     printf("  %6d %12.4e %6.2f %12.4e %6.2f\n", S[i], eu[i], ou, ep[i], op);

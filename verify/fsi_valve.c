@@ -59,7 +59,7 @@ static run_result run(const ibv_structure *s, int nx, double dt, double t_end, F
   for (long n = 0; n < steps; n++) {
     if (ibv_fsi_step(f, &e)) { fprintf(stderr, "valve-closure (%s): %s\n", label, e.msg); ibv_fsi_free(f); return r; }
     ibv_fsi_state_get(f, &st);
-    r.cfl_max = fmax(r.cfl_max, st.cfl);
+    r.cfl_max = vh_max(r.cfl_max, st.cfl);
     if (n >= steps - tail) r.q_tail += fabs(st.Q) / (double)tail;
     if (tab && (n + 1) % every == 0)
       fprintf(tab, "%s %.5f %.6f %.6f %.6f %.4f\n", label, st.t, st.Q, st.P_ao / IBV_MMHG, st.P_lv / IBV_MMHG,

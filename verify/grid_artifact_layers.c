@@ -84,7 +84,7 @@ static int run(int N, int layers, result *r) {
   }
   const double *X = ibv_ib_positions(ib);
   r->disp = 0;
-  for (size_t m = 0; m < s.n; m++) r->disp = fmax(r->disp, fabs(X[3 * m + 2] - s.X[3 * m + 2]) / h);
+  for (size_t m = 0; m < s.n; m++) r->disp = vh_max(r->disp, fabs(X[3 * m + 2] - s.X[3 * m + 2]) / h);
   r->leak = Qint / tint;
   r->leak_rel = r->leak / ((dp / Lz) * W * W * W / (12 * mu) * Ny * h);
   r->umax = ibc_umax(fl);

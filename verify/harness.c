@@ -51,6 +51,7 @@ int vh_check(const char *case_name, const char *quantity, double measured,
              const char *bound, int pass, double wall_s) {
   /* a value recorded without a bound is information, not a passed check */
   int info = strncmp(bound, "reported", 8) == 0 || strncmp(bound, "(reported", 9) == 0;
+  if (!isfinite(measured)) info = 0, pass = 0; /* a non-finite value is never information */
   const char *status = info ? "INFO" : pass ? "PASS" : "FAIL";
   printf("  [%s] %-12s %-34s %-13.6g %-18s %.3fs\n", status, case_name, quantity, measured, bound, wall_s);
   FILE *f = append("summary.tsv");

@@ -30,7 +30,11 @@ FILE *vh_table_open(const char *case_name, const char *columns);
  * "2 +- 0.1"; `pass` is the program's own verdict. Prints the line too.
  * A bound that starts with "reported" records a value without asserting
  * anything: its status is INFO, not PASS.
- * Returns `pass` so a caller can write  ok &= vh_check(...). */
+ * A measured value that is not finite (NaN, +-inf) is a FAIL whatever `pass`
+ * and `bound` say, INFO lines included: a comparison with NaN is false both
+ * ways, so a verdict written as !(e > tol) would otherwise pass it.
+ * Returns the recorded verdict (0 for FAIL) so a caller can write
+ * ok &= vh_check(...). */
 int vh_check(const char *case_name, const char *quantity, double measured,
              const char *bound, int pass, double wall_s);
 
@@ -41,6 +45,12 @@ void vh_error_time(const char *case_name, double resolution, double error, doubl
 
 /* Record one benchmark row (reference 0 means none; ratio = value/reference). */
 void vh_bench(const char *name, double value, const char *unit, double reference);
+
+/* Maximum and minimum that propagate NaN: vh_max(e, NAN) is NaN, where
+ * fmax(e, NAN) is e (C11 F.10.9.2), which would count a NaN error as zero.
+ * Every running norm and monitored extreme in verify/ uses these. */
+static inline double vh_max(double a, double b) { return (a != a || a > b) ? a : b; }
+static inline double vh_min(double a, double b) { return (a != a || a < b) ? a : b; }
 
 /* Observed order from errors e1 at spacing h1 and e2 at h2. */
 double vh_order(double e1, double h1, double e2, double h2);

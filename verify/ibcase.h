@@ -17,6 +17,7 @@
 #include <stdlib.h>
 
 #include "fluid/fluid.h"
+#include "harness.h"
 #include "base/ibv.h"
 
 #define IBC_PI 3.14159265358979323846
@@ -47,7 +48,7 @@ static inline double ibc_umax(ibv_fluid *fl) {
   double m = 0;
   for (int c = 0; c < 3; c++) {
     const double *u = ibv_fluid_velocity(fl, c);
-    for (size_t q = 0; q < ibv_grid_size(g, c); q++) m = fmax(m, fabs(u[q]));
+    for (size_t q = 0; q < ibv_grid_size(g, c); q++) m = vh_max(m, fabs(u[q]));
   }
   return m;
 }

@@ -51,15 +51,15 @@ static moments kernel_moments(const ibv_kernel *k, int nshift) {
       m1 += d * w[m];
       m2 += d * d * w[m];
       sq += w[m] * w[m];
-      r.sym = fmax(r.sym, fabs(ibv_kernel_phi(k, d) - ibv_kernel_phi(k, -d)));
+      r.sym = vh_max(r.sym, fabs(ibv_kernel_phi(k, d) - ibv_kernel_phi(k, -d)));
     }
-    r.supp = fmax(r.supp, fabs(ibv_kernel_phi(k, s - (f - 1))) + fabs(ibv_kernel_phi(k, s - (f + k->width))));
-    r.e0 = fmax(r.e0, fabs(m0 - 1.0));
-    r.e1 = fmax(r.e1, fabs(m1));
-    r.m2lo = fmin(r.m2lo, m2);
-    r.m2hi = fmax(r.m2hi, m2);
-    r.sqlo = fmin(r.sqlo, sq);
-    r.sqhi = fmax(r.sqhi, sq);
+    r.supp = vh_max(r.supp, fabs(ibv_kernel_phi(k, s - (f - 1))) + fabs(ibv_kernel_phi(k, s - (f + k->width))));
+    r.e0 = vh_max(r.e0, fabs(m0 - 1.0));
+    r.e1 = vh_max(r.e1, fabs(m1));
+    r.m2lo = vh_min(r.m2lo, m2);
+    r.m2hi = vh_max(r.m2hi, m2);
+    r.sqlo = vh_min(r.sqlo, sq);
+    r.sqhi = vh_max(r.sqhi, sq);
   }
   return r;
 }
@@ -109,7 +109,7 @@ static void spread_identities(const ibv_kernel *k, const ibv_grid *g, double *ad
     ibv_interp_velocity(g, k, (const double *const *)u, NM, X, U, NULL);
     for (int m = 0; m < NM; m++)
       for (int c = 0; c < 3; c++)
-        *lin = fmax(*lin, fabs(U[3 * m + c] - (1.0 + c + 2.0 * X[3 * m] - X[3 * m + 1] +
+        *lin = vh_max(*lin, fabs(U[3 * m + c] - (1.0 + c + 2.0 * X[3 * m] - X[3 * m + 1] +
                                                0.5 * X[3 * m + 2])));
   }
   /* conservation on the same grid made periodic */
@@ -123,7 +123,7 @@ static void spread_identities(const ibv_kernel *k, const ibv_grid *g, double *ad
   for (int c = 0; c < 3; c++) {
     double s = 0;
     for (size_t q = 0; q < ibv_grid_size(&gp, c); q++) s += fp[c][q] * h3;
-    *cons = fmax(*cons, fabs(s - tot[c]));
+    *cons = vh_max(*cons, fabs(s - tot[c]));
     free(fp[c]);
     free(u[c]);
     free(f[c]);
@@ -154,32 +154,32 @@ int main(void) {
     if (tab)
       fprintf(tab, "%s %d %.3e %.3e %.12f %.12f %.12f %.12f %.3e %.3e %.3e %.3e %.3e %.3f\n",
               k.name, k.width, r.e0, r.e1, r.m2lo, r.m2hi, r.sqlo, r.sqhi, r.sym, adj_b, adj_s,
-              lin, fmax(cons, cons_s), wall);
+              lin, vh_max(cons, cons_s), wall);
     char q[128];
     snprintf(q, sizeof q, "%s sum phi - 1", k.name);
     ok &= vh_check(cs, q, r.e0, "<= 1e-13", r.e0 <= 1e-13, wall);
     snprintf(q, sizeof q, "%s first moment", k.name);
     ok &= vh_check(cs, q, r.e1, "<= 1e-13", r.e1 <= 1e-13, wall);
     if (!isnan(in.m2)) {
-      double e = fmax(fabs(r.m2lo - in.m2), fabs(r.m2hi - in.m2));
+      double e = vh_max(fabs(r.m2lo - in.m2), fabs(r.m2hi - in.m2));
       snprintf(q, sizeof q, "%s second moment - %.6f", k.name, in.m2);
       ok &= vh_check(cs, q, e, "<= 1e-12", e <= 1e-12, wall);
     }
     if (!isnan(in.sumsq)) {
-      double e = fmax(fabs(r.sqlo - in.sumsq), fabs(r.sqhi - in.sumsq));
+      double e = vh_max(fabs(r.sqlo - in.sumsq), fabs(r.sqhi - in.sumsq));
       double tol = id == IBV_KERNEL_IB5 ? 1e-6 : 1e-12;
       snprintf(q, sizeof q, "%s sum phi^2 - %.6f", k.name, in.sumsq);
       ok &= vh_check(cs, q, e, tol == 1e-6 ? "<= 1e-6" : "<= 1e-12", e <= tol, wall);
     }
     snprintf(q, sizeof q, "%s symmetry+support", k.name);
     ok &= vh_check(cs, q, r.sym + r.supp, "<= 1e-14", r.sym + r.supp <= 1e-14, wall);
-    double adj = fmax(adj_b, adj_s);
+    double adj = vh_max(adj_b, adj_s);
     snprintf(q, sizeof q, "%s adjoint <Ju,F>-h^3<u,SF>", k.name);
     ok &= vh_check(cs, q, adj, "<= 1e-13 rel", adj <= 1e-13, wall);
     snprintf(q, sizeof q, "%s linear field exact", k.name);
     ok &= vh_check(cs, q, lin, "<= 1e-12", lin <= 1e-12, wall);
     snprintf(q, sizeof q, "%s h^3 sum SF - sum F", k.name);
-    ok &= vh_check(cs, q, fmax(cons, cons_s), "<= 1e-12", fmax(cons, cons_s) <= 1e-12, wall);
+    ok &= vh_check(cs, q, vh_max(cons, cons_s), "<= 1e-12", vh_max(cons, cons_s) <= 1e-12, wall);
   }
   if (tab) fclose(tab);
   return ok ? 0 : 1;

@@ -123,7 +123,7 @@ int main(void) {
       hs[q] = 1.0 / Ns[q];
       um[q] = r.umax;
       dr[q] = fabs(r.drift);
-      worst = fmax(worst, rel);
+      worst = vh_max(worst, rel);
       re[q] = rel;
       wall += r.wall;
       printf("%-5s %5d %10.6f %12.8f %12.8f %10.3e %10.3e %11.3e %7.2f\n", kernels[kk], Ns[q],

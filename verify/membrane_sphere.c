@@ -83,8 +83,8 @@ static double relax_to_equilibrium(ibv_structure *s, const int *faces, size_t nf
     double lam = fg / gg;
     for (size_t q = 0; q < 3 * n; q++) {
       double r = F[q] - lam * G[q];
-      fbig = fmax(fbig, fabs(F[q]));
-      rmax = fmax(rmax, fabs(r));
+      fbig = vh_max(fbig, fabs(F[q]));
+      rmax = vh_max(rmax, fabs(r));
       s->X[q] += a * r;
     }
     res = rmax / fbig;
@@ -220,7 +220,7 @@ int main(void) {
       re[kk][q] = fabs(r.dp / r.dp_exact - 1);
       um[kk][q] = r.umax;
       dr[kk][q] = fabs(r.drift);
-      worst = fmax(worst, re[kk][q]);
+      worst = vh_max(worst, re[kk][q]);
       wall[kk] += r.wall;
       printf("%-5s %4d %9.6f %3d %7zu %11.7f %11.7f %10.3e %10.3e %11.3e %7.2f  (equilibrium residual %.1e)\n",
              kernels[kk], Ns[q], hs[q], r.level, r.markers, r.dp, r.dp_exact, re[kk][q], r.umax,

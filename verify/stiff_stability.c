@@ -79,7 +79,7 @@ static int trial(double T, double dt, int *steps, double *egrow, char *msg) {
       snprintf(msg, 1024, "%s", err.msg);
       break;
     }
-    *egrow = fmax(*egrow, ibv_ib_energy(ib) / E0);
+    *egrow = vh_max(*egrow, ibv_ib_energy(ib) / E0);
   }
   ibv_ib_free(ib);
   ibv_structure_free(&s);
@@ -136,8 +136,8 @@ int main(void) {
     char name[96];
     snprintf(name, sizeof name, "T=%g dt_max/dt_est", T);
     ok &= vh_check(cs, name, dtmax / est, "in [1, 30]", dtmax / est >= 1 && dtmax / est <= 30, wall);
-    rmin = fmin(rmin, dtmax / est);
-    rmax = fmax(rmax, dtmax / est);
+    rmin = vh_min(rmin, dtmax / est);
+    rmax = vh_max(rmax, dtmax / est);
     snprintf(name, sizeof name, "T=%g guard silent at 0.8 dt_max", T);
     ok &= vh_check(cs, name, stb, "0, energy <= 2 E0", stb == IBV_OK && egb <= 2.0, wall);
     snprintf(name, sizeof name, "T=%g guard fires at 1.25 dt_max", T);

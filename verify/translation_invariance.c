@@ -79,7 +79,7 @@ static int run(const ibv_kernel *k, const double d[3], double *X, double *area) 
 
 static double maxdiff(const double *A, const double *B, double h) {
   double m = 0;
-  for (int q = 0; q < 3 * NTH * NZ; q++) m = fmax(m, fabs(A[q] - B[q]) / h);
+  for (int q = 0; q < 3 * NTH * NZ; q++) m = vh_max(m, fabs(A[q] - B[q]) / h);
   return m;
 }
 
@@ -104,9 +104,9 @@ int main(void) {
       double f = 0.1 * q - 0.05;
       double df[3] = {f * h, (q % 2 ? 0.37 * f : 0.0) * h, (q % 3 ? 0.0 : 0.5) * h};
       if (run(&k, df, X1, &A1)) return 1;
-      Dfrac = fmax(Dfrac, maxdiff(X0, X1, h));
-      Amin = fmin(Amin, A1);
-      Amax = fmax(Amax, A1);
+      Dfrac = vh_max(Dfrac, maxdiff(X0, X1, h));
+      Amin = vh_min(Amin, A1);
+      Amax = vh_max(Amax, A1);
     }
     double wall = vh_now() - t0, Asp = (Amax - Amin) / A0;
     printf("%-10s %12.3e %14.3e %14.3e %7.2f\n", k.name, Dint, Dfrac, Asp, wall);
