@@ -16,9 +16,14 @@
  * Expected: velocity second order in max norm (refining h and dt together, CFL 0.4), asserted
  * for centred convection; the default upwind-biased scheme is run too and its (pre-asymptotic)
  * orders reported, see the comment in main();
- * pressure, by the incremental projection's artificial Neumann condition at the walls, has
- * a numerical boundary layer that makes its max-norm error first order near walls (e.g.
- * Guermond, Minev & Shen, CMAME 2006); its order is reported, with the bound >= 0.9.
+ * pressure: the incremental projection's artificial Neumann condition at the walls leaves a
+ * numerical boundary layer, which in the standard (non-rotational) form makes the max-norm
+ * pressure error first order (Guermond, Minev & Shen, CMAME 2006); with the rotational
+ * correction used here (fluid.h) the layer is weaker, and what this case measures is second
+ * order: finest-pair orders 1.98 (centred) and 2.28 (upwind3, still pre-asymptotic: 2.61 on
+ * the pair before) for N = 16, 32, 64. The bound asserted is the scheme's design order 2
+ * minus the margin 0.2 used for the velocity: >= 1.8 for both schemes, so a return of the
+ * first-order boundary layer (which a bound of 0.9 would have let through) fails.
  * rho = 1, mu = 0.05, T = 0.25, grids N x N x N/2 with N = 16, 32, 64 (128 under SCALE=full). */
 #include <string.h>
 
@@ -183,13 +188,13 @@ int main(void) {
    * O(h^2) error at these resolutions: its pairwise velocity orders are 1.76, 1.47, 1.80 for
    * N = 16 -> 32 -> 64 -> 128 -- pre-asymptotic, printed and tabulated but not asserted. What is
    * asserted for it is that its error does not exceed the centred scheme's on the finest grid,
-   * and the pressure bound. */
+   * and the pressure order. */
   double ou = vh_order(r[0][k - 1].eu, r[0][k - 1].h, r[0][k].eu, r[0][k].h);
   double op = vh_order(r[0][k - 1].ep, r[0][k - 1].h, r[0][k].ep, r[0][k].h);
   ok &= vh_check("mms-walls", "order u Linf, finest pair (centred)", ou, ">= 1.8", ou >= 1.8, wall);
-  ok &= vh_check("mms-walls", "order p Linf, finest pair (centred)", op, ">= 0.9 (walls)", op >= 0.9, wall);
+  ok &= vh_check("mms-walls", "order p Linf, finest pair (centred)", op, ">= 1.8", op >= 1.8, wall);
   double opu = vh_order(r[1][k - 1].ep, r[1][k - 1].h, r[1][k].ep, r[1][k].h);
-  ok &= vh_check("mms-walls", "order p Linf, finest pair (upwind3)", opu, ">= 0.9 (walls)", opu >= 0.9, wall);
+  ok &= vh_check("mms-walls", "order p Linf, finest pair (upwind3)", opu, ">= 1.8", opu >= 1.8, wall);
   double ratio = r[1][k].eu / r[0][k].eu;
   ok &= vh_check("mms-walls", "err u upwind3 / centred, finest", ratio, "<= 1", ratio <= 1, wall);
   return ok ? 0 : 1;
