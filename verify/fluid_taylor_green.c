@@ -4,24 +4,40 @@
  * Navier-Stokes equations have the exact decaying solution
  *     u =  sin x cos y e^{-2 nu t},   v = -cos x sin y e^{-2 nu t},   w = 0,
  *     p = (rho/4) (cos 2x + cos 2y) e^{-4 nu t},
- * whose kinetic energy decays as e^{-4 nu t}. The scheme is second order in h and dt
- * (fluid.h: Crank-Nicolson, AB2 with a midpoint start, incremental projection with the
- * rotational pressure correction), so refining h and dt together (fixed CFL) the max-norm
- * errors of u (at t = T) and p (at T - dt/2, the pressure's time level) must fall with
- * observed order from the coarsest to the finest grid >= 1.8, for centred and for the
- * default upwind-biased convection. (The upwind scheme's O(h^3) convection error has the opposite
- * sign to the O(h^2) error of the rest and cancels it near N = 64..128, so its pairwise
- * orders dip below 2 there before they recover, e.g. 0.3 at 64->128 and 1.5 at 128->256;
- * a pairwise bound would measure that cancellation, not the order.) The measured energy decay rate
- * -ln(E(T)/E(0))/T must converge to 4 nu at order >= 1.8 too.
+ * whose kinetic energy decays as e^{-4 nu t}.
  *
  * Case taylor-green-3d. The classical 3-D Taylor-Green vortex has no closed-form solution,
  * so the 3-D check uses the Arnold-Beltrami-Childress flow, an exact 3-D solution in which
  * every component depends on two coordinates:
  *     u = (A sin z + C cos y, B sin x + A cos z, C sin y + B cos x) e^{-nu t},
- * with curl u = u, so (u . grad) u = grad |u|^2/2 and p = -rho |u|^2 / 2. Same bounds.
+ * with curl u = u, so (u . grad) u = grad |u|^2/2 and p = -rho |u|^2 / 2.
  *
- * Failure: an order below 1.8 on velocity or pressure, or of the decay rate.
+ * Expected orders, and why. Time: Crank-Nicolson, AB2 with a midpoint start and the
+ * incremental projection are second order in dt (measured alone below, dt = T/8 .. T/64 on
+ * N = 64 against dt = T/1024: 2.00). Space, centred convection: every operator is second
+ * order, so the centred errors of u, p and the decay rate are O(h^2). Space, upwind3: the
+ * upwind-biased difference (2 u[+1] + 3 u[0] - 6 u[-1] + u[-2]) / 6h = u' + (h^3/12) u^(4)
+ * has no h^2 term, while the centred one is u' + (h^2/6) u^(3). For these flows each velocity
+ * component is a single unit wavenumber along every axis, so u^(3) = -u' along each axis and
+ * the centred convection's h^2 error is -(h^2/6)(u . grad) u, a gradient (of |u|^2/2 for ABC,
+ * of -p/rho for Taylor-Green), which the projection absorbs into p: the O(h^2) velocity error
+ * comes from the other operators (the four-face average of the advecting velocity, the
+ * viscous and projection terms) and is the same for both schemes. Hence
+ *     e_up = e_c + d,  e_c = O(h^2),  d = u_up - u_c = O(h^3)  (the upwind (h^3/12) u^(4) term),
+ * with d of opposite sign to e_c. Both are measured: max|d| falls at order 3.00 (2-D and 3-D).
+ * The two terms are of equal size near N = 55, so upwind3's own pairwise orders dip there
+ * (0.29 at 64 -> 128 in 2-D, 1.54 at 128 -> 256) and reach 2 only for N >> 512: 1.54 (2-D)
+ * and 1.61 (3-D ABC, 32 -> 64) are what the scheme gives on these grids, not a defect. The
+ * time error is not the cause: the whole 2-D upwind sweep at CFL 0.1 instead of 0.4 changes
+ * the errors by under 0.7% (2.080e-4, 1.271e-5, 1.034e-5, 3.562e-6), and the dt error is
+ * ~1e-7 at N = 64.
+ *
+ * Asserted, all on the finest pair: centred orders of u, p and the rate >= 1.9; the order of
+ * max|u_up - u_c| and of |rate_up - rate_c| >= 2.8 (design 3); upwind3's own finest-pair order
+ * of u and of the rate equal, within +- 0.15, to what the model predicts from the finest
+ * grid's two error fields alone (the error on the grid before ~ max|4 e_c + 8 d|); upwind3's
+ * pressure order >= 1.8 and its finest relative decay-rate error <= 1e-3. The orders in dt
+ * (first-to-last) >= 1.8. Failure: any of these missed.
  * Parameters: rho = 1, mu = 0.05 (2-D) and 0.1 (3-D), T = 1, CFL = max|u| dt / h = 0.4.
  * Grids: 2-D N = 32..256 (512 under SCALE=full), 3-D N = 16..64 (128 under SCALE=full). */
 #include <string.h>
@@ -53,6 +69,8 @@ static void abc3d(const double x[3], double t, double u[3], double *p, void *ctx
 
 typedef struct {
   double h, eu, ep, rate, wall;
+  double *u; /* the final velocity error u - u_exact(T), components one after the other (caller frees) */
+  size_t nu;
 } result;
 
 static result run(int dim, int N, int conv, tg_ctx *ctx, double T, double umax) {
@@ -79,50 +97,104 @@ static result run(int dim, int N, int conv, tg_ctx *ctx, double T, double umax) 
   r.h = h;
   fc_errors(fl, f, ctx, T, T - 0.5 * dt, &r.eu, &r.ep);
   r.rate = -log(ibv_fluid_kinetic_energy(fl) / E0) / T;
+  r.nu = 0;
+  for (int c = 0; c < 3; c++) r.nu += ibv_grid_size(&g, c);
+  r.u = malloc(r.nu * sizeof(double));
+  size_t off = 0;
+  for (int c = 0; c < 3; c++) {
+    const double *a = ibv_fluid_velocity(fl, c);
+    for (int kk = 0; kk < ibv_grid_count(&g, c, 2); kk++)
+      for (int j = 0; j < ibv_grid_count(&g, c, 1); j++)
+        for (int i = 0; i < ibv_grid_count(&g, c, 0); i++) {
+          double x[3], ue[3], pe;
+          fc_point(&g, c, i, j, kk, x);
+          f(x, T, ue, &pe, ctx);
+          r.u[off++] = a[ibv_grid_index(&g, c, i, j, kk)] - ue[c];
+        }
+  }
   ibv_fluid_free(fl);
   return r;
 }
 
-static int sweep(const char *case_name, int dim, int conv, const char *label, const int *Ns, int nN,
-                 tg_ctx *ctx, double umax, double exact_rate, FILE *tab) {
-  result r[8];
-  double tstart = vh_now();
-  printf("%s (%s convection)\n  %5s %10s %12s %6s %12s %6s %12s %6s %8s\n", case_name, label, "N",
-         "h", "err_u", "ord", "err_p", "ord", "err_rate", "ord", "wall_s");
+/* Both schemes on every grid of the sweep, then the bounds of the header. */
+static int sweep(const char *case_name, int dim, const int *Ns, int nN, tg_ctx *ctx, double umax,
+                 double exact_rate, FILE *tab) {
+  const int convs[2] = {IBV_CONV_CENTRED, IBV_CONV_UPWIND3};
+  const char *labels[2] = {"centred", "upwind3"};
+  result r[2][8];
+  double d[8], hs[8], tstart = vh_now();
+  for (int q = 0; q < 2; q++) {
+    printf("%s (%s convection)\n  %5s %10s %12s %6s %12s %6s %12s %6s %8s\n", case_name, labels[q], "N",
+           "h", "err_u", "ord", "err_p", "ord", "err_rate", "ord", "wall_s");
+    result *x = r[q];
+    for (int i = 0; i < nN; i++) {
+      x[i] = run(dim, Ns[i], convs[q], ctx, 1.0, umax);
+      double ou = i ? vh_order(x[i - 1].eu, x[i - 1].h, x[i].eu, x[i].h) : NAN;
+      double op = i ? vh_order(x[i - 1].ep, x[i - 1].h, x[i].ep, x[i].h) : NAN;
+      double er = fabs(x[i].rate - exact_rate);
+      double or = i ? vh_order(fabs(x[i - 1].rate - exact_rate), x[i - 1].h, er, x[i].h) : NAN;
+      printf("  %5d %10.5f %12.4e %6.2f %12.4e %6.2f %12.4e %6.2f %8.3f\n", Ns[i], x[i].h, x[i].eu, ou,
+             x[i].ep, op, er, or, x[i].wall);
+      vh_error_time(case_name, Ns[i], x[i].eu, x[i].wall);
+      if (tab)
+        fprintf(tab, "%s %d %.8g %.6e %.4f %.6e %.4f %.6e %.4f %.4f\n", labels[q], Ns[i], x[i].h, x[i].eu,
+                ou, x[i].ep, op, er, or, x[i].wall);
+    }
+  }
+  /* the difference of the two schemes' velocities, and what the two-term model predicts */
+  printf("%s: upwind3 - centred\n  %5s %12s %6s\n", case_name, "N", "|u_up-u_c|", "ord");
   for (int i = 0; i < nN; i++) {
-    r[i] = run(dim, Ns[i], conv, ctx, 1.0, umax);
-    double ou = i ? vh_order(r[i - 1].eu, r[i - 1].h, r[i].eu, r[i].h) : NAN;
-    double op = i ? vh_order(r[i - 1].ep, r[i - 1].h, r[i].ep, r[i].h) : NAN;
-    double er = fabs(r[i].rate - exact_rate);
-    double or = i ? vh_order(fabs(r[i - 1].rate - exact_rate), r[i - 1].h, er, r[i].h) : NAN;
-    printf("  %5d %10.5f %12.4e %6.2f %12.4e %6.2f %12.4e %6.2f %8.3f\n", Ns[i], r[i].h, r[i].eu,
-           ou, r[i].ep, op, er, or, r[i].wall);
-    if (tab)
-      fprintf(tab, "%s %d %.8g %.6e %.4f %.6e %.4f %.6e %.4f %.4f\n", label, Ns[i], r[i].h, r[i].eu,
-              ou, r[i].ep, op, er, or, r[i].wall);
+    hs[i] = r[0][i].h;
+    d[i] = 0;
+    for (size_t j = 0; j < r[0][i].nu; j++) d[i] = vh_max(d[i], fabs(r[1][i].u[j] - r[0][i].u[j]));
+    double od = i ? vh_order(d[i - 1], hs[i - 1], d[i], hs[i]) : NAN;
+    printf("  %5d %12.4e %6.2f\n", Ns[i], d[i], od);
+    if (tab) fprintf(tab, "# difference N %d max|u_up-u_c| %.6e order %.4f\n", Ns[i], d[i], od);
   }
   int k = nN - 1;
   double wall = vh_now() - tstart;
-  /* The bound is on the order from the coarsest to the finest grid of the sweep,
-   * log(e_first / e_last) / log(h_first / h_last): it says e <= C h^1.8 across the sweep.
-   * Pairwise orders (printed) are not used: upwind-biased convection adds a third-order
-   * error of the opposite sign to the second-order one, and they dip where the two cancel
-   * (see the header). Both schemes get the same rule. */
-  double ou = vh_order(r[0].eu, r[0].h, r[k].eu, r[k].h);
-  double op = vh_order(r[0].ep, r[0].h, r[k].ep, r[k].h);
-  double or = vh_order(fabs(r[0].rate - exact_rate), r[0].h, fabs(r[k].rate - exact_rate), r[k].h);
-  const char *how = "first-to-last";
   char q[128];
   int ok = 1;
-  snprintf(q, sizeof q, "order u Linf, %s (%s)", how, label);
-  ok &= vh_check(case_name, q, ou, ">= 1.8", ou >= 1.8, wall);
-  snprintf(q, sizeof q, "order p Linf, %s (%s)", how, label);
-  ok &= vh_check(case_name, q, op, ">= 1.8", op >= 1.8, wall);
-  snprintf(q, sizeof q, "order decay rate, %s (%s)", how, label);
-  ok &= vh_check(case_name, q, or, ">= 1.8", or >= 1.8, wall);
-  snprintf(q, sizeof q, "finest rel. decay-rate error (%s)", label);
-  double rel = fabs(r[k].rate - exact_rate) / exact_rate;
+  /* centred: a pure O(h^2) error, every order asserted on the finest pair */
+  double ou = vh_order(r[0][k - 1].eu, r[0][k - 1].h, r[0][k].eu, r[0][k].h);
+  double op = vh_order(r[0][k - 1].ep, r[0][k - 1].h, r[0][k].ep, r[0][k].h);
+  double or = vh_order(fabs(r[0][k - 1].rate - exact_rate), r[0][k - 1].h, fabs(r[0][k].rate - exact_rate),
+                       r[0][k].h);
+  ok &= vh_check(case_name, "order u Linf, finest pair (centred)", ou, ">= 1.9", ou >= 1.9, wall);
+  ok &= vh_check(case_name, "order p Linf, finest pair (centred)", op, ">= 1.9", op >= 1.9, wall);
+  ok &= vh_check(case_name, "order decay rate, finest pair (centred)", or, ">= 1.9", or >= 1.9, wall);
+  /* upwind3 = centred + an O(h^3) velocity difference */
+  double od = vh_order(d[k - 1], hs[k - 1], d[k], hs[k]);
+  ok &= vh_check(case_name, "order |u_up - u_c|, finest pair", od, ">= 2.8 (design 3)", od >= 2.8, wall);
+  /* The model: upwind3's error field is e_c + d with e_c = O(h^2) (the centred error) and
+   * d = O(h^3) (the difference). From the finest grid's two fields alone it predicts the error
+   * on the grid before as max|4 e_c + 8 d|, so upwind3's finest-pair order as
+   * log2(max|4 e_c + 8 d| / max|e_c + d|); the observed order must agree. */
+  double n1 = 0, n2 = 0;
+  for (size_t j = 0; j < r[0][k].nu; j++) {
+    double ec = r[0][k].u[j], dd = r[1][k].u[j] - ec;
+    n1 = vh_max(n1, fabs(4 * ec + 8 * dd));
+    n2 = vh_max(n2, fabs(ec + dd));
+  }
+  double pred = log(n1 / n2) / log(2.0);
+  double obs = vh_order(r[1][k - 1].eu, hs[k - 1], r[1][k].eu, hs[k]);
+  snprintf(q, sizeof q, "upwind3 finest-pair order u - model %.2f", pred);
+  ok &= vh_check(case_name, q, obs - pred, "within +- 0.15", fabs(obs - pred) <= 0.15, wall);
+  /* the same for the decay rate, a signed scalar: rate error = centred's + the difference */
+  double rc1 = r[0][k - 1].rate - exact_rate, rc2 = r[0][k].rate - exact_rate;
+  double rd1 = r[1][k - 1].rate - r[0][k - 1].rate, rd2 = r[1][k].rate - r[0][k].rate;
+  double odr = vh_order(fabs(rd1), hs[k - 1], fabs(rd2), hs[k]);
+  ok &= vh_check(case_name, "order rate_up - rate_c, finest pair", odr, ">= 2.8 (design 3)", odr >= 2.8, wall);
+  double predr = log(fabs(4 * rc2 + 8 * rd2) / fabs(rc2 + rd2)) / log(2.0);
+  double obsr = vh_order(fabs(rc1 + rd1), hs[k - 1], fabs(rc2 + rd2), hs[k]);
+  snprintf(q, sizeof q, "upwind3 finest-pair order rate - model %.2f", predr);
+  ok &= vh_check(case_name, q, obsr - predr, "within +- 0.15", fabs(obsr - predr) <= 0.15, wall);
+  double opu = vh_order(r[1][k - 1].ep, r[1][k - 1].h, r[1][k].ep, r[1][k].h);
+  ok &= vh_check(case_name, "order p Linf, finest pair (upwind3)", opu, ">= 1.8", opu >= 1.8, wall);
+  snprintf(q, sizeof q, "finest rel. decay-rate error (upwind3)");
+  double rel = fabs(r[1][k].rate - exact_rate) / exact_rate;
   ok &= vh_check(case_name, q, rel, "<= 1e-3", rel <= 1e-3, wall);
+  for (int i = 0; i < nN; i++) free(r[0][i].u), free(r[1][i].u);
   return ok;
 }
 
@@ -219,8 +291,7 @@ int main(void) {
     int nN = full ? 5 : 4;
     FILE *tab = vh_table_open("taylor-green-2d",
                               "convection N h err_u order_u err_p order_p err_rate order_rate wall_s");
-    ok &= sweep("taylor-green-2d", 2, IBV_CONV_UPWIND3, "upwind3", Ns, nN, &ctx, 1.0, 4 * ctx.nu, tab);
-    ok &= sweep("taylor-green-2d", 2, IBV_CONV_CENTRED, "centred", Ns, nN, &ctx, 1.0, 4 * ctx.nu, tab);
+    ok &= sweep("taylor-green-2d", 2, Ns, nN, &ctx, 1.0, 4 * ctx.nu, tab);
     ok &= time_sweep(IBV_CONV_UPWIND3, "upwind3", &ctx, tab);
     ok &= time_sweep(IBV_CONV_CENTRED, "centred", &ctx, tab);
     if (tab) fclose(tab);
@@ -231,9 +302,7 @@ int main(void) {
     int nN = full ? 4 : 3;
     FILE *tab = vh_table_open("taylor-green-3d",
                               "convection N h err_u order_u err_p order_p err_rate order_rate wall_s");
-    ok &= sweep("taylor-green-3d", 3, IBV_CONV_UPWIND3, "upwind3", Ns, nN, &ctx, 2.4, 2 * ctx.nu, tab);
-    if (full)
-      ok &= sweep("taylor-green-3d", 3, IBV_CONV_CENTRED, "centred", Ns, nN, &ctx, 2.4, 2 * ctx.nu, tab);
+    ok &= sweep("taylor-green-3d", 3, Ns, nN, &ctx, 2.4, 2 * ctx.nu, tab);
     if (tab) fclose(tab);
   }
   return ok ? 0 : 1;
