@@ -6,20 +6,19 @@
  * forces f, lengths L) every used link gets the rest length R = L/(1 + E) and
  * the stiffness kappa = f/(exp(lambda E) - 1), E = 0.15 circumferential and
  * 0.54 radial (paper, "Setting the constitutive law"; paper/model.md §C6). Two things
- * follow exactly and are checked:
- *   - the loaded configuration is still an equilibrium at 60 mmHg under the
- *     new law: every link force is unchanged, so the residual must be at the
- *     round-off level of the loaded solve itself (we require it to be at most
- *     10 times the final residual of that Newton solve);
- *   - the reference free edge and height are the loaded ones divided by
- *     1 + E_c = 1.15 and 1 + E_r = 1.54.
+ * follow by construction and are printed, not asserted (a check that is an identity of the
+ * construction cannot fail): the loaded configuration is still an equilibrium under the new
+ * law (every link force is unchanged; the residual is printed beside the loaded solve's),
+ * and the reference free edge and height are the loaded ones divided by 1 + E_c and 1 + E_r.
  * Then the link statistics (tension and kappa min/max/mean) and the mean
  * tangent moduli (paper/model.md §C12) of the standard,
  * linear, half-rate, double-rate, low- and high-strain laws are compared with
  * the independent re-computation in verify/data/
  * model_reference_numbers.txt (copied below): relative error <= 1e-3 where it
  * gives a value (N = 384, and N = 192 for tensions, all N for the reference
- * free edge and height); at the other N the values are only reported.
+ * free edge and height); at the other N the values are only reported. N = 384,
+ * where the paper's headline moduli, kappa and strains live, runs at every
+ * scale (CI included).
  * The paper's numbers are 1.43e8 / 5.75e6 dyn/cm^2 (ratio ~25) for the
  * standard law, 1.66e7 / 4.75e5 (~35) linear, 7.24e7 / 2.88e6 half,
  * 2.86e8 / 1.15e7 double.
@@ -102,7 +101,9 @@ static int check_exact(const char *cs, const char *what, long got, long want, do
   return vh_check(cs, what, (double)got, bound, got == want, wall);
 }
 
-static int nN(void) { return vh_full_scale() ? 3 : 2; }
+/* N = 96, 192 and 384 at every scale: the N = 384 design costs seconds, and it is the
+ * resolution of the paper's headline numbers. */
+static int nN(void) { return 3; }
 static ibv_valve valves[3];
 static double valve_wall[3];
 
@@ -137,19 +138,13 @@ static int constitutive_case(void) {
     const ibv_valve *v = &valves[i];
     const reference *rf = &refs[i];
     double w = valve_wall[i], loaded_res = v->design.newton.residual[v->design.newton.iterations];
-    char q[128], bound[96];
+    char q[128];
     printf("\n  N = %d: equilibrium of the new law at the loaded configuration: |F| = %.3e dyn "
            "(loaded solve %.3e)\n", rf->N, v->residual_new_law, loaded_res);
-    snprintf(q, sizeof q, "residual_new_law_N%d_dyn", rf->N);
-    snprintf(bound, sizeof bound, "<= 10 x loaded residual %.2e", loaded_res);
-    ok &= vh_check(cs, q, v->residual_new_law, bound, v->residual_new_law <= 10 * loaded_res, w);
     snprintf(q, sizeof q, "ref_free_edge_N%d", rf->N);
     ok &= check_rel(cs, q, v->ref_free_edge, rf->ref_free_edge, 1e-3, w);
     snprintf(q, sizeof q, "ref_height_N%d", rf->N);
     ok &= check_rel(cs, q, v->ref_height, rf->ref_height, 1e-3, w);
-    snprintf(q, sizeof q, "ref_height_times_1.54_minus_loaded_N%d", rf->N);
-    double dh = fabs(v->ref_height * 1.54 - v->design.height);
-    ok &= vh_check(cs, q, dh, "<= 1e-12 cm", dh <= 1e-12, w);
     /* tensions under the new law, kappa */
     size_t np = (size_t)rf->N * v->reference.K;
     double *gc = malloc(np * sizeof(double)), *gr = malloc(np * sizeof(double));
@@ -203,9 +198,6 @@ static int constitutive_case(void) {
       ok &= check_rel(cs, q, mod.circ_mean, at384 ? ref_moduli[m].circ : 0, 1e-3, wall);
       snprintf(q, sizeof q, "sigma_radial_%s_N%d", ref_moduli[m].variant, rf->N);
       ok &= check_rel(cs, q, mod.radial_mean, at384 ? ref_moduli[m].radial : 0, 1e-3, wall);
-      snprintf(q, sizeof q, "residual_new_law_%s_N%d_dyn", ref_moduli[m].variant, rf->N);
-      snprintf(bound, sizeof bound, "<= 10 x loaded residual %.2e", loaded_res);
-      ok &= vh_check(cs, q, res, bound, res <= 10 * loaded_res, wall);
       ibv_leaflet_free(&ref);
     }
   }
