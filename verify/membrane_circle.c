@@ -9,12 +9,12 @@
  *
  * Exact solution. The membrane in equilibrium with a fluid at rest: u = 0 and
  * a pressure jump across it given by Laplace's law  [p] = T/R, T the tension
- * (force per length). For the discrete structure the same statement is the
- * virtual-work identity for a uniform dilation X -> (1+e)X:
- *     [p] dV = dE   =>   [p] = sum_e tau_e L_e / (2 V),
- * with tau_e L_e summed over the springs and V = A L_z the enclosed volume;
- * for a circle this is T/R with T = sum tau L / (2 pi R L_z). The springs
- * are scaled so that T = 1 dyn/cm, [p] = 4 dyn/cm^2.
+ * (force per length). The springs are scaled so that T = 1 dyn/cm at R = 1/4:
+ * [p] = 4 dyn/cm^2. Zero-rest-length springs have tension proportional to
+ * length, so as the membrane leaks and shrinks T and R shrink together and
+ * T/R stays 4 exactly; the reference is the analytic 4, not the polygon's
+ * virtual-work jump sum tau L / (2V) (~ T/(R cos(pi/n_theta)), printed as
+ * dp_polygon), whose own polygon error an order check would only measure.
  *
  * What is measured, at t = 0.2 s (dt = 2e-3 s), for IB_4 and IB_5 and
  * h = 1/32, 1/64, 1/128:
@@ -24,14 +24,17 @@
  *   drift the enclosed-area change per unit time, (A(t) - A(0))/(A(0) t):
  *         the IB membrane leaks because the interpolated velocity field is
  *         not exactly divergence-free.
- * Expected: [p] to 1e-3 relative at every h, converging at least first
- * order (observed: second; the interior pressure is constant up to the
- * smeared band); spurious velocity and drift first order
- * in h (the IB method's known O(h) error at a sharp interface; Peskin 2002,
- * Mori 2008); the check is an observed slope >= 0.7 over the three grids.
+ * Expected and asserted: [p] = T/R to 2e-4 relative on every grid. The jump
+ * error does not converge with h (measured 5.6e-5, 1e-7, 6.5e-6 for IB_4 and
+ * 2.2e-5, 9.0e-6, 8.8e-6 for IB_5: a floor set by the unfinished relaxation
+ * at t = 0.2 s, not by h), so no order is asserted for it. Spurious velocity
+ * and drift are first order in h (the IB method's known O(h) error at a sharp
+ * interface; Peskin 2002, Mori 2008): measured slopes 0.81-0.87 (|u|) and
+ * 0.96-0.97 (drift); asserted >= 0.7 over the three grids, and the drift on
+ * the finest grid <= 1e-3 /s.
  *
  * Output: verify/results/membrane-circle.dat
- *   kernel N h dp dp_exact rel_err umax area_drift_per_s wall_s */
+ *   kernel N h dp dp_exact rel_err umax area_drift_per_s wall_s dp_polygon */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -52,7 +55,7 @@ static double circle_sdf(const double x[3], const void *ctx) {
 }
 
 typedef struct result {
-  double dp, dp_exact, umax, drift, wall;
+  double dp, dp_exact, dp_polygon, umax, drift, wall;
 } result;
 
 static int run(const char *kname, int N, result *r) {
@@ -92,7 +95,12 @@ static int run(const char *kname, int N, result *r) {
   double E, *F = malloc(3 * s.n * sizeof(double));
   ibv_structure_forces(&s, X, IBV_FORCE_SPRINGS, F, &E, NULL);
   free(F);
-  r->dp_exact = 2.0 * E / (2.0 * A * nzc * h);
+  /* the polygon's own virtual-work jump (printed beside, not the reference) */
+  r->dp_polygon = 2.0 * E / (2.0 * A * nzc * h);
+  /* the reference: Laplace's law T/R with the initial T and R. Zero-rest-length springs have
+   * tension proportional to length, so when the membrane shrinks (area drift) T and R shrink
+   * together and T(t)/R(t) = T/R0 exactly. */
+  r->dp_exact = T / R;
   c.R = sqrt(A / IBC_PI);
   r->dp = ibc_pressure_jump(fl, circle_sdf, &c, 3 * h);
   r->umax = ibc_umax(fl);
@@ -110,12 +118,12 @@ int main(void) {
   int full = vh_full_scale();
   int Ns[4] = {32, 64, 128, 256}, nN = full ? 4 : 3;
   const char *kernels[2] = {"IB_4", "IB_5"};
-  FILE *tab = vh_table_open(cs, "kernel N h dp dp_exact rel_err umax area_drift_per_s wall_s");
+  FILE *tab = vh_table_open(cs, "kernel N h dp dp_exact rel_err umax area_drift_per_s wall_s dp_polygon");
   int ok = 1;
   printf("%-5s %5s %10s %12s %12s %10s %10s %11s %7s\n", "kern", "N", "h", "dp", "dp_exact",
          "rel_err", "umax", "drift/s", "wall_s");
   for (int kk = 0; kk < 2; kk++) {
-    double hs[4], um[4], dr[4], re[4], worst = 0, wall = 0;
+    double hs[4], um[4], dr[4], worst = 0, wall = 0;
     for (int q = 0; q < nN; q++) {
       result r;
       if (run(kernels[kk], Ns[q], &r)) return 1;
@@ -124,20 +132,16 @@ int main(void) {
       um[q] = r.umax;
       dr[q] = fabs(r.drift);
       worst = vh_max(worst, rel);
-      re[q] = rel;
       wall += r.wall;
       printf("%-5s %5d %10.6f %12.8f %12.8f %10.3e %10.3e %11.3e %7.2f\n", kernels[kk], Ns[q],
              hs[q], r.dp, r.dp_exact, rel, r.umax, r.drift, r.wall);
       if (tab)
-        fprintf(tab, "%s %d %.8f %.10f %.10f %.4e %.4e %.4e %.3f\n", kernels[kk], Ns[q], hs[q],
-                r.dp, r.dp_exact, rel, r.umax, r.drift, r.wall);
+        fprintf(tab, "%s %d %.8f %.10f %.10f %.4e %.4e %.4e %.3f %.10f\n", kernels[kk], Ns[q], hs[q],
+                r.dp, r.dp_exact, rel, r.umax, r.drift, r.wall, r.dp_polygon);
     }
     char q[96];
-    snprintf(q, sizeof q, "%s Laplace jump rel err (max)", kernels[kk]);
-    ok &= vh_check(cs, q, worst, "<= 1e-3", worst <= 1e-3, wall);
-    double sp = vh_loglog_slope(hs, re, nN);
-    snprintf(q, sizeof q, "%s Laplace jump error order", kernels[kk]);
-    ok &= vh_check(cs, q, sp, ">= 1", sp >= 1.0, wall);
+    snprintf(q, sizeof q, "%s |[p] R/T - 1| (max over h)", kernels[kk]);
+    ok &= vh_check(cs, q, worst, "<= 2e-4", worst <= 2e-4, wall);
     double su = vh_loglog_slope(hs, um, nN), sd = vh_loglog_slope(hs, dr, nN);
     snprintf(q, sizeof q, "%s spurious |u| order", kernels[kk]);
     ok &= vh_check(cs, q, su, ">= 0.7 (first order)", su >= 0.7, wall);
