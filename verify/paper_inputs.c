@@ -104,7 +104,7 @@ static int windkessel_case(FILE *num) {
       return vh_check("windkessel-recipe", name[l], 0, "derivable", 0, vh_now() - t0);
     }
     ibv_rcr_preset(&w, loads[l]);
-    double rel = fmax(fabs(d.R_p / w.R_p - 1), fmax(fabs(d.R_d / w.R_d - 1), fabs(d.C / w.C - 1)));
+    double rel = vh_max(fabs(d.R_p / w.R_p - 1), vh_max(fabs(d.R_d / w.R_d - 1), fabs(d.C / w.C - 1)));
     printf("  %-12s P_mean %6.1f mmHg  R_p %.10g (%.10g)  R_d %.10g (%.10g)  C %.12g (%.12g)\n", name[l], d.P_mean,
            d.R_p, w.R_p, d.R_d, w.R_d, d.C, w.C);
     char q[128];
