@@ -5,8 +5,8 @@
  *  - a step with convection, body force and a random face force leaves |D u| < 1e-12;
  *  - the disk meter integrates w = 1 to the disk's area (exact-area weights);
  *  - a run allocates only what its scene uses (Stokes flow: no convection arrays);
- *  - bad input is refused;
- *  - the start-up clamp and the flow straightener (SPEC B5) act as specified. */
+ *  - bad input is refused.
+ * (The FSI box's clamp and straightener, a state force, are tested in test_boxforce.c.) */
 #include <math.h>
 #include <stdlib.h>
 
@@ -109,14 +109,12 @@ START_TEST(test_meter_area) {
   ibv_fluid_params p;
   ibv_fluid_params_default(&p);
   p.fft_estimate = 1;
-  p.meter = 1;
-  p.meter_centre[2] = -3.3; /* between two w layers */
   p.convection = IBV_CONV_NONE;
   ibv_fluid *fl;
   ck_assert_int_eq(ibv_fluid_create(&fl, &g, &p, &err), IBV_OK);
   double *w = ibv_fluid_velocity(fl, 2);
   for (size_t i = 0; i < ibv_grid_size(&g, 2); i++) w[i] = 1;
-  const double c[3] = {0.1, -0.2, 0.3};
+  const double c[3] = {0.1, -0.2, -3.3}; /* the plane between two w layers */
   double q = ibv_fluid_disk_flux(fl, c, 1.25);
   ck_assert_msg(fabs(q - acos(-1.0) * 1.25 * 1.25) < 1e-12, "disk flux %.15g", q);
   ibv_fluid_free(fl);
@@ -144,8 +142,7 @@ START_TEST(test_bad_input) {
   ibv_fluid *fl;
   ck_assert_int_eq(ibv_fluid_create(&fl, &g, &p, &err), IBV_EINPUT);
   ibv_fluid_params_default(&p);
-  p.meter = 1;
-  p.meter_centre[2] = 10;
+  p.convection = 7;
   ck_assert_int_eq(ibv_fluid_create(&fl, &g, &p, &err), IBV_EINPUT);
   ibv_fluid_params_default(&p);
   p.fft_estimate = 1;
@@ -156,50 +153,6 @@ START_TEST(test_bad_input) {
 END_TEST
 
 
-/* SPEC B5 on a uniform flow of a periodic box (mu = 0, no convection, so only the forcing acts):
- * at t = 0 nothing; inside the clamp window u -> u (1 - (1 - t/0.01) 0.25) on every face;
- * after it, u and v on the faces of layer k -> u (1 - 0.25 w(z_lo + k h)) (a z-dependent u, v
- * is divergence-free, so the projection leaves it), w(z) the cosine weight of the 0.2 cm slab;
- * w is at its goal, the mean w (no meter), and stays. */
-START_TEST(test_straightener_and_clamp) {
-  ibv_grid g;
-  ibv_err err;
-  const int n[3] = {4, 4, 40}, per[3] = {1, 1, 1};
-  const double lo[3] = {0, 0, -4}, h = 0.025;
-  ck_assert_int_eq(ibv_grid_init(&g, n, h, lo, per, &err), IBV_OK);
-  ibv_fluid_params p;
-  ibv_fluid_params_default(&p);
-  p.fft_estimate = 1;
-  p.mu = 0;
-  p.convection = IBV_CONV_NONE;
-  p.straightener = 1;
-  ibv_fluid *fl;
-  ck_assert_int_eq(ibv_fluid_create(&fl, &g, &p, &err), IBV_OK);
-  const double dt = 1e-4, U[3] = {1, 2, 3};
-  const double times[3] = {0, 0.002, 0.02};
-  for (int q = 0; q < 3; q++) {
-    for (int c = 0; c < 3; c++)
-      for (size_t i = 0; i < ibv_grid_size(&g, c); i++) ibv_fluid_velocity(fl, c)[i] = U[c];
-    ibv_fluid_set_time(fl, times[q]);
-    ck_assert_int_eq(ibv_fluid_step(fl, dt, NULL, &err), IBV_OK);
-    for (int c = 0; c < 3; c++)
-      for (int k = 0; k < n[2]; k++) {
-        double expect = U[c];
-        if (q == 1) expect = U[c] * (1 - (1 - times[q] / 0.01) * 0.25);
-        if (q == 2 && c < 2) {
-          double z = lo[2] + k * h, zc = lo[2] + 0.1;
-          double w = fabs(z - zc) < 0.1 ? 0.5 * (1 + cos(acos(-1.0) * (z - zc) / 0.1)) : 0;
-          expect = U[c] * (1 - 0.25 * w);
-        }
-        double got = ibv_fluid_velocity(fl, c)[ibv_grid_index(&g, c, 1, 2, k)];
-        ck_assert_msg(fabs(got - expect) < 1e-12, "case %d c %d k %d: %.15g vs %.15g", q, c, k, got,
-                      expect);
-      }
-  }
-  ibv_fluid_free(fl);
-}
-END_TEST
-
 static Suite *fluid_suite(void) {
   Suite *s = suite_create("fluid");
   TCase *tc = tcase_create("properties");
@@ -209,7 +162,6 @@ static Suite *fluid_suite(void) {
   tcase_add_test(tc, test_meter_area);
   tcase_add_test(tc, test_allocates_only_what_is_used);
   tcase_add_test(tc, test_bad_input);
-  tcase_add_test(tc, test_straightener_and_clamp);
   suite_add_tcase(s, tc);
   return s;
 }

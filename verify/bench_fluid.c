@@ -1,7 +1,8 @@
 /* bench_fluid.c -- cost of one fluid step on the paper's grids (make bench).
  *
  * Scene: the paper's box x, y in [-2.25, 2.25] (no-slip walls), z in [-4, 5] (periodic),
- * rho = 1, mu = 0.04, upwind-biased convection, straightener and flux meter on, a uniform
+ * rho = 1, mu = 0.04, upwind-biased convection, the FSI box's straightener and flux meter
+ * (cardio/boxforce.h) on, a uniform
  * body force along z, from rest; dt = 5e-6 s (the paper's). Grids 48 x 48 x 96 and
  * 96 x 96 x 192, 2 threads, FFTW_MEASURE plans with the wisdom cache build/fftw.wisdom.
  *
@@ -18,7 +19,15 @@
 
 #include "fluid/fastsolve.h"
 #include "fluid/fluid.h"
+#include "cardio/boxforce.h"
 #include "harness.h"
+
+/* One fluid step, then the meter, as the FSI loop takes them. */
+static int box_step(ibv_fluid *fl, ibv_box *box, double dt, const ibv_fluid_forcing *f, ibv_err *err) {
+  int st = ibv_fluid_step(fl, dt, f, err);
+  if (!st) ibv_box_measure(box, fl);
+  return st;
+}
 
 static int bench(int N, int steps, int threads) {
   const int n[3] = {N, N, 2 * N}, per[3] = {0, 0, 1};
@@ -28,22 +37,27 @@ static int bench(int N, int steps, int threads) {
   if (ibv_grid_init(&g, n, h, lo, per, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
   ibv_fluid_params p;
   ibv_fluid_params_default(&p);
-  p.straightener = 1;
-  p.meter = 1;
   p.threads = threads;
   p.wisdom_path = "build/fftw.wisdom";
   double t0 = vh_now();
   ibv_fluid *fl;
   if (ibv_fluid_create(&fl, &g, &p, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
   double t_plan = vh_now() - t0;
+  ibv_box_params bp;
+  ibv_box_params_default(&bp);
+  bp.straightener = 1;
+  bp.meter = 1;
+  ibv_box box;
+  if (ibv_box_init(&box, &bp, fl, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
+  ibv_fluid_set_state_force(fl, ibv_box_state_force, &box);
   ibv_fluid_forcing f = {{0, 0, 10.0 * IBV_MMHG / 9.0}, {NULL, NULL, NULL}};
   for (int s = 0; s < 2; s++)
-    if (ibv_fluid_step(fl, dt, &f, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
+    if (box_step(fl, &box, dt, &f, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
   double t_step = 1e300; /* the best of 3 blocks of `steps` steps: a shared machine only adds */
   for (int rep = 0; rep < 3; rep++) {
     t0 = vh_now();
     for (int s = 0; s < steps; s++)
-      if (ibv_fluid_step(fl, dt, &f, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
+      if (box_step(fl, &box, dt, &f, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
     t_step = fmin(t_step, (vh_now() - t0) / steps);
   }
   /* the FFT-only lower bound, on solvers planned the same way (wisdom is in memory now) */
@@ -65,7 +79,7 @@ static int bench(int N, int steps, int threads) {
   for (int c = 0; c < 4; c++) ibv_fastsolve_free(fs[c]);
   char name[96];
   printf("  %dx%dx%d, %d thread(s): plan+create %.2f s, step %.2f ms, 8 FFTs %.2f ms (best of 3 blocks), flux %.3g ml/s\n",
-         N, N, 2 * N, threads, t_plan, 1e3 * t_step, 1e3 * t_fft, ibv_fluid_flux(fl));
+         N, N, 2 * N, threads, t_plan, 1e3 * t_step, 1e3 * t_fft, box.flux);
   snprintf(name, sizeof name, "fluid step %dx%dx%d %dT (ref: 8 FFTs)", N, N, 2 * N, threads);
   vh_bench(name, 1e3 * t_step, "ms", 1e3 * t_fft);
   snprintf(name, sizeof name, "fluid arrays %dx%dx%d", N, N, 2 * N);

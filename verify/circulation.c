@@ -110,15 +110,15 @@ static int lv_case(void) {
     double t0 = vh_now();
     ibv_fourier ref;
     ibv_err e;
-    if (ibv_fourier_read(&ref, files[l], &e) || ibv_fourier_lv_pressure(&series[l], loads[l], 600, -1, &e)) {
+    if (ibv_fourier_read(&ref, files[l], &e) || ibv_fourier_lv_pressure(&series[l], loads[l], IBV_LV_FOURIER_TERMS, -1, &e)) {
       fprintf(stderr, "lv-pressure: %s\n", e.msg);
       return 0;
     }
     double diff = fabs(series[l].a0 - ref.a0);
-    for (int n = 0; n < 600; n++) diff = fmax(diff, fmax(fabs(series[l].a[n] - ref.a[n]), fabs(series[l].b[n] - ref.b[n])));
+    for (int n = 0; n < IBV_LV_FOURIER_TERMS; n++) diff = fmax(diff, fmax(fabs(series[l].a[n] - ref.a[n]), fabs(series[l].b[n] - ref.b[n])));
     double pmax = -1e9, tmax = 0;
     for (int i = 0; i < 8000; i++) {
-      double t = i * 1e-4, p = ibv_fourier_eval(&series[l], t, 599);
+      double t = i * 1e-4, p = ibv_fourier_eval(&series[l], t, IBV_LV_FOURIER_USED);
       if (p > pmax) { pmax = p; tmax = t; }
     }
     char q[64], bound[64];
@@ -135,8 +135,8 @@ static int lv_case(void) {
   }
   for (int i = 0; tab && i <= 800; i++) {
     double t = i * 1e-3;
-    fprintf(tab, "%.3f %.6f %.6f %.6f\n", t, ibv_fourier_eval(&series[0], t, 599), ibv_fourier_eval(&series[1], t, 599),
-            ibv_fourier_eval(&series[2], t, 599));
+    fprintf(tab, "%.3f %.6f %.6f %.6f\n", t, ibv_fourier_eval(&series[0], t, IBV_LV_FOURIER_USED), ibv_fourier_eval(&series[1], t, IBV_LV_FOURIER_USED),
+            ibv_fourier_eval(&series[2], t, IBV_LV_FOURIER_USED));
   }
   if (tab) fclose(tab);
   for (int l = 0; l < 3; l++) ibv_fourier_free(&series[l]);

@@ -41,6 +41,12 @@ typedef struct ibv_fourier {
   double *a, *b;    /* n_terms each (index n-1) */
 } ibv_fourier;
 
+/* The ventricular pressure series of the FSI runs (SPEC B8): the authors' coefficient files
+ * hold n = IBV_LV_FOURIER_TERMS pairs (a_n, b_n); their IBAMR reader takes n as the count
+ * including a_0, so a run sums a_0 and the first n - 1 = IBV_LV_FOURIER_USED pairs. */
+#define IBV_LV_FOURIER_TERMS 600
+#define IBV_LV_FOURIER_USED (IBV_LV_FOURIER_TERMS - 1)
+
 /* Coefficients of the smoothed ventricular pressure of a load (SPEC B8):
  * hypo- and hypertensive scale the two systolic peaks by 0.5 and 2.
  * shift_samples delays the smoothed curve by that many samples: sample i

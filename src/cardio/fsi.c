@@ -7,8 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fluid/fluid.h"
 #include "base/grid.h"
+#include "cardio/boxforce.h"
+#include "fluid/fluid.h"
 #include "ib/ibstep.h"
 #include "ib/kernel.h"
 
@@ -16,6 +17,7 @@ struct ibv_fsi {
   ibv_fsi_params p;
   ibv_grid grid;
   ibv_fluid *fluid;
+  ibv_box box;             /* clamp, straightener, meter; the fluid's state force */
   ibv_ib *ib;              /* NULL without a structure */
   const ibv_structure *s;
   ibv_kernel kernel;
@@ -51,11 +53,33 @@ void ibv_fsi_free(ibv_fsi *f) {
   free(f);
 }
 
+int ibv_fsi_params_check(const ibv_fsi_params *p, ibv_err *err) {
+  if (p->nx < 4) return ibv_fail(err, IBV_EINPUT, "nx = %d, expected nx >= 4", p->nx);
+  if (!(p->half_width > 0) || !isfinite(p->half_width))
+    return ibv_fail(err, IBV_EINPUT, "half_width = %g, expected half_width > 0 (cm)", p->half_width);
+  if (!isfinite(p->z_lo)) return ibv_fail(err, IBV_EINPUT, "z_lo = %g, expected a finite number (cm)", p->z_lo);
+  if (!(p->dt > 0) || !isfinite(p->dt)) return ibv_fail(err, IBV_EINPUT, "dt = %g, expected dt > 0 (s)", p->dt);
+  if (!(p->rho > 0)) return ibv_fail(err, IBV_EINPUT, "rho = %g, expected rho > 0 (g/cm^3)", p->rho);
+  if (!(p->mu >= 0)) return ibv_fail(err, IBV_EINPUT, "mu = %g, expected mu >= 0 (poise)", p->mu);
+  ibv_kernel k;
+  ibv_err e2;
+  if (ibv_kernel_from_name(p->kernel, &k, &e2)) return ibv_fail(err, IBV_EINPUT, "kernel: %s", e2.msg);
+  if (p->straightener != 0 && p->straightener != 1)
+    return ibv_fail(err, IBV_EINPUT, "straightener = %d, expected 0 or 1", p->straightener);
+  if (!(p->meter_radius > 0))
+    return ibv_fail(err, IBV_EINPUT, "meter_radius = %g, expected meter_radius > 0 (cm)", p->meter_radius);
+  double top = p->z_lo + 2 * p->nx * (2 * p->half_width / p->nx); /* the fluid grid's top */
+  if (!(p->meter_z >= p->z_lo) || !(p->meter_z <= top))
+    return ibv_fail(err, IBV_EINPUT, "meter_z = %g, expected inside the box, %g <= meter_z <= %g (cm)",
+                    p->meter_z, p->z_lo, top);
+  if (p->threads < 1) return ibv_fail(err, IBV_EINPUT, "threads = %d, expected threads >= 1", p->threads);
+  return IBV_OK;
+}
+
 int ibv_fsi_create(ibv_fsi **out, const ibv_fsi_params *p, const ibv_structure *s, ibv_err *err) {
   *out = NULL;
-  if (p->nx < 4) return ibv_fail(err, IBV_EINPUT, "fsi: nx = %d, expected >= 4", p->nx);
-  if (!(p->dt > 0)) return ibv_fail(err, IBV_EINPUT, "fsi: dt = %g, expected > 0", p->dt);
-  if (!(p->half_width > 0)) return ibv_fail(err, IBV_EINPUT, "fsi: half_width = %g, expected > 0", p->half_width);
+  ibv_err e2;
+  if (ibv_fsi_params_check(p, &e2)) return ibv_fail(err, IBV_EINPUT, "fsi: %s", e2.msg);
   ibv_fsi *f = calloc(1, sizeof *f);
   if (!f) return ibv_fail(err, IBV_ENOMEM, "fsi: out of memory");
   f->p = *p;
@@ -71,22 +95,28 @@ int ibv_fsi_create(ibv_fsi **out, const ibv_fsi_params *p, const ibv_structure *
     ibv_fluid_params_default(&fp);
     fp.rho = p->rho;
     fp.mu = p->mu;
-    fp.straightener = p->straightener;
-    fp.meter = 1;
-    fp.meter_centre[0] = 0; fp.meter_centre[1] = 0; fp.meter_centre[2] = p->meter_z;
-    fp.meter_radius = p->meter_radius;
     fp.threads = p->threads;
     fp.fft_estimate = p->fft_estimate;
     fp.wisdom_path = p->wisdom_path;
     rc = ibv_fluid_create(&f->fluid, &f->grid, &fp, err);
   }
+  if (!rc) {
+    ibv_box_params bp;
+    ibv_box_params_default(&bp);
+    bp.straightener = p->straightener;
+    bp.meter = 1;
+    bp.meter_centre[0] = 0; bp.meter_centre[1] = 0; bp.meter_centre[2] = p->meter_z;
+    bp.meter_radius = p->meter_radius;
+    rc = ibv_box_init(&f->box, &bp, f->fluid, err);
+    if (!rc) ibv_fluid_set_state_force(f->fluid, ibv_box_state_force, &f->box);
+  }
   if (!rc && s) rc = ibv_ib_create(&f->ib, f->fluid, s, &f->kernel, err);
-  if (!rc) rc = ibv_fourier_lv_pressure(&f->lv, p->load, 600, -1, err);
+  if (!rc) rc = ibv_fourier_lv_pressure(&f->lv, p->load, IBV_LV_FOURIER_TERMS, -1, err);
   if (rc) { ibv_fsi_free(f); return rc; }
   ibv_rcr_preset(&f->rcr, p->load);
   f->st.P_ao = f->rcr.P_ao;
   f->st.P_wk = f->rcr.P_wk;
-  f->st.P_lv = ibv_fourier_eval(&f->lv, 0, 599) * IBV_MMHG;
+  f->st.P_lv = ibv_fourier_eval(&f->lv, 0, IBV_LV_FOURIER_USED) * IBV_MMHG;
   *out = f;
   return IBV_OK;
 }
@@ -94,7 +124,7 @@ int ibv_fsi_create(ibv_fsi **out, const ibv_fsi_params *p, const ibv_structure *
 int ibv_fsi_step(ibv_fsi *f, ibv_err *err) {
   double dt = f->p.dt, t = f->st.t;
   /* the drive: ventricular pressure at t^n against last step's aortic pressure */
-  double P_lv = ibv_fourier_eval(&f->lv, t, 599) * IBV_MMHG;
+  double P_lv = ibv_fourier_eval(&f->lv, t, IBV_LV_FOURIER_USED) * IBV_MMHG;
   double body[3] = {0, 0, (P_lv - f->rcr.P_ao) / f->height};
   int rc;
   if (f->ib) {
@@ -111,7 +141,7 @@ int ibv_fsi_step(ibv_fsi *f, ibv_err *err) {
     f->st.cfl = umax * dt / f->grid.h;
   }
   if (rc) return rc;
-  double Q = ibv_fluid_flux(f->fluid);
+  double Q = ibv_box_measure(&f->box, f->fluid);
   if (!isfinite(Q))
     return ibv_fail(err, IBV_EBLOWUP, "fsi: step %ld, t = %.6g s: the valve flux is not finite", f->st.step + 1, t + dt);
   ibv_rcr_step(&f->rcr, Q, dt);

@@ -4,12 +4,13 @@
  * The box is [-L, L]^2 x [z_lo, z_lo + 4L] (L = 2.25 cm), no-slip walls in x
  * and y, periodic in z, with nx x nx x 2nx cells. Each time step t^n -> t^n + dt:
  *
- *   P_lv = ventricular pressure series at t^n (circulation.h, a_0 + 599 pairs)
+ *   P_lv = ventricular pressure series at t^n (circulation.h, a_0 + the first
+ *          IBV_LV_FOURIER_USED = 599 pairs)
  *   f_z  = (P_lv - P_ao) / H,  H = 4L            the periodic-domain drive (SPEC B4:
  *                                                 the authors' sign; equivalent to a
  *                                                 pressure jump P_lv - P_ao)
  *   fluid + structure: the explicit midpoint IB step (ibstep.h) with f_z, the
- *                      start-up clamp and flow straightener (fluid.h)
+ *                      start-up clamp and flow straightener (boxforce.h)
  *   Q    = flux through the disk r < R_meter in the plane z = z_meter (ml/s)
  *   Windkessel step with Q: P_wk, P_ao (backward Euler, SPEC B6)
  *
@@ -38,6 +39,14 @@ typedef struct ibv_fsi_params {
 } ibv_fsi_params;
 
 void ibv_fsi_params_default(ibv_fsi_params *p);
+
+/* IBV_OK when p describes a run; otherwise IBV_EINPUT with a message naming the first
+ * parameter out of range and what was expected ("nx = 2, expected nx >= 4"):
+ * nx >= 4, half_width > 0, dt > 0 (finite), rho > 0, mu >= 0, a known kernel name,
+ * straightener 0 or 1, meter_radius > 0, z_lo <= meter_z <= z_lo + 4 half_width,
+ * threads >= 1. ibv_fsi_create calls it; programs and scene readers call it to report
+ * bad input before anything is built. */
+int ibv_fsi_params_check(const ibv_fsi_params *p, ibv_err *err);
 
 typedef struct ibv_fsi ibv_fsi;
 

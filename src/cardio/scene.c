@@ -153,13 +153,19 @@ static int read_fsi(ibv_scene *sc, config_setting_t *g, const char *src, ibv_err
   ibv_err e2;
   if (ibv_load_from_name(sc->fsi_load, &p->load, &e2))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: fsi: %s", src, line, e2.msg);
-  if (p->nx < 4) return ibv_fail(err, IBV_EINPUT, "%s:%d: fsi: nx = %d, expected >= 4", src, line, p->nx);
-  if (!(p->dt > 0)) return ibv_fail(err, IBV_EINPUT, "%s:%d: fsi: dt = %g, expected > 0", src, line, p->dt);
-  if (!(sc->fsi_t_end >= 0)) return ibv_fail(err, IBV_EINPUT, "%s:%d: fsi: t_end = %g, expected >= 0", src, line, sc->fsi_t_end);
-  if (!(sc->fsi_output_interval > 0))
-    return ibv_fail(err, IBV_EINPUT, "%s:%d: fsi: output_interval = %g, expected > 0", src, line, sc->fsi_output_interval);
-  if (p->threads < 1) return ibv_fail(err, IBV_EINPUT, "%s:%d: fsi: threads = %d, expected >= 1", src, line, p->threads);
+  if (ibv_scene_fsi_check(sc, &e2)) return ibv_fail(err, IBV_EINPUT, "%s:%d: fsi: %s", src, line, e2.msg);
   sc->has_fsi = 1;
+  return IBV_OK;
+}
+
+int ibv_scene_fsi_check(const ibv_scene *sc, ibv_err *err) {
+  int rc = ibv_fsi_params_check(&sc->fsi, err);
+  if (rc) return rc;
+  if (!(sc->fsi_t_end >= 0))
+    return ibv_fail(err, IBV_EINPUT, "t_end = %g, expected t_end >= 0 (s)", sc->fsi_t_end);
+  if (!(sc->fsi_output_interval > 0))
+    return ibv_fail(err, IBV_EINPUT, "output_interval = %g, expected output_interval > 0 (s)",
+                    sc->fsi_output_interval);
   return IBV_OK;
 }
 

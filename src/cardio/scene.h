@@ -83,5 +83,11 @@ int ibv_load_from_name(const char *name, ibv_load *load, ibv_err *err);
 const char *ibv_scene_default_text(void);
 
 int ibv_scene_read_file(ibv_scene *s, const char *path, ibv_err *err);
+
+/* The fsi group as a run: ibv_fsi_params_check of s->fsi, then fsi_t_end >= 0 and
+ * fsi_output_interval > 0. IBV_EINPUT with a message naming the parameter and what was
+ * expected (no file or line: the readers add them; a program calls it again after its
+ * command-line overrides). */
+int ibv_scene_fsi_check(const ibv_scene *s, ibv_err *err);
 int ibv_scene_read_string(ibv_scene *s, const char *text, const char *name, ibv_err *err);
 #endif

@@ -12,10 +12,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-/* Below this many points the loops run serially (see fluid.c). */
-#define IBV_FASTSOLVE_OMP_MIN 65536
-
-
 struct ibv_fastsolve {
   ibv_grid g;
   int c;                 /* component */
@@ -105,7 +101,7 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
     }
   }
   fs->singular = ibv_fastsolve_singular(g, c);
-  fs->nthreads = total >= IBV_FASTSOLVE_OMP_MIN ? opts->threads : 1;
+  fs->nthreads = total >= IBV_FLUID_OMP_MIN_POINTS ? opts->threads : 1;
   fs->work = fftw_alloc_real(total);
   if (!fs->work) {
     ibv_fastsolve_free(fs);
@@ -217,7 +213,7 @@ void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, co
   }
   const ptrdiff_t s1 = cnt[0], s2 = (ptrdiff_t)cnt[0] * cnt[1];
   const double bh2 = beta / (g->h * g->h);
-  const int nthreads = ibv_grid_size(g, c) >= IBV_FASTSOLVE_OMP_MIN ? threads : 1;
+  const int nthreads = ibv_grid_size(g, c) >= IBV_FLUID_OMP_MIN_POINTS ? threads : 1;
 #pragma omp parallel for collapse(2) num_threads(nthreads)
   for (int k = 0; k < cnt[2]; k++)
     for (int j = 0; j < cnt[1]; j++) {

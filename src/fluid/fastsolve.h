@@ -38,6 +38,16 @@
 #define IBV_FASTSOLVE_H
 #include "base/grid.h"
 
+/* The fluid's thread cut-off: a field of fewer points than this (a solver's packed array, a
+ * Laplacian's component, the fluid's cells) runs its loops and its FFTW transforms on one
+ * thread, whatever the threads option asks. Thread start-up costs more than it saves on such
+ * grids, and threads spinning on a shared machine cost far more. The value 2^16 was set when
+ * the duct verification (verify/fluid_duct.c) came in, so that the small grids of the unit
+ * tests and verification programs (up to 32 x 32 x 64 cells) run serially while the paper's
+ * 48 x 48 x 96 box (221184 cells) runs threaded. (The threaded loops are element-wise or
+ * write disjoint rows; only FFTW's choice of plan can depend on the thread count.) */
+#define IBV_FLUID_OMP_MIN_POINTS 65536
+
 typedef struct ibv_fastsolve ibv_fastsolve;
 
 typedef struct ibv_fastsolve_opts {
@@ -60,7 +70,7 @@ int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const doub
                         ibv_err *err);
 
 /* y = (alpha I + beta L) x with the same boundary rules (walls of y set to 0). x != y.
- * threads: OpenMP threads (grids under 65536 points use 1). */
+ * threads: OpenMP threads (grids under IBV_FLUID_OMP_MIN_POINTS points use 1). */
 void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, const double *x,
                          double *y, int threads);
 

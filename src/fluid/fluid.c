@@ -24,10 +24,6 @@
 #include "fluid/fastsolve.h"
 #include "fluid/stencil.h"
 
-/* Grids smaller than this run serially: thread start-up costs more than it saves there, and
- * spinning threads on a shared machine cost far more. */
-#define IBV_FLUID_OMP_MIN 65536
-
 struct ibv_fluid {
   ibv_grid g;
   ibv_fluid_params par;
@@ -40,15 +36,14 @@ struct ibv_fluid {
   double *rhs;          /* face work array (largest component) */
   double *N[3], *Nold[3]; /* convection N^n and N^{n-1} (only with convection) */
   double *pad[3];       /* padded velocity copies (only with convection) */
-  double *meter_w;      /* n0*n1 area weights of the disk meter (only with a meter) */
-  int meter_k0;         /* lower w-face layer of the meter plane */
-  double meter_theta;   /* linear weight of layer k0 + 1 */
+  ibv_fluid_state_force *sforce; /* NULL or the caller's state force (fluid.h) */
+  void *sforce_ctx;     /* its context, borrowed */
   ibv_fastsolve *fs[4];
   int have_old;         /* N^{n-1} is available */
   double dt_old;        /* the step that produced N^{n-1}'s successor (for variable-step AB2) */
-  int nthreads;         /* OpenMP threads of the loops: params.threads, 1 on grids below IBV_FLUID_OMP_MIN cells */
+  int nthreads;         /* OpenMP threads of the loops: params.threads, 1 on grids below
+                         * IBV_FLUID_OMP_MIN_POINTS cells (fastsolve.h) */
   double t;             /* s */
-  double flux;          /* last metered flux, cm^3/s */
   size_t bytes;
 };
 
@@ -57,11 +52,6 @@ void ibv_fluid_params_default(ibv_fluid_params *p) {
   p->rho = 1.0;
   p->mu = 0.04;
   p->convection = IBV_CONV_UPWIND3;
-  p->straightener = 0;
-  p->straightener_height = 0.2;
-  p->clamp_time = 0.01;
-  p->meter = 0;
-  p->meter_radius = 1.25;
   p->threads = 2;
   p->fft_estimate = 0;
   p->wisdom_path = NULL;
@@ -79,7 +69,6 @@ void ibv_fluid_free(ibv_fluid *fl) {
   fftw_free(fl->phi);
   fftw_free(fl->div);
   fftw_free(fl->rhs);
-  free(fl->meter_w);
   for (int c = 0; c < 4; c++) ibv_fastsolve_free(fl->fs[c]);
   free(fl);
 }
@@ -127,14 +116,6 @@ int ibv_fluid_create(ibv_fluid **out, const ibv_grid *g, const ibv_fluid_params 
     return ibv_fail(err, IBV_EINPUT, "fluid: need rho > 0 and mu >= 0 (got %g, %g)", p->rho, p->mu);
   if (p->convection < IBV_CONV_UPWIND3 || p->convection > IBV_CONV_NONE)
     return ibv_fail(err, IBV_EINPUT, "fluid: unknown convection scheme %d", p->convection);
-  if (p->straightener && (!(p->straightener_height > 0) || !(p->clamp_time >= 0)))
-    return ibv_fail(err, IBV_EINPUT, "fluid: straightener needs height > 0 and clamp_time >= 0");
-  if (p->meter) {
-    double zm = p->meter_centre[2];
-    if (!(p->meter_radius > 0) || !(zm >= g->lo[2]) || !(zm <= g->lo[2] + g->n[2] * g->h))
-      return ibv_fail(err, IBV_EINPUT,
-                      "fluid: meter needs radius > 0 and a plane z = %g inside the box", zm);
-  }
   ibv_fluid *fl = calloc(1, sizeof *fl);
   if (!fl) return ibv_fail(err, IBV_ENOMEM, "fluid: out of memory");
   fl->g = *g;
@@ -160,32 +141,12 @@ int ibv_fluid_create(ibv_fluid **out, const ibv_grid *g, const ibv_fluid_params 
            (fl->pad[c] = zalloc(fl, np));
     }
   }
-  if (ok && p->meter) {
-    const int n0 = g->n[0], n1 = g->n[1];
-    fl->meter_w = malloc((size_t)n0 * n1 * sizeof(double));
-    ok = fl->meter_w != NULL;
-    if (ok) {
-      fl->bytes += (size_t)n0 * n1 * sizeof(double);
-      const double R = p->meter_radius, h = g->h;
-      for (int j = 0; j < n1; j++)
-        for (int i = 0; i < n0; i++) {
-          double x0 = g->lo[0] + i * h - p->meter_centre[0];
-          double y0 = g->lo[1] + j * h - p->meter_centre[1];
-          fl->meter_w[i + (size_t)n0 * j] = rect_disk_area(x0, x0 + h, y0, y0 + h, R);
-        }
-      double kf = (p->meter_centre[2] - g->lo[2]) / h;
-      int k0 = (int)floor(kf);
-      if (k0 >= g->n[2]) k0 = g->n[2] - 1; /* plane on the top face */
-      fl->meter_k0 = k0;
-      fl->meter_theta = kf - k0;
-    }
-  }
   if (!ok) {
     ibv_fluid_free(fl);
     return ibv_fail(err, IBV_ENOMEM, "fluid: out of memory for a %dx%dx%d grid", g->n[0], g->n[1],
                     g->n[2]);
   }
-  fl->nthreads = (p->threads > 0 && fl->size[3] >= IBV_FLUID_OMP_MIN) ? p->threads : 1;
+  fl->nthreads = (p->threads > 0 && fl->size[3] >= IBV_FLUID_OMP_MIN_POINTS) ? p->threads : 1;
   ibv_fastsolve_opts fo;
   ibv_fastsolve_opts_default(&fo);
   fo.threads = fl->nthreads;
@@ -211,7 +172,12 @@ const ibv_grid *ibv_fluid_grid(const ibv_fluid *fl) { return &fl->g; }
 double ibv_fluid_time(const ibv_fluid *fl) { return fl->t; }
 void ibv_fluid_set_time(ibv_fluid *fl, double t) { fl->t = t; }
 void ibv_fluid_restart(ibv_fluid *fl) { fl->have_old = 0; }
-double ibv_fluid_flux(const ibv_fluid *fl) { return fl->flux; }
+double ibv_fluid_density(const ibv_fluid *fl) { return fl->par.rho; }
+int ibv_fluid_threads(const ibv_fluid *fl) { return fl->nthreads; }
+void ibv_fluid_set_state_force(ibv_fluid *fl, ibv_fluid_state_force *fn, void *ctx) {
+  fl->sforce = fn;
+  fl->sforce_ctx = fn ? ctx : NULL;
+}
 size_t ibv_fluid_bytes(const ibv_fluid *fl) { return fl->bytes; }
 
 /* ---- discrete operators ------------------------------------------------------------------ */
@@ -283,7 +249,7 @@ static void add_gradient(const ibv_fluid *fl, int c, double s, const double *p, 
 
 /* The explicit part of step 2 of fluid.h for component c, fused row by row:
  * rhs = (I + nu dt/2 L) u^n - dt (wa Na + wb Nb) - (dt/rho) G p^{n-1/2} + (dt/rho) f, with f the
- * caller's body and face forces (the straightener is added by add_forcing). */
+ * caller's body and face forces (the state force is added after it, by step_core). */
 static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3], double wa,
                       double *const Nb[3], double wb, const ibv_fluid_forcing *f, double *rhs) {
   const ibv_grid *g = &fl->g;
@@ -420,52 +386,6 @@ static void convection(ibv_fluid *fl, double *const u[3], double *const N[3]) {
   }
 }
 
-/* ---- forcing ----------------------------------------------------------------------------- */
-
-/* rhs_c += dt/rho * (the start-up clamp or the straightener, from u^n). */
-static void add_straightener(ibv_fluid *fl, int c, double dt, double *rhs) {
-  const ibv_grid *g = &fl->g;
-  const double rho = fl->par.rho, s = dt / rho;
-  const int *cnt = fl->cnt[c];
-  const int wall_c = !g->periodic[c], nc = g->n[c];
-  if (!fl->par.straightener || fl->t <= 0) return;
-  const double *u = fl->u[c];
-  const double eta = 0.25 * rho / dt;
-  if (fl->t < fl->par.clamp_time) { /* start-up clamp, whole domain */
-    const double kk = (1 - fl->t / fl->par.clamp_time) * eta;
-#pragma omp parallel for num_threads(fl->nthreads)
-    for (size_t id = 0; id < fl->size[c]; id++) rhs[id] -= s * kk * u[id];
-    return;
-  }
-  /* straightener on the faces whose lower-index z coordinate is below z_lo + height */
-  const double H2 = 0.5 * fl->par.straightener_height, zc = g->lo[2] + H2;
-  const double area = g->n[0] * g->h * g->n[1] * g->h;
-  double goal = 0;
-  if (c == 2 && fl->par.meter) {
-    goal = fl->flux / area;
-  } else if (c == 2) { /* no meter: the mean w of the layer k = 0 (every z-plane carries the same
-                        * flux when z is periodic) */
-    double sum = 0;
-    for (int j = 0; j < g->n[1]; j++)
-      for (int i = 0; i < g->n[0]; i++) sum += u[ibv_grid_index(g, 2, i, j, 0)];
-    goal = sum * g->h * g->h / area;
-  }
-  const double PI = acos(-1.0);
-  for (int k = 0; k < cnt[2]; k++) {
-    double z = g->lo[2] + k * g->h;
-    if (!(z < g->lo[2] + fl->par.straightener_height)) break;
-    if (fabs(z - zc) >= H2) continue;
-    double w = 0.5 * (1 + cos(PI * (z - zc) / H2));
-    for (int j = 0; j < cnt[1]; j++)
-      for (int i = 0; i < cnt[0]; i++) {
-        int ic = c == 0 ? i : c == 1 ? j : k;
-        if (wall_c && (ic == 0 || ic == nc)) continue;
-        size_t id = ibv_grid_index(g, c, i, j, k);
-        rhs[id] -= s * w * eta * (u[id] - goal);
-      }
-  }
-}
-
 /* ---- one projection step ---------------------------------------------------------------- */
 
 /* From fl->u = u^n, fl->p = p^{n-1/2}: u^{n+1}, p^{n+1/2}, with the explicit convection
@@ -477,7 +397,7 @@ static int step_core(ibv_fluid *fl, double dt, double *const Na[3], double wa, d
   for (int c = 0; c < 3; c++) {
     double *u = fl->u[c];
     build_rhs(fl, c, dt, Na, wa, Nb, wb, f, rhs);
-    add_straightener(fl, c, dt, rhs);
+    if (fl->sforce) fl->sforce(fl->sforce_ctx, fl, c, dt, u, rhs); /* u = u^n_c until solved */
     int st = ibv_fastsolve_solve(fl->fs[c], 1.0, -0.5 * nu * dt, rhs, u, err);
     if (st) return st;
   }
@@ -491,25 +411,6 @@ static int step_core(ibv_fluid *fl, double dt, double *const Na[3], double wa, d
 #pragma omp parallel for num_threads(fl->nthreads)
   for (size_t id = 0; id < nc; id++) p[id] += phi[id] - half_mu * div[id];
   return IBV_OK;
-}
-
-static void measure_flux(ibv_fluid *fl) {
-  if (!fl->par.meter) return;
-  const ibv_grid *g = &fl->g;
-  const int n0 = g->n[0], n1 = g->n[1];
-  const int nz = fl->cnt[2][2];
-  int k0 = fl->meter_k0, k1 = k0 + 1;
-  if (k1 >= nz) k1 = g->periodic[2] ? 0 : nz - 1;
-  const double th = fl->meter_theta;
-  const double *w = fl->u[2];
-  double q = 0;
-  for (int j = 0; j < n1; j++)
-    for (int i = 0; i < n0; i++) {
-      double a = fl->meter_w[i + (size_t)n0 * j];
-      if (a == 0) continue;
-      q += a * ((1 - th) * w[ibv_grid_index(g, 2, i, j, k0)] + th * w[ibv_grid_index(g, 2, i, j, k1)]);
-    }
-  fl->flux = q;
 }
 
 int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, ibv_err *err) {
@@ -558,7 +459,6 @@ int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, i
   if (st) return st;
   fl->t += dt;
   fl->dt_old = dt;
-  measure_flux(fl);
   for (int c = 0; c < 3; c++) /* a cheap finiteness check on one value per component */
     if (!isfinite(fl->u[c][fl->size[c] / 2]))
       return ibv_fail(err, IBV_EBLOWUP, "fluid: velocity not finite at t = %g", fl->t);
@@ -582,7 +482,7 @@ int ibv_fluid_init_pressure(ibv_fluid *fl, const ibv_fluid_forcing *forcing, ibv
   for (int c = 0; c < 3; c++) {
     double *r = fl->rhs;
     ibv_fastsolve_apply(g, c, 0.0, fl->par.mu, fl->u[c], r, fl->nthreads);
-    /* forcing (without the straightener, which is off at t = 0) */
+    /* forcing (the body and face forces; the state force needs a dt and is left out) */
     const int *cnt = fl->cnt[c];
     const int wall_c = !g->periodic[c], nc = g->n[c];
     for (int k = 0; k < cnt[2]; k++)
@@ -656,6 +556,7 @@ double ibv_fluid_disk_flux(const ibv_fluid *fl, const double centre[3], double r
       double x0 = g->lo[0] + i * h - centre[0], y0 = g->lo[1] + j * h - centre[1];
       if (x0 > radius || y0 > radius || x0 + h < -radius || y0 + h < -radius) continue;
       double a = rect_disk_area(x0, x0 + h, y0, y0 + h, radius);
+      if (a == 0) continue;
       q += a * ((1 - th) * fl->u[2][ibv_grid_index(g, 2, i, j, k0)] +
                 th * fl->u[2][ibv_grid_index(g, 2, i, j, k1)]);
     }

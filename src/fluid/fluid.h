@@ -19,22 +19,13 @@
  * u~^1, p~^{1/2}), then again from u^0 with N((u^0 + u~^1)/2) and the pressure p~^{1/2}, the
  * explicit midpoint rule, so the start is second order too.
  *
- * Forcing f (dyn/cm^3) is the sum of what is switched on:
+ * Forcing f (dyn/cm^3) is the sum of what the caller supplies:
  *   - forcing->body[3]: a uniform body force, evaluated by the caller at t^{n+1/2}
  *     (the pressure-difference drive of SPEC B4 is body[2] = (P_lv - P_ao) / H);
  *   - forcing->face[c]: any field on the faces of component c (the IB force), at t^{n+1/2};
- *   - the start-up clamp and flow straightener of SPEC B5 (params.straightener), from u^n:
- *       0 < t^n < clamp_time:  f = -k u, k = (1 - t^n / clamp_time) 0.25 rho / dt, all faces;
- *       t^n >= clamp_time:     f = -w(z) eta (u - u_goal), eta = 0.25 rho / dt, on faces whose
- *                              lower-index z coordinate z_lo + k h is below z_lo + height;
- *                              w(z) = (1 + cos(pi (z - z_c) / (height/2))) / 2, z_c = z_lo +
- *                              height/2; u_goal = (0, 0, Q / A), Q the last metered flux,
- *                              A the box's cross-section (without a meter Q is the flux
- *                              through the bottom layer of w-faces, so u_goal is the mean w);
- *                              nothing at t^n = 0.
- * Flux meter (SPEC B7, params.meter): Q = integral of w over the disk of radius R centred at
- * (x_c, y_c) in the plane z = z_m (linear interpolation between the two w-face layers around
- * z_m, exact-area weights of each cell's part inside the disk), measured after each step.
+ *   - a state force set with ibv_fluid_set_state_force: a face force computed from u^n by a
+ *     callback (a relaxation or damping term; the FSI box's start-up clamp and flow
+ *     straightener are one, cardio/boxforce.h).
  *
  * Time levels: after a step, velocity() holds u^{n+1} and pressure() holds p^{n+1/2}.
  * Units CGS: rho g/cm^3, mu g/(cm s) (poise), u cm/s, p dyn/cm^2, t s. */
@@ -54,13 +45,8 @@ typedef struct ibv_fluid_params {
   double rho;               /* density, g/cm^3 */
   double mu;                /* dynamic viscosity, poise */
   int convection;           /* enum ibv_convection */
-  int straightener;         /* 1: SPEC B5 start-up clamp and bottom flow straightener */
-  double straightener_height; /* cm, thickness of the straightener slab above z_lo (0.2) */
-  double clamp_time;        /* s, duration of the start-up clamp (0.01) */
-  int meter;                /* 1: measure the flux through a disk after every step */
-  double meter_centre[3];   /* cm, (x_c, y_c, z_m) of the disk */
-  double meter_radius;      /* cm */
-  int threads;              /* OpenMP and FFTW threads (2; grids under 65536 cells use 1) */
+  int threads;              /* OpenMP and FFTW threads (2; grids under IBV_FLUID_OMP_MIN_POINTS
+                             * cells use 1, fastsolve.h) */
   int fft_estimate;         /* 1: FFTW_ESTIMATE planning (tests); 0: FFTW_MEASURE */
   const char *wisdom_path;  /* NULL or FFTW wisdom cache file */
 } ibv_fluid_params;
@@ -70,16 +56,29 @@ typedef struct ibv_fluid_forcing {
   const double *face[3];    /* NULL or a face field of component c at t^{n+1/2}, dyn/cm^3 */
 } ibv_fluid_forcing;
 
-/* rho = 1, mu = 0.04, upwind convection, no straightener, no meter, 2 threads,
- * FFTW_MEASURE, no wisdom file; straightener_height 0.2, clamp_time 0.01, meter at
- * (0, 0, 0) with radius 1.25 (the paper's values) once switched on. */
+/* rho = 1, mu = 0.04, upwind convection, 2 threads, FFTW_MEASURE, no wisdom file. */
 void ibv_fluid_params_default(ibv_fluid_params *p);
 
 /* A fluid at rest (u = 0, p = 0, t = 0) on grid g. */
 int ibv_fluid_create(ibv_fluid **out, const ibv_grid *g, const ibv_fluid_params *p, ibv_err *err);
 
-/* Advance by dt (s) with the given forcing (NULL: none). */
+/* Advance by dt (s) with the given forcing (NULL: none) and the state force, if one is set. */
 int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, ibv_err *err);
+
+/* A state force: a face force f(u^n) that the caller computes from the velocity at the start
+ * of the step. Called for c = 0, 1, 2 in each pass of step 2 (the first step makes two
+ * passes, the predictor and the corrector, both from u^n), after the body and face forces
+ * have been added, with un = u^n_c and ibv_fluid_time(fl) = t^n; it must add
+ *   (dt / rho) f_c
+ * to rhs_c (component c's stored faces, grid.h layout), computing dt / rho itself. Wall faces
+ * of a wall axis are not unknowns: what it adds there is ignored. Other components' velocity
+ * arrays may already hold the new step: use only un. ibv_fluid_init_pressure leaves the state
+ * force out. */
+typedef void ibv_fluid_state_force(void *ctx, const ibv_fluid *fl, int c, double dt,
+                                   const double *un, double *rhs);
+
+/* Set (fn != NULL) or clear (fn == NULL) the state force; ctx is borrowed and passed to fn. */
+void ibv_fluid_set_state_force(ibv_fluid *fl, ibv_fluid_state_force *fn, void *ctx);
 
 /* Project the stored velocity onto discretely divergence-free fields (for initial data). */
 int ibv_fluid_project(ibv_fluid *fl, ibv_err *err);
@@ -95,13 +94,17 @@ double *ibv_fluid_velocity(ibv_fluid *fl, int c);
 double *ibv_fluid_pressure(ibv_fluid *fl);
 const ibv_grid *ibv_fluid_grid(const ibv_fluid *fl);
 double ibv_fluid_time(const ibv_fluid *fl);
+double ibv_fluid_density(const ibv_fluid *fl); /* rho, g/cm^3 */
+/* OpenMP threads of the fluid's loops: params.threads, or 1 on small grids. */
+int ibv_fluid_threads(const ibv_fluid *fl);
 void ibv_fluid_set_time(ibv_fluid *fl, double t);
 /* Forget N^{n-1}: the next step starts like the first one. */
 void ibv_fluid_restart(ibv_fluid *fl);
 
-/* Last metered flux Q (cm^3/s, +z positive); 0 before the first step or without a meter. */
-double ibv_fluid_flux(const ibv_fluid *fl);
-/* Flux of the stored w through a disk (x_c, y_c, z_m, R), computed now. */
+/* Flux of the stored w through the disk of radius R centred at (x_c, y_c) in the plane
+ * z = z_m, centre = (x_c, y_c, z_m), computed now (cm^3/s, +z positive): the integral of w
+ * over the disk, w linearly interpolated between the two w-face layers around z_m, each
+ * cell weighted by the exact area of its part inside the disk. */
 double ibv_fluid_disk_flux(const ibv_fluid *fl, const double centre[3], double radius);
 
 /* max |D u| over cells (1/s) and the kinetic energy rho/2 sum |u|^2 h^3 (erg). */

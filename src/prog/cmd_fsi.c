@@ -113,10 +113,8 @@ int cmd_fsi(int argc, char **argv) {
   if (opt_dt) p->dt = opt_dt;
   if (opt_t_end >= 0) sc.fsi_t_end = opt_t_end;
   if (opt_interval) sc.fsi_output_interval = opt_interval;
-  if (p->nx < 4 || !(p->dt > 0) || !(sc.fsi_t_end >= 0) || !(sc.fsi_output_interval > 0) || p->threads < 1) {
-    fprintf(stderr, "ibvalve fsi: command line: expected nx >= 4, dt > 0, t_end >= 0, output_interval > 0, "
-                    "threads >= 1 (got %d, %g, %g, %g, %d)\n",
-            p->nx, p->dt, sc.fsi_t_end, sc.fsi_output_interval, p->threads);
+  if (ibv_scene_fsi_check(&sc, &err)) { /* the scene's own values passed when it was read */
+    fprintf(stderr, "ibvalve fsi: command line: %s\n", err.msg);
     return 2;
   }
   /* everything that can be checked is checked before anything is written */
