@@ -9,7 +9,8 @@
  * D = X_slave - X_master, the opposite on the slave (SPEC B3), and
  * kappa_t (X_target - X) at a target. Spring forces sum to zero exactly in
  * exact arithmetic. A spring of length 0 exerts no force (its direction is
- * undefined). Units: dyn, erg. */
+ * undefined). Units: dyn, erg. (For a 2-D problem on a z-slab a force here is
+ * the force per unit depth times the depth a marker stands for: ibstep.h.) */
 #ifndef IBV_FORCES_H
 #define IBV_FORCES_H
 #include <stddef.h>

@@ -13,7 +13,7 @@ struct ibv_ib {
   const ibv_structure *s;   /* borrowed */
   ibv_kernel k;
   size_t n;                 /* markers */
-  double *X, *Xh, *Xn;      /* X^n, X^{n+1/2}, X^{n+1} (n x 3) */
+  double *X, *Xh, *Xn;      /* X^n (the array ibv_ib_positions returns), X^{n+1/2}, X^{n+1} (n x 3) */
   double *U, *F;            /* marker velocity and force (n x 3) */
   double *un[3];            /* copy of u^n */
   double *f[3];             /* spread force density */
@@ -195,9 +195,7 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   if (st) return st;
   for (size_t q = 0; q < 3 * n; q++) ib->Xn[q] = ib->X[q] + dt * ib->U[q];
   if (bad_marker(g, ib->Xn, n) < n) return blowup(ib, dt, "a marker left the box or is not finite", u, err);
-  double *t = ib->X;
-  ib->X = ib->Xn;
-  ib->Xn = t;
+  memcpy(ib->X, ib->Xn, 3 * n * sizeof(double)); /* X keeps its address (ibstep.h) */
   ib->step++;
   return IBV_OK;
 }

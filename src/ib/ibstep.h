@@ -19,7 +19,22 @@
  * or on every output (the positions here are still X^n).
  *
  * The structure record is borrowed (not copied) and must outlive the
- * integrator; the fluid is borrowed too. Units CGS. */
+ * integrator; the fluid is borrowed too. Units CGS.
+ *
+ * Two-dimensional problems run as z-periodic slabs of nz cells, depth
+ * D = nz h, with every quantity independent of z. The fluid is then the 2-D
+ * fluid per unit depth, and the structure is a curve standing for a membrane
+ * of depth D: either one layer of markers in a one-cell slab (nz = 1: the
+ * kernel's z weights all wrap onto the one cell and sum to 1, so the spread
+ * force is uniform in z), or a stack of layers dz apart (dz <= h/2, as
+ * shapes.h's ring stacks), each layer standing for depth dz. Convention: a
+ * marker force (and a spring force) is the 2-D force per unit depth times the
+ * depth the marker stands for (D for one layer, dz per layer of a stack).
+ * Then S F is the 2-D force density, and a membrane of tension T (dyn/cm)
+ * gives the 2-D pressure jump T/R across a circle of radius R. shapes.h's
+ * closed curve (ibv_shape_curve) takes its law per unit depth and applies
+ * this scaling itself; energies (ibv_ib_energy) are then per slab, i.e.
+ * D times the 2-D energy per unit depth. */
 #ifndef IBV_IBSTEP_H
 #define IBV_IBSTEP_H
 #include "fluid/fluid.h"
@@ -35,7 +50,9 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
 /* One midpoint step; body (may be NULL) is a uniform body force at t^{n+1/2}, dyn/cm^3. */
 int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err);
 
-/* Current marker positions X^n (n x 3, cm); writable between steps. */
+/* Current marker positions X^n (n x 3, cm); writable between steps. The pointer
+ * is the same for the life of the integrator (each step copies X^{n+1} into
+ * it), so it may be kept across steps; it is not s->X, which keeps X^0. */
 double *ibv_ib_positions(ibv_ib *ib);
 
 /* Steps taken, and the CFL number max|u| dt/h of the last step. */

@@ -30,6 +30,52 @@ int ibv_shape_rings(ibv_structure *s, double xc, double yc, double R, int ntheta
   return IBV_OK;
 }
 
+int ibv_shape_curve(ibv_structure *s, const ibv_curve_params *p, ibv_err *err) {
+  if (p->n < 3) return ibv_fail(err, IBV_EINPUT, "curve: n = %d, expected n >= 3", p->n);
+  if (!(p->a > 0) || !(p->b > 0))
+    return ibv_fail(err, IBV_EINPUT, "curve: semi-axes a = %g, b = %g, expected > 0", p->a, p->b);
+  if (!(p->depth > 0)) return ibv_fail(err, IBV_EINPUT, "curve: depth = %g, expected > 0", p->depth);
+  if (!(p->tension >= 0)) return ibv_fail(err, IBV_EINPUT, "curve: tension = %g, expected >= 0", p->tension);
+  if (p->tension == 0 && !(p->modulus >= 0))
+    return ibv_fail(err, IBV_EINPUT, "curve: modulus = %g, expected >= 0", p->modulus);
+  if (p->tension == 0 && !(p->rest_fraction > 0 && p->rest_fraction <= 1))
+    return ibv_fail(err, IBV_EINPUT, "curve: rest_fraction = %g, expected 0 < rest_fraction <= 1",
+                    p->rest_fraction);
+  const size_t n = (size_t)p->n;
+  int st = ibv_structure_alloc(s, n, n, 0, err);
+  if (st) return st;
+  for (size_t i = 0; i < n; i++) {
+    double t = 2 * IBV_PI * (double)i / (double)n;
+    s->X[3 * i] = p->centre[0] + p->a * cos(t);
+    s->X[3 * i + 1] = p->centre[1] + p->b * sin(t);
+    s->X[3 * i + 2] = p->centre[2];
+  }
+  for (size_t i = 0; i < n; i++) {
+    size_t j = (i + 1) % n;
+    double L = hypot(s->X[3 * j] - s->X[3 * i], s->X[3 * j + 1] - s->X[3 * i + 1]);
+    s->ends[2 * i] = (int)i;
+    s->ends[2 * i + 1] = (int)j;
+    s->law[i] = IBV_LAW_LINEAR;
+    if (p->tension > 0) {
+      s->rest[i] = 0;
+      s->kappa[i] = p->tension * p->depth / L;
+    } else {
+      s->rest[i] = p->rest_fraction * L;
+      s->kappa[i] = p->modulus * p->depth / s->rest[i];
+    }
+  }
+  return IBV_OK;
+}
+
+double ibv_shape_perimeter(const double *X, int n) {
+  double P = 0.0;
+  for (int i = 0; i < n; i++) {
+    const double *p = X + 3 * i, *q = X + 3 * ((i + 1) % n);
+    P += sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]));
+  }
+  return P;
+}
+
 double ibv_shape_ring_area(const double *X, int ntheta, int l) {
   double a = 0.0;
   for (int i = 0; i < ntheta; i++) {

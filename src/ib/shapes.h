@@ -10,6 +10,10 @@
  *   sheet       a flat nx x ny lattice of spacing ds in the plane z = z0,
  *               repeated in `layers` planes dz apart, every vertex a target
  *               point at its own position with stiffness kt; no springs.
+ *   curve       a closed polygon of n markers on an ellipse in a plane z =
+ *               const: a 2-D membrane (an elastic string) for a one-cell or
+ *               few-cell z-periodic slab, with its stiffness or tension given
+ *               per unit depth (see the slab convention in ibstep.h).
  * Membrane springs are linear (law 0) with rest length `rest` (0: a
  * membrane under tension kappa L per spring) and stiffness kappa (dyn/cm). */
 #ifndef IBV_SHAPES_H
@@ -28,6 +32,37 @@ int ibv_shape_icosphere(ibv_structure *s, const double centre[3], double R, int 
 
 int ibv_shape_sheet(ibv_structure *s, double x0, double y0, int nx, int ny, double ds, double z0,
                     int layers, double dz, double kt, ibv_err *err);
+
+/* A closed curve: the ellipse x = x_c + a cos t, y = y_c + b sin t in the plane z = z_c,
+ * sampled at t_i = 2 pi i / n (counter-clockwise from +x), one marker per sample, a linear
+ * spring (law 0) from marker i to i + 1 (mod n). Let L_i be the initial length of spring i.
+ * Forces follow the slab convention of ibstep.h: the curve's elastic law is given per unit
+ * depth (dyn/cm) and every spring force is that times `depth`, the depth of membrane one
+ * marker stands for (the slab depth nz h when the curve is the only layer of markers):
+ *   tension > 0:  a membrane of uniform tension T = tension (dyn/cm) at the initial shape:
+ *                 rest length 0 and kappa_i = T depth / L_i, so spring i pulls with T depth
+ *                 (dyn) at length L_i and with T depth L / L_i at length L (tension grows
+ *                 with stretch); on a circle of radius R the load on the fluid is then the
+ *                 normal T/R per unit length and depth, up to the polygon's O(1/n^2);
+ *   tension = 0:  an elastic string of modulus K = modulus (dyn/cm, tension per unit strain):
+ *                 rest length R_i = rest_fraction L_i (1: the initial shape is stress-free;
+ *                 < 1: pre-stretched) and kappa_i = K depth / R_i, so spring i pulls with
+ *                 K depth (L / R_i - 1).
+ * Vertex i is marker i; spring i joins (i, i + 1 mod n). */
+typedef struct ibv_curve_params {
+  double centre[3];     /* (x_c, y_c, z_c), cm */
+  double a, b;          /* semi-axes along x and y, cm (> 0; a = b: a circle) */
+  int n;                /* markers (>= 3) */
+  double depth;         /* cm of membrane each marker stands for (> 0) */
+  double tension;       /* T, dyn/cm (>= 0); > 0 selects the tension law above */
+  double modulus;       /* K, dyn/cm (>= 0), used when tension = 0 */
+  double rest_fraction; /* R_i / L_i in (0, 1], used when tension = 0 */
+} ibv_curve_params;
+
+int ibv_shape_curve(ibv_structure *s, const ibv_curve_params *p, ibv_err *err);
+
+/* Perimeter of the closed polygon of n markers X (n x 3) in their order. */
+double ibv_shape_perimeter(const double *X, int n);
 
 /* Enclosed area of ring layer l of a ring stack at positions X (shoelace). */
 double ibv_shape_ring_area(const double *X, int ntheta, int l);
