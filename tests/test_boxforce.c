@@ -1,6 +1,6 @@
 /* test_boxforce.c -- the FSI box's forcing and meter (boxforce.h), a state force of fluid.h.
  *
- *  - the start-up clamp and the flow straightener (SPEC B5) act as specified on a uniform
+ *  - the start-up clamp and the flow straightener (paper/model.md §S6) act as specified on a uniform
  *    flow, with the goal from the bottom layer (no meter) and from the metered flux;
  *  - the meter is ibv_fluid_disk_flux and records the flux it measured;
  *  - bad box parameters are refused, naming the parameter;

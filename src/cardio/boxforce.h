@@ -1,6 +1,6 @@
 /* boxforce.h -- what the FSI box adds to the Navier-Stokes solver of fluid.h: the start-up
  * clamp and the flow straightener (a face force computed from u^n, given to the fluid as
- * its state force), and the flux meter through the valve (SPEC B5, B7).
+ * its state force), and the flux meter through the valve (paper/model.md §S6, §S8).
  *
  * With eta = 0.25 rho / dt, the force at step t^n -> t^n + dt is
  *   t^n = 0:                nothing;

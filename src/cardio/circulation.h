@@ -41,7 +41,7 @@ typedef struct ibv_fourier {
   double *a, *b;    /* n_terms each (index n-1) */
 } ibv_fourier;
 
-/* The ventricular pressure series of the FSI runs (SPEC B8): the authors' coefficient files
+/* The ventricular pressure series of the FSI runs (model.md §S9): the authors' coefficient files
  * hold n = IBV_LV_FOURIER_TERMS pairs (a_n, b_n); their IBAMR reader takes n as the count
  * including a_0, so a run sums a_0 and the first n - 1 = IBV_LV_FOURIER_USED pairs. */
 #define IBV_LV_FOURIER_TERMS 600

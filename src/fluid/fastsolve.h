@@ -41,11 +41,12 @@
 /* The fluid's thread cut-off: a field of fewer points than this (a solver's packed array, a
  * Laplacian's component, the fluid's cells) runs its loops and its FFTW transforms on one
  * thread, whatever the threads option asks. Thread start-up costs more than it saves on such
- * grids, and threads spinning on a shared machine cost far more. The value 2^16 was set when
- * the duct verification (verify/fluid_duct.c) came in, so that the small grids of the unit
- * tests and verification programs (up to 32 x 32 x 64 cells) run serially while the paper's
- * 48 x 48 x 96 box (221184 cells) runs threaded. (The threaded loops are element-wise or
- * write disjoint rows; only FFTW's choice of plan can depend on the thread count.) */
+ * grids, and threads spinning on a shared machine cost far more. The value 2^16 came in with
+ * the duct verification (verify/fluid_duct.c, "serial loops on small grids"); it keeps grids
+ * such as the 24 x 24 x 48 box of the short fsi runs (27648 cells) serial and runs the
+ * paper's 48 x 48 x 96 box (221184 cells) threaded (paper/model.md §I). The threaded loops
+ * are element-wise or write disjoint rows; only FFTW's choice of plan can depend on the
+ * thread count. */
 #define IBV_FLUID_OMP_MIN_POINTS 65536
 
 typedef struct ibv_fastsolve ibv_fastsolve;
