@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "cardio/boxforce.h"
 #include "harness.h"
 #include "ib/ibstep.h"
 #include "valve/h5io.h"
@@ -223,15 +224,19 @@ static void valve_phases(int Nvalve, int nx, int warm, int steps) {
     ibv_fluid_params_default(&p);
     p.fft_estimate = 1;
     p.threads = 2;
-    p.straightener = 1;
-    p.meter = 1;
-    p.meter_radius = 1.25;
     ibv_fluid *fl;
     ibv_ib *ib;
-    if (ibv_fluid_create(&fl, &g, &p, &e) || ibv_ib_create(&ib, fl, &s, &k, &e)) {
+    ibv_box_params bp;
+    ibv_box_params_default(&bp);
+    bp.straightener = 1;
+    bp.meter = 1;
+    ibv_box box;
+    if (ibv_fluid_create(&fl, &g, &p, &e) || ibv_box_init(&box, &bp, fl, &e) ||
+        ibv_ib_create(&ib, fl, &s, &k, &e)) {
       fprintf(stderr, "bench_ib valve: %s\n", e.msg);
       return;
     }
+    ibv_fluid_set_state_force(fl, ibv_box_state_force, &box);
     ibv_ib_set_oneshot(ib, path_old);
     for (int q = 0; q < warm + steps; q++) {
       if (q == warm) ibv_ib_reset_times(ib);
@@ -239,6 +244,7 @@ static void valve_phases(int Nvalve, int nx, int warm, int steps) {
         fprintf(stderr, "bench_ib valve: %s\n", e.msg);
         break;
       }
+      ibv_box_measure(&box, fl);
     }
     ibv_ib_get_times(ib, &tm[path_old]);
     ibv_ib_free(ib);

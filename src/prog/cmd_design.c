@@ -11,7 +11,7 @@
 
 #include "args.h"
 #include "cardio/scene.h"
-#include "fluid/fluid.h"
+#include "cardio/boxforce.h"
 #include "commands.h"
 #include "design_figures.h"
 #include "valve/h5io.h"
@@ -216,9 +216,9 @@ static int design_valve(const ibv_scene *scene, const design_args *o) {
   if (rc) fprintf(stderr, "ibvalve design: %s\n", err.msg);
   else if (!o->quiet) printf("  wrote       %s\n", o->out);
   if (!rc && o->data_dir) {
-    ibv_fluid_params fp;
-    ibv_fluid_params_default(&fp);
-    figures_box box = {scene->fsi.half_width, scene->fsi.z_lo, fp.straightener_height};
+    ibv_box_params bp;
+    ibv_box_params_default(&bp);
+    figures_box box = {scene->fsi.half_width, scene->fsi.z_lo, bp.straightener_height};
     rc = figures_write_data(o->data_dir, &v) || figures_write_paper(o->data_dir, &v, &box);
     if (!rc && !o->quiet)
       printf("  wrote       %s/{loaded,open,vertex_maps,constitutive_curves}.dat, figures.gp,\n"
