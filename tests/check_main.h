@@ -9,13 +9,13 @@
 #include <check.h>
 #include <stdlib.h>
 
-#define IBV_TEST_MAIN(suite_fn)                                   \
-  int main(void) {                                                \
-    SRunner *runner = srunner_create(suite_fn());                 \
-    srunner_run_all(runner, CK_NORMAL);                           \
-    int failed = srunner_ntests_failed(runner);                   \
-    srunner_free(runner);                                         \
-    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;             \
+#define IBV_TEST_MAIN(suite_fn)                       \
+  int main(void) {                                    \
+    SRunner *runner = srunner_create(suite_fn());     \
+    srunner_run_all(runner, CK_NORMAL);               \
+    int failed = srunner_ntests_failed(runner);       \
+    srunner_free(runner);                             \
+    return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE; \
   }
 
 /* Directory for files a test writes. */

@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check_main.h"
 #include "cardio/beats.h"
+#include "check_main.h"
 
 /* A trace of n rows in memory (the test owns the arrays). */
 static ibv_trace make_trace(size_t n) {
@@ -68,8 +68,7 @@ START_TEST(sine_three_beats) {
     ck_assert_double_eq_tol(b[k].t_end, (k + 1) * T, 1e-12);
     ck_assert_double_eq_tol(b[k].forward / trap, 1, 1e-10);
     ck_assert_double_eq_tol(b[k].reverse / trap, 1, 1e-10);
-    ck_assert_msg(fabs(b[k].forward / exact - 1) < bound, "beat %d forward %.12g exact %.12g", k, b[k].forward,
-                  exact);
+    ck_assert_msg(fabs(b[k].forward / exact - 1) < bound, "beat %d forward %.12g exact %.12g", k, b[k].forward, exact);
     ck_assert_double_eq_tol(b[k].net, 0, 1e-9 * exact);
     ck_assert_double_eq_tol(b[k].regurgitant_fraction, 1, 1e-9);
     ck_assert_double_eq_tol(b[k].Q_peak, A, 1e-9);
@@ -322,8 +321,9 @@ START_TEST(read_trace_and_errors) {
   snprintf(path, sizeof path, "%s/beats_bc.dat", ibv_test_tmpdir());
   ibv_trace tr;
   ibv_err e;
-  write_file(path, "# ibvalve fsi: t_s P_ao_mmHg Q_ml_s P_wk_mmHg P_lv_mmHg\n"
-                   "0.1 120 1 119 20\n\n0.2 121 2 119 21\n0.3 122 -3 118 22\n0.4 12");
+  write_file(path,
+             "# ibvalve fsi: t_s P_ao_mmHg Q_ml_s P_wk_mmHg P_lv_mmHg\n"
+             "0.1 120 1 119 20\n\n0.2 121 2 119 21\n0.3 122 -3 118 22\n0.4 12");
   ck_assert_int_eq(ibv_beats_read(&tr, path, &e), IBV_OK);
   ck_assert_uint_eq(tr.n, 3);
   ck_assert_int_eq(tr.dropped_tail, 1);
@@ -372,8 +372,9 @@ START_TEST(tsv_columns) {
   FILE *f = fopen(path, "r");
   char line[1024];
   ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
-  ck_assert_str_eq(line, "beat\tt_start\tt_end\tP_ao_min_mmHg\tP_ao_max_mmHg\tP_ao_mean_mmHg\tP_lv_max_mmHg\t"
-                         "Q_peak_ml_s\tforward_ml\treverse_ml\tnet_ml\tregurgitant_fraction\n");
+  ck_assert_str_eq(line,
+                   "beat\tt_start\tt_end\tP_ao_min_mmHg\tP_ao_max_mmHg\tP_ao_mean_mmHg\tP_lv_max_mmHg\t"
+                   "Q_peak_ml_s\tforward_ml\treverse_ml\tnet_ml\tregurgitant_fraction\n");
   int rows = 0;
   while (fgets(line, sizeof line, f)) {
     int tabs = 0;

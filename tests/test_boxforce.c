@@ -63,7 +63,7 @@ static void straightener_case(int meter) {
         double expect = U[c];
         if (q == 1) expect = U[c] * (1 - (1 - times[q] / 0.01) * 0.25);
         double z = lo[2] + k * h, zc = lo[2] + 0.1;
-        double w = fabs(z - zc) < 0.1 ? 0.5 * (1 + cos(acos(-1.0) * (z - zc) / 0.1)) : 0;
+        double w = fabs(z - zc) < 0.1 ? 0.5 * (1 + cos(IBV_PI * (z - zc) / 0.1)) : 0;
         if (q == 2 && c < 2) expect = U[c] * (1 - 0.25 * w);
         double got = ibv_fluid_velocity(fl, c)[ibv_grid_index(&g, c, 1, 2, k)];
         if (q == 2 && c == 2 && meter) { /* relaxed towards W0, then projected: a uniform
@@ -72,11 +72,10 @@ static void straightener_case(int meter) {
           mean_w_change += got - U[2];
           continue;
         }
-        ck_assert_msg(fabs(got - expect) < 1e-12, "meter %d case %d c %d k %d: %.15g vs %.15g",
-                      meter, q, c, k, got, expect);
+        ck_assert_msg(fabs(got - expect) < 1e-12, "meter %d case %d c %d k %d: %.15g vs %.15g", meter, q, c, k, got,
+                      expect);
       }
-    if (q == 2 && meter) ck_assert_msg(mean_w_change < -1e-3, "w not pulled towards the goal: %g",
-                                       mean_w_change);
+    if (q == 2 && meter) ck_assert_msg(mean_w_change < -1e-3, "w not pulled towards the goal: %g", mean_w_change);
   }
   ibv_fluid_free(fl);
 }
@@ -113,7 +112,7 @@ START_TEST(test_meter) {
   double q = ibv_box_measure(&box, fl);
   ck_assert(q == ibv_fluid_disk_flux(fl, bp.meter_centre, 1.25));
   ck_assert(box.flux == q);
-  ck_assert(q > 1.0 * acos(-1.0) * 1.25 * 1.25 && q < 1.17 * acos(-1.0) * 1.25 * 1.25);
+  ck_assert(q > 1.0 * IBV_PI * 1.25 * 1.25 && q < 1.17 * IBV_PI * 1.25 * 1.25);
   /* bad parameters: each refused with its name in the message */
   bp.meter_centre[2] = 10;
   ck_assert_int_eq(ibv_box_init(&box, &bp, fl, &err), IBV_EINPUT);
@@ -136,8 +135,7 @@ typedef struct counter {
   int calls[3];
 } counter;
 
-static void count_calls(void *ctx, const ibv_fluid *fl, int c, double dt, const double *un,
-                        double *rhs) {
+static void count_calls(void *ctx, const ibv_fluid *fl, int c, double dt, const double *un, double *rhs) {
   (void)fl, (void)dt, (void)un, (void)rhs;
   ((counter *)ctx)->calls[c]++;
 }

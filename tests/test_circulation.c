@@ -3,8 +3,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "check_main.h"
 #include "cardio/circulation.h"
+#include "check_main.h"
 
 /* With constant Q the backward-Euler fixed point is P_wk = Q R_d exactly,
  * and P_ao = Q (R_d + R_p). */
@@ -33,7 +33,11 @@ END_TEST
 START_TEST(fourier_eval_known) {
   ibv_fourier f;
   double a[2] = {1, 0}, b[2] = {0, 3};
-  f.n_terms = 2; f.period = 2; f.a0 = 0.5; f.a = a; f.b = b;
+  f.n_terms = 2;
+  f.period = 2;
+  f.a0 = 0.5;
+  f.a = a;
+  f.b = b;
   double t = 0.3;
   ck_assert_double_eq_tol(ibv_fourier_eval(&f, t, 2), 0.5 + cos(IBV_PI * t) + 3 * sin(2 * IBV_PI * t), 1e-14);
   ck_assert_double_eq_tol(ibv_fourier_eval(&f, t, 1), 0.5 + cos(IBV_PI * t), 1e-14);

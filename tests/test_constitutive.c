@@ -11,8 +11,8 @@
 
 #include "check_main.h"
 #include "valve/constitutive.h"
-#include "valve/loaded.h"
 #include "valve/equilibrium.h"
+#include "valve/loaded.h"
 #include "valve/newton.h"
 #include "valve/open_config.h"
 
@@ -36,8 +36,8 @@ START_TEST(law_derivatives_fd) {
       ibv_link_force(&laws[q], du, L + h, &gp, &d);
       ibv_link_force(&laws[q], du, L - h, &gm, &d);
       double fd = (gp - gm) / (2 * h), scale = fmax(fabs(dg), 1e-300);
-      ck_assert_msg(fabs(fd - dg) <= 1e-6 * scale + 1e-12, "law %zu at E = %g: dg = %.10g, fd = %.10g", q,
-                    strains[s], dg, fd);
+      ck_assert_msg(fabs(fd - dg) <= 1e-6 * scale + 1e-12, "law %zu at E = %g: dg = %.10g, fd = %.10g", q, strains[s],
+                    dg, fd);
       if (laws[q].law != IBV_LINK_DECREASING) {
         /* strain form: tau(E) = g(L), dtau/dE = R dg/dL; no force in compression */
         double dtau, tau = ibv_collagen_tension(&laws[q], strains[s], &dtau);
@@ -103,7 +103,11 @@ START_TEST(reference_keeps_equilibrium) {
   ck_assert_int_eq(ibv_constitutive_variant(&lp, "low_strain", &e), IBV_OK);
   ck_assert_double_eq_tol(lp.strain_circ, 0.10, 1e-15);
   ck_assert_double_eq_tol(lp.strain_radial, 0.36, 1e-15);
-  free(g0c); free(g0r); free(g1c); free(g1r); free(F);
+  free(g0c);
+  free(g0r);
+  free(g1c);
+  free(g1r);
+  free(F);
   ibv_loaded_free(&d);
 }
 END_TEST
@@ -123,7 +127,9 @@ START_TEST(tangent_moduli_flat_sheet) {
   for (int k = 0; k < lf.K; k++)
     for (int j = 0; j < lf.N; j++) {
       double *x = lf.X + 3 * ibv_pt(&lf, j, k);
-      x[0] = j * hu; x[1] = k * hv; x[2] = 0;
+      x[0] = j * hu;
+      x[1] = k * hv;
+      x[2] = 0;
     }
   /* a periodic sheet: make the wrap-around link (N-1 -> 0) as long as the others */
   for (int i = 0; i < lf.N * lf.K; i++) {
@@ -139,7 +145,8 @@ START_TEST(tangent_moduli_flat_sheet) {
   ck_assert_double_eq_tol(sr[ibv_pt(&lf, j, k)], want_r, 1e-9 * want_r);
   ck_assert_double_eq_tol(sc[ibv_pt(&lf, j, lf.K - 1)], 2 * want_c, 1e-9 * want_c);
   ck_assert(sc[ibv_pt(&lf, j, 0)] == 0); /* annulus circ links join two Dirichlet points */
-  free(sc); free(sr);
+  free(sc);
+  free(sr);
   ibv_leaflet_free(&lf);
 }
 END_TEST
@@ -213,9 +220,20 @@ static double taylor_slope(ibv_leaflet *lf, double rem_out[5]) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (int q = 0; q < 5; q++) {
     double lx = log(eps[q]), ly = log(rem_out[q]);
-    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
   }
-  free(Ti); free(Tj); free(Tx); free(x); free(z); free(xe); free(F); free(Fe); free(Jz);
+  free(Ti);
+  free(Tj);
+  free(Tx);
+  free(x);
+  free(z);
+  free(xe);
+  free(F);
+  free(Fe);
+  free(Jz);
   return (5 * sxy - sx * sy) / (5 * sxx - sx * sx);
 }
 
@@ -231,8 +249,8 @@ START_TEST(open_jacobian_taylor) {
     ck_assert_int_eq(ibv_open_layout(&open, &ref, 1 + lp.strain_radial, &e), IBV_OK);
     double rem[5];
     double slope = taylor_slope(&open, rem);
-    ck_assert_msg(fabs(slope - 2) < 0.1, "%s law: Taylor slope %g (remainders %g ... %g)", variants[v], slope,
-                  rem[0], rem[4]);
+    ck_assert_msg(fabs(slope - 2) < 0.1, "%s law: Taylor slope %g (remainders %g ... %g)", variants[v], slope, rem[0],
+                  rem[4]);
     open.pressure = -60 * IBV_MMHG;
     slope = taylor_slope(&open, rem);
     ck_assert_msg(fabs(slope - 2) < 0.1, "%s law, loaded: Taylor slope %g", variants[v], slope);

@@ -54,7 +54,9 @@ static double roundtrip(const int n[3], const int per[3], int c, double alpha, d
     emax = fmax(emax, fabs(y[i] - x[i]));
     xmax = fmax(xmax, fabs(x[i]));
   }
-  free(x); free(b); free(y);
+  free(x);
+  free(b);
+  free(y);
   ibv_fastsolve_free(fs);
   return emax / xmax;
 }

@@ -116,7 +116,7 @@ START_TEST(test_meter_area) {
   for (size_t i = 0; i < ibv_grid_size(&g, 2); i++) w[i] = 1;
   const double c[3] = {0.1, -0.2, -3.3}; /* the plane between two w layers */
   double q = ibv_fluid_disk_flux(fl, c, 1.25);
-  ck_assert_msg(fabs(q - acos(-1.0) * 1.25 * 1.25) < 1e-12, "disk flux %.15g", q);
+  ck_assert_msg(fabs(q - IBV_PI * 1.25 * 1.25) < 1e-12, "disk flux %.15g", q);
   ibv_fluid_free(fl);
 }
 END_TEST
@@ -151,7 +151,6 @@ START_TEST(test_bad_input) {
   ibv_fluid_free(fl);
 }
 END_TEST
-
 
 static Suite *fluid_suite(void) {
   Suite *s = suite_create("fluid");

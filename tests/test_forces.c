@@ -22,8 +22,11 @@ START_TEST(test_structure_rate) {
   ibv_err err;
   ck_assert_int_eq(ibv_structure_alloc(&s, 2, 1, 0, &err), IBV_OK);
   s.X[3] = 1.2; /* vertex 1 at (1.2, 0, 0): L = 1.2, R = 1, E = 0.2 */
-  s.ends[0] = 0; s.ends[1] = 1;
-  s.kappa[0] = 3.0; s.rest[0] = 1.0; s.law[0] = IBV_SPRING_EXP_CIRC;
+  s.ends[0] = 0;
+  s.ends[1] = 1;
+  s.kappa[0] = 3.0;
+  s.rest[0] = 1.0;
+  s.law[0] = IBV_SPRING_EXP_CIRC;
   s.lambda_circ = 7.0;
   double F[6];
   ck_assert_int_eq(ibv_structure_forces(&s, s.X, IBV_FORCE_SPRINGS, F, NULL, &err), IBV_OK);
@@ -35,8 +38,7 @@ END_TEST
 
 START_TEST(test_laws) {
   ck_assert_double_eq_tol(ibv_spring_tension(IBV_SPRING_EXP_CIRC, 1.0, 1.0, 1.15) / 5531.95, 1.0, 1e-6);
-  ck_assert_double_eq_tol(ibv_spring_tension(IBV_SPRING_EXP_RADIAL, 1.0, 2.0, 2.0 * 1.54) / 1.78882e5,
-                          1.0, 1e-5);
+  ck_assert_double_eq_tol(ibv_spring_tension(IBV_SPRING_EXP_RADIAL, 1.0, 2.0, 2.0 * 1.54) / 1.78882e5, 1.0, 1e-5);
   ck_assert_double_eq(ibv_spring_tension(IBV_SPRING_EXP_CIRC, 3.0, 1.0, 0.9), 0.0);
   ck_assert_double_eq(ibv_spring_energy(IBV_SPRING_EXP_RADIAL, 3.0, 1.0, 0.9), 0.0);
   ck_assert_double_eq_tol(ibv_spring_tension(IBV_SPRING_LINEAR, 4.0, 1.0, 0.5), -2.0, 1e-15);
@@ -46,8 +48,7 @@ START_TEST(test_laws) {
   for (int q = 0; q < 3; q++)
     for (double L = 0.5; L < 1.2; L += 0.013) {
       double d = 1e-6;
-      double fd = (ibv_spring_energy(laws[q], 2.0, 0.8, L + d) -
-                   ibv_spring_energy(laws[q], 2.0, 0.8, L - d)) / (2 * d);
+      double fd = (ibv_spring_energy(laws[q], 2.0, 0.8, L + d) - ibv_spring_energy(laws[q], 2.0, 0.8, L - d)) / (2 * d);
       double t = ibv_spring_tension(laws[q], 2.0, 0.8, L);
       ck_assert_double_le(fabs(fd - t), 1e-6 * (1.0 + fabs(t)));
     }

@@ -62,8 +62,7 @@ START_TEST(test_scene_fsi_check) {
   ck_assert_int_eq(ibv_scene_fsi_check(&sc, &err), IBV_EINPUT);
   ck_assert_msg(strstr(err.msg, "output_interval") != NULL, "%s", err.msg);
   /* the reader uses the same check and adds the file and line */
-  ck_assert_int_eq(ibv_scene_read_string(&sc, "version = 1;\nfsi = {\n dt = -1.0; };\n", "s", &err),
-                   IBV_EINPUT);
+  ck_assert_int_eq(ibv_scene_read_string(&sc, "version = 1;\nfsi = {\n dt = -1.0; };\n", "s", &err), IBV_EINPUT);
   ck_assert_msg(strstr(err.msg, "s:2: fsi: dt = -1, expected dt > 0") != NULL, "%s", err.msg);
 }
 END_TEST

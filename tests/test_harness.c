@@ -15,8 +15,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "check_main.h"
 #include "../verify/harness.c"
+#include "check_main.h"
 
 static char dir[512];
 
@@ -83,8 +83,7 @@ static void script(const char *name, const char *body, char *path, size_t np) {
 /* Run run_verify.sh on one program with a 2-second limit; returns its exit status. */
 static int run_suite(const char *prog) {
   char cmd[1400];
-  snprintf(cmd, sizeof cmd, "IBV_TIME_LIMIT=2 SCALE=ci sh verify/run_verify.sh '%s' > '%s/out.txt' 2>&1", prog,
-           dir);
+  snprintf(cmd, sizeof cmd, "IBV_TIME_LIMIT=2 SCALE=ci sh verify/run_verify.sh '%s' > '%s/out.txt' 2>&1", prog, dir);
   int st = system(cmd);
   return st;
 }

@@ -114,8 +114,7 @@ START_TEST(test_guard) {
   long t;
   for (t = 0; t < 50 && st == IBV_OK; t++) st = ibv_ib_step(ib, 1e-2, NULL, &err);
   ck_assert_int_eq(st, IBV_EBLOWUP);
-  ck_assert_msg(strstr(err.msg, "step") && strstr(err.msg, "max |u|") && strstr(err.msg, "marker"),
-                "%s", err.msg);
+  ck_assert_msg(strstr(err.msg, "step") && strstr(err.msg, "max |u|") && strstr(err.msg, "marker"), "%s", err.msg);
   for (size_t q = 0; q < 3 * s.n; q++) ck_assert(isfinite(ibv_ib_positions(ib)[q]));
   ck_assert_int_eq(ibv_ib_step(ib, -1.0, NULL, &err), IBV_EINPUT);
   ibv_ib_free(ib);

@@ -42,8 +42,7 @@ START_TEST(test_moments) {
     ck_assert_double_eq_tol(m1, 0.0, 1e-13);
     if (!isnan(in.m2)) ck_assert_double_eq_tol(m2, in.m2, 1e-12);
     if (!isnan(in.m3)) ck_assert_double_eq_tol(m3, in.m3, 1e-12);
-    if (!isnan(in.sumsq))
-      ck_assert_double_eq_tol(sq, in.sumsq, k.id == IBV_KERNEL_IB5 ? 1e-6 : 1e-12);
+    if (!isnan(in.sumsq)) ck_assert_double_eq_tol(sq, in.sumsq, k.id == IBV_KERNEL_IB5 ? 1e-6 : 1e-12);
     if (in.even_odd) ck_assert_double_eq_tol(ev, 0.5, 1e-13);
     /* the points just outside the support carry no weight */
     ck_assert_double_eq(ibv_kernel_phi(&k, s - (f - 1)), 0.0);
@@ -83,8 +82,7 @@ static double ref_phi0(double r) {
   double K = (38.0 - sqrt(69.0)) / 60.0, r2 = r * r;
   return (136.0 - 40.0 * K - 40.0 * r2 +
           sqrt(2.0) * sqrt(3123.0 - 6840.0 * K + 3600.0 * K * K - 12440.0 * r2 + 25680.0 * K * r2 -
-                           12600.0 * K * K * r2 + 8080.0 * r2 * r2 - 8400.0 * K * r2 * r2 -
-                           1400.0 * r2 * r2 * r2)) /
+                           12600.0 * K * K * r2 + 8080.0 * r2 * r2 - 8400.0 * K * r2 * r2 - 1400.0 * r2 * r2 * r2)) /
          280.0;
 }
 static double ref_ib5(double x) {

@@ -7,12 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cardio/scene.h"
 #include "check_main.h"
-#include "valve/loaded.h"
 #include "valve/equilibrium.h"
 #include "valve/h5io.h"
+#include "valve/loaded.h"
 #include "valve/newton.h"
-#include "cardio/scene.h"
 
 static ibv_leaflet make_leaflet(int N) {
   ibv_loaded_params p;
@@ -68,7 +68,9 @@ START_TEST(residual_cylinder_by_hand) {
   for (int k = 0; k < lf.K; k++)
     for (int j = 0; j < lf.N; j++) {
       double th = 2 * IBV_PI * j / N, *x = lf.X + 3 * ibv_pt(&lf, j, k);
-      x[0] = R * cos(th); x[1] = R * sin(th); x[2] = k * dz;
+      x[0] = R * cos(th);
+      x[1] = R * sin(th);
+      x[2] = k * dz;
     }
   lf.pressure = -12345.0;
   double *F = malloc(sizeof(double) * 3 * (size_t)lf.n_unknown_points);
@@ -126,11 +128,22 @@ START_TEST(jacobian_taylor) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (int q = 0; q < 6; q++) {
     double lx = log(eps[q]), ly = log(rem[q]);
-    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
   }
   double slope = (6 * sxy - sx * sy) / (6 * sxx - sx * sx);
   ck_assert_msg(fabs(slope - 2) < 0.1, "Taylor remainder slope %g (remainders %g ... %g)", slope, rem[0], rem[5]);
-  free(Ti); free(Tj); free(Tx); free(x); free(z); free(xe); free(F); free(Fe); free(Jz);
+  free(Ti);
+  free(Tj);
+  free(Tx);
+  free(x);
+  free(z);
+  free(xe);
+  free(F);
+  free(Fe);
+  free(Jz);
   ibv_leaflet_free(&lf);
 }
 END_TEST
@@ -158,7 +171,8 @@ START_TEST(threefold_symmetry) {
         memcpy(x, lf->X + 3 * ibv_pt(lf, j, k), sizeof x);
         for (int r = 0; r < m; r++) {
           double x0 = c * x[0] - s * x[1], x1 = s * x[0] + c * x[1];
-          x[0] = x0; x[1] = x1;
+          x[0] = x0;
+          x[1] = x1;
         }
         maxdiff = fmax(maxdiff, ibv_dist3(x, lf->X + 3 * ibv_pt(lf, j + m * lf->N_each, k)));
       }
@@ -184,7 +198,6 @@ END_TEST
 
 /* Bad scenes fail with the file, line and what was expected. */
 static void expect_scene_error(const char *text, const char *fragment) {
-
   ibv_scene s;
   ibv_err e = {{0}};
   int rc = ibv_scene_read_string(&s, text, "t.scene", &e);

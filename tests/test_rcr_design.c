@@ -3,8 +3,8 @@
  * inputs; verify/data/rcr_windkessel_parameters.txt), for all three loads. */
 #include <math.h>
 
-#include "check_main.h"
 #include "cardio/rcr_design.h"
+#include "check_main.h"
 
 START_TEST(recipe_matches_presets) {
   const ibv_load loads[3] = {IBV_LOAD_NORMAL, IBV_LOAD_HYPO, IBV_LOAD_HYPER};

@@ -60,8 +60,7 @@ START_TEST(test_linear_exact) {
     for (int kk = 0; kk < ibv_grid_count(&g, c, 2); kk++)
       for (int j = 0; j < ibv_grid_count(&g, c, 1); j++)
         for (int i = 0; i < ibv_grid_count(&g, c, 0); i++) {
-          double x = ibv_grid_coord(&g, c, 0, i), y = ibv_grid_coord(&g, c, 1, j),
-                 z = ibv_grid_coord(&g, c, 2, kk);
+          double x = ibv_grid_coord(&g, c, 0, i), y = ibv_grid_coord(&g, c, 1, j), z = ibv_grid_coord(&g, c, 2, kk);
           f.u[c][ibv_grid_index(&g, c, i, j, kk)] = a[c] + b[c][0] * x + b[c][1] * y + b[c][2] * z;
         }
   /* markers with the whole support inside: 4 cells from every boundary */
@@ -69,10 +68,8 @@ START_TEST(test_linear_exact) {
   enum { NM = 200 };
   double X[3 * NM], U[3 * NM];
   for (int m = 0; m < NM; m++)
-    for (int d = 0; d < 3; d++)
-      X[3 * m + d] = g.lo[d] + (4.0 + (g.n[d] - 8.0) * urand(&seed)) * g.h;
-  ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)f.u, NM, X, U, NULL),
-                   IBV_OK);
+    for (int d = 0; d < 3; d++) X[3 * m + d] = g.lo[d] + (4.0 + (g.n[d] - 8.0) * urand(&seed)) * g.h;
+  ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)f.u, NM, X, U, NULL), IBV_OK);
   for (int m = 0; m < NM; m++)
     for (int c = 0; c < 3; c++) {
       double ex = a[c] + b[c][0] * X[3 * m] + b[c][1] * X[3 * m + 1] + b[c][2] * X[3 * m + 2];
@@ -88,11 +85,9 @@ START_TEST(test_linear_exact) {
     X[3 * m] = g.lo[0] + 2.0 * g.h * urand(&seed);
     for (int d = 1; d < 3; d++) X[3 * m + d] = g.lo[d] + (4.0 + (g.n[d] - 8.0) * urand(&seed)) * g.h;
   }
-  ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)f.u, NM, X, U, NULL),
-                   IBV_OK);
+  ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)f.u, NM, X, U, NULL), IBV_OK);
   for (int m = 0; m < NM; m++)
-    for (int c = 0; c < 3; c++)
-      ck_assert_double_eq_tol(U[3 * m + c], (c + 1.0) * (X[3 * m] - g.lo[0]), 1e-12);
+    for (int c = 0; c < 3; c++) ck_assert_double_eq_tol(U[3 * m + c], (c + 1.0) * (X[3 * m] - g.lo[0]), 1e-12);
   field_free(&f);
 }
 END_TEST
@@ -183,8 +178,7 @@ START_TEST(test_refuse) {
   ibv_err err;
   ck_assert_int_eq(ibv_spread_force(&g, &k, 1, X, F, f.u, &err), IBV_EINPUT);
   X[0] = NAN;
-  ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)f.u, 1, X, U, &err),
-                   IBV_EINPUT);
+  ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)f.u, 1, X, U, &err), IBV_EINPUT);
   field_free(&f);
 }
 END_TEST
@@ -214,8 +208,7 @@ START_TEST(test_threads) {
   ck_assert_int_eq(ibv_spread_force(&g, &k, NM, X, F, f3.u, NULL), IBV_OK);
   ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)u.u, NM, X, U3, NULL), IBV_OK);
   omp_set_num_threads(saved);
-  for (int c = 0; c < 3; c++)
-    ck_assert(memcmp(f1.u[c], f3.u[c], ibv_grid_size(&g, c) * sizeof(double)) == 0);
+  for (int c = 0; c < 3; c++) ck_assert(memcmp(f1.u[c], f3.u[c], ibv_grid_size(&g, c) * sizeof(double)) == 0);
   ck_assert(memcmp(U1, U3, 3 * NM * sizeof(double)) == 0);
   field_free(&u);
   field_free(&f1);
@@ -258,8 +251,7 @@ START_TEST(test_stencil_same) {
     ck_assert_int_eq(ibv_stencil_set(st, NM, X, NULL), IBV_OK);
     ibv_stencil_spread(st, F, f2.u);
     ibv_stencil_interp(st, (const double *const *)u.u, U2);
-    for (int c = 0; c < 3; c++)
-      ck_assert(memcmp(f1.u[c], f2.u[c], ibv_grid_size(&g, c) * sizeof(double)) == 0);
+    for (int c = 0; c < 3; c++) ck_assert(memcmp(f1.u[c], f2.u[c], ibv_grid_size(&g, c) * sizeof(double)) == 0);
     ck_assert(memcmp(U1, U2, 3 * NM * sizeof(double)) == 0);
   }
   omp_set_num_threads(saved);

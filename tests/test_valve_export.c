@@ -31,7 +31,9 @@ START_TEST(normals_of_a_cylinder) {
   for (int k = 0; k < lf.K; k++)
     for (int j = 0; j < lf.N; j++) {
       double th = 2 * IBV_PI * j / lf.N, *x = lf.X + 3 * ibv_pt(&lf, j, k);
-      x[0] = R * cos(th); x[1] = R * sin(th); x[2] = 0.03 * k * k; /* uneven rows */
+      x[0] = R * cos(th);
+      x[1] = R * sin(th);
+      x[2] = 0.03 * k * k; /* uneven rows */
     }
   double *n = malloc(sizeof(double) * 3 * (size_t)lf.N * lf.K);
   ibv_leaflet_normals(&lf, n);
@@ -111,8 +113,8 @@ START_TEST(structure_counts_and_spacing) {
   size_t held = vp->targets_per_layer[0] + vp->targets_per_layer[1] + vp->targets_per_layer[2];
   for (size_t i = 0; i < s->n; i++) held += vp->group[i] >= IBV_GROUP_POLAR && vp->group[i] <= IBV_GROUP_CYLINDER;
   ck_assert_uint_eq(s->nt, held);
-  double worst = 0, Emin = v.open_strain_circ.min < v.open_strain_radial.min ? v.open_strain_circ.min
-                                                                                : v.open_strain_radial.min;
+  double worst = 0,
+         Emin = v.open_strain_circ.min < v.open_strain_radial.min ? v.open_strain_circ.min : v.open_strain_radial.min;
   double Emax = fmax(v.open_strain_circ.max, v.open_strain_radial.max);
   for (size_t q = 0; q < s->ns; q++) {
     double L = dist(s->X + 3 * s->ends[2 * q], s->X + 3 * s->ends[2 * q + 1]);
@@ -122,8 +124,7 @@ START_TEST(structure_counts_and_spacing) {
       ck_assert_double_eq_tol(L, s->rest[q], 1e-14);
     if (vp->group[s->ends[2 * q]] == IBV_GROUP_LEAFLET && vp->kind[q] <= IBV_KIND_LEAFLET_RADIAL) {
       double E = L / s->rest[q] - 1; /* layer 1 sits at the open configuration itself */
-      ck_assert_msg(E >= Emin - 1e-12 && E <= Emax + 1e-12, "spring %zu strain %g outside [%g, %g]", q, E, Emin,
-                    Emax);
+      ck_assert_msg(E >= Emin - 1e-12 && E <= Emax + 1e-12, "spring %zu strain %g outside [%g, %g]", q, E, Emin, Emax);
       ck_assert(s->law[q] == (vp->kind[q] ? IBV_SPRING_EXP_RADIAL : IBV_SPRING_EXP_CIRC));
     }
   }

@@ -12,9 +12,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "valve/loaded.h"
 #include "harness.h"
 #include "valve/h5io.h"
+#include "valve/loaded.h"
 #include "valve/valve.h"
 
 int main(void) {
@@ -27,7 +27,10 @@ int main(void) {
     p.N = 384;
     ibv_loaded d;
     ibv_err e;
-    if (ibv_loaded_solve(&d, &p, NULL, &e)) { fprintf(stderr, "bench_design: %s\n", e.msg); return 1; }
+    if (ibv_loaded_solve(&d, &p, NULL, &e)) {
+      fprintf(stderr, "bench_design: %s\n", e.msg);
+      return 1;
+    }
     if (!have || d.t_total < best.t_total) {
       if (have) ibv_loaded_free(&best);
       best = d;
@@ -54,17 +57,27 @@ int main(void) {
     ibv_valve v;
     ibv_err e;
     double t0 = vh_now();
-    if (ibv_valve_design(&v, &p, &e)) { fprintf(stderr, "bench_design: %s\n", e.msg); return 1; }
+    if (ibv_valve_design(&v, &p, &e)) {
+      fprintf(stderr, "bench_design: %s\n", e.msg);
+      return 1;
+    }
     double t1 = vh_now();
     const char *dir = getenv("IBV_TMP");
     char path[1024];
     snprintf(path, sizeof path, "%s/bench_design_valve.h5", dir && *dir ? dir : "/tmp");
-    if (ibv_h5_write_valve(path, &v, &e)) { fprintf(stderr, "bench_design: %s\n", e.msg); ibv_valve_free(&v); return 1; }
+    if (ibv_h5_write_valve(path, &v, &e)) {
+      fprintf(stderr, "bench_design: %s\n", e.msg);
+      ibv_valve_free(&v);
+      return 1;
+    }
     double total = vh_now() - t0;
     remove(path);
     if (rep == 0 || total < best_total) {
       best_total = total;
-      phase[0] = v.t_loaded; phase[1] = v.t_law; phase[2] = v.t_open; phase[3] = v.t_structure;
+      phase[0] = v.t_loaded;
+      phase[1] = v.t_law;
+      phase[2] = v.t_open;
+      phase[3] = v.t_structure;
       phase[4] = vh_now() - t1;
     }
     ibv_valve_free(&v);

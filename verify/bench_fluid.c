@@ -17,9 +17,9 @@
 #include <stdlib.h>
 #include <sys/resource.h>
 
+#include "cardio/boxforce.h"
 #include "fluid/fastsolve.h"
 #include "fluid/fluid.h"
-#include "cardio/boxforce.h"
 #include "harness.h"
 
 /* One fluid step, then the meter, as the FSI loop takes them. */
@@ -78,8 +78,9 @@ static int bench(int N, int steps, int threads) {
   }
   for (int c = 0; c < 4; c++) ibv_fastsolve_free(fs[c]);
   char name[96];
-  printf("  %dx%dx%d, %d thread(s): plan+create %.2f s, step %.2f ms, 8 FFTs %.2f ms (best of 3 blocks), flux %.3g ml/s\n",
-         N, N, 2 * N, threads, t_plan, 1e3 * t_step, 1e3 * t_fft, box.flux);
+  printf(
+      "  %dx%dx%d, %d thread(s): plan+create %.2f s, step %.2f ms, 8 FFTs %.2f ms (best of 3 blocks), flux %.3g ml/s\n",
+      N, N, 2 * N, threads, t_plan, 1e3 * t_step, 1e3 * t_fft, box.flux);
   snprintf(name, sizeof name, "fluid step %dx%dx%d %dT (ref: 8 FFTs)", N, N, 2 * N, threads);
   vh_bench(name, 1e3 * t_step, "ms", 1e3 * t_fft);
   snprintf(name, sizeof name, "fluid arrays %dx%dx%d", N, N, 2 * N);

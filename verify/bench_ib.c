@@ -24,10 +24,10 @@
 #include "cardio/boxforce.h"
 #include "harness.h"
 #include "ib/ibstep.h"
-#include "valve/h5io.h"
-#include "valve/valve.h"
 #include "ib/shapes.h"
 #include "ib/spread.h"
+#include "valve/h5io.h"
+#include "valve/valve.h"
 
 static double urand(unsigned *s) {
   *s = *s * 1664525u + 1013904223u;
@@ -102,12 +102,11 @@ static int valve_like(ibv_structure *s, size_t nm, double h) {
   ibv_err err;
   size_t per_layer = 3 * nm / 4 / 3, side = (size_t)sqrt((double)per_layer);
   double L = 2.25, ds = (2 * L - 0.02) / side;
-  if (ibv_shape_sheet(&sheet, -L + 0.01 + 0.5 * ds, -L + 0.01 + 0.5 * ds, (int)side, (int)side, ds,
-                      0.0, 3, -0.5 * h, 5.8e4, &err))
+  if (ibv_shape_sheet(&sheet, -L + 0.01 + 0.5 * ds, -L + 0.01 + 0.5 * ds, (int)side, (int)side, ds, 0.0, 3, -0.5 * h,
+                      5.8e4, &err))
     return 1;
   int nth = 512, nz = (int)((nm - sheet.n) / nth);
-  if (ibv_shape_rings(&rings, 0.0, 0.0, 1.25, nth, nz, 0.02, 1.28 / nz, 7e5, 2 * 3.14159 * 1.25 / nth, &err))
-    return 1;
+  if (ibv_shape_rings(&rings, 0.0, 0.0, 1.25, nth, nz, 0.02, 1.28 / nz, 7e5, 2 * 3.14159 * 1.25 / nth, &err)) return 1;
   if (ibv_structure_alloc(s, sheet.n + rings.n, rings.ns, sheet.nt, &err)) return 1;
   for (size_t q = 0; q < 3 * sheet.n; q++) s->X[q] = sheet.X[q];
   for (size_t q = 0; q < 3 * rings.n; q++) s->X[3 * sheet.n + q] = rings.X[q];
@@ -202,8 +201,7 @@ static void valve_phases(int Nvalve, int nx, int warm, int steps) {
   const char *dir = getenv("IBV_RESULTS");
   snprintf(path, sizeof path, "%s/bench-valve-N%d.h5", dir && *dir ? dir : "verify/results", Nvalve);
   ibv_structure s;
-  if (ibv_valve_design(&v, &vp, &e) || ibv_h5_write_valve(path, &v, &e) ||
-      ibv_structure_read(path, &s, &e)) {
+  if (ibv_valve_design(&v, &vp, &e) || ibv_h5_write_valve(path, &v, &e) || ibv_structure_read(path, &s, &e)) {
     fprintf(stderr, "bench_ib valve: %s\n", e.msg);
     return;
   }
@@ -231,8 +229,7 @@ static void valve_phases(int Nvalve, int nx, int warm, int steps) {
     bp.straightener = 1;
     bp.meter = 1;
     ibv_box box;
-    if (ibv_fluid_create(&fl, &g, &p, &e) || ibv_box_init(&box, &bp, fl, &e) ||
-        ibv_ib_create(&ib, fl, &s, &k, &e)) {
+    if (ibv_fluid_create(&fl, &g, &p, &e) || ibv_box_init(&box, &bp, fl, &e) || ibv_ib_create(&ib, fl, &s, &k, &e)) {
       fprintf(stderr, "bench_ib valve: %s\n", e.msg);
       return;
     }

@@ -97,7 +97,8 @@ static int sine_case(void) {
 
 static int lv_case(void) {
   const char *cs = "lv-pressure";
-  const char *files[3] = {"verify/data/lv_pressure_fourier_normal.txt", "verify/data/lv_pressure_fourier_hypotensive.txt",
+  const char *files[3] = {"verify/data/lv_pressure_fourier_normal.txt",
+                          "verify/data/lv_pressure_fourier_hypotensive.txt",
                           "verify/data/lv_pressure_fourier_hypertensive.txt"};
   const char *names[3] = {"normal", "hypo", "hyper"};
   ibv_load loads[3] = {IBV_LOAD_NORMAL, IBV_LOAD_HYPO, IBV_LOAD_HYPER};
@@ -110,16 +111,21 @@ static int lv_case(void) {
     double t0 = vh_now();
     ibv_fourier ref;
     ibv_err e;
-    if (ibv_fourier_read(&ref, files[l], &e) || ibv_fourier_lv_pressure(&series[l], loads[l], IBV_LV_FOURIER_TERMS, -1, &e)) {
+    if (ibv_fourier_read(&ref, files[l], &e) ||
+        ibv_fourier_lv_pressure(&series[l], loads[l], IBV_LV_FOURIER_TERMS, -1, &e)) {
       fprintf(stderr, "lv-pressure: %s\n", e.msg);
       return 0;
     }
     double diff = fabs(series[l].a0 - ref.a0);
-    for (int n = 0; n < IBV_LV_FOURIER_TERMS; n++) diff = vh_max(diff, vh_max(fabs(series[l].a[n] - ref.a[n]), fabs(series[l].b[n] - ref.b[n])));
+    for (int n = 0; n < IBV_LV_FOURIER_TERMS; n++)
+      diff = vh_max(diff, vh_max(fabs(series[l].a[n] - ref.a[n]), fabs(series[l].b[n] - ref.b[n])));
     double pmax = -1e9, tmax = 0;
     for (int i = 0; i < 8000; i++) {
       double t = i * 1e-4, p = ibv_fourier_eval(&series[l], t, IBV_LV_FOURIER_USED);
-      if (p > pmax) { pmax = p; tmax = t; }
+      if (p > pmax) {
+        pmax = p;
+        tmax = t;
+      }
     }
     char q[64], bound[64];
     snprintf(q, sizeof q, "max_coeff_diff_%s_mmHg", names[l]);
@@ -128,15 +134,16 @@ static int lv_case(void) {
     snprintf(bound, sizeof bound, "%.2f +- 0.01", ref_max[l]);
     ok &= vh_check(cs, q, pmax, bound, fabs(pmax - ref_max[l]) <= 0.01, vh_now() - t0);
     if (l == 0) {
-      ok &= vh_check(cs, "a0_normal_mmHg", series[0].a0, "38.2875 +- 5e-5", fabs(series[0].a0 - 38.2875) <= 5e-5, vh_now() - t0);
+      ok &= vh_check(cs, "a0_normal_mmHg", series[0].a0, "38.2875 +- 5e-5", fabs(series[0].a0 - 38.2875) <= 5e-5,
+                     vh_now() - t0);
       ok &= vh_check(cs, "t_of_max_normal_s", tmax, "0.716 +- 0.001", fabs(tmax - 0.716) <= 0.001, vh_now() - t0);
     }
     ibv_fourier_free(&ref);
   }
   for (int i = 0; tab && i <= 800; i++) {
     double t = i * 1e-3;
-    fprintf(tab, "%.3f %.6f %.6f %.6f\n", t, ibv_fourier_eval(&series[0], t, IBV_LV_FOURIER_USED), ibv_fourier_eval(&series[1], t, IBV_LV_FOURIER_USED),
-            ibv_fourier_eval(&series[2], t, IBV_LV_FOURIER_USED));
+    fprintf(tab, "%.3f %.6f %.6f %.6f\n", t, ibv_fourier_eval(&series[0], t, IBV_LV_FOURIER_USED),
+            ibv_fourier_eval(&series[1], t, IBV_LV_FOURIER_USED), ibv_fourier_eval(&series[2], t, IBV_LV_FOURIER_USED));
   }
   if (tab) fclose(tab);
   for (int l = 0; l < 3; l++) ibv_fourier_free(&series[l]);

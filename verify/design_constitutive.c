@@ -54,9 +54,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "harness.h"
 #include "valve/constitutive.h"
 #include "valve/equilibrium.h"
-#include "harness.h"
 #include "valve/tuning.h"
 #include "valve/valve.h"
 
@@ -74,16 +74,52 @@ typedef struct reference {
 
 static const reference refs[] = {
     {96, 1.1281, 3.0534, {0}, {0}, {0}, {0}, 0, 0, {0}, {0}, 0, {0}, 0, 0, 0, 0, 0, {0}},
-    {192, 1.1290, 3.0473, {1.6490e3, 2.0777e4, 3.9611e3}, {4.6111e1, 2.8438e3, 5.6369e2}, {0}, {0}, 16, 9.17e6,
-     {0}, {0}, 0, {288, 480, 480}, 4608, 8356, 0, 17856, 0, {0}},
-    {384, 1.1317, 3.0440, {8.1544e2, 1.3025e4, 2.0241e3}, {1.3384e1, 1.5592e3, 2.8100e2},
-     {1.4741e-1, 2.3545, 3.6589e-1}, {7.4819e-5, 8.7166e-3, 1.5709e-3}, 18, 0, {-0.2995, 0.1487, -0.0951},
-     {0.4966, 0.6758, 0.5566}, 0.664, {576, 960, 960}, 18432, 35082, 69464, 72576, 192384, {2931, 2949, 2979}},
+    {192,
+     1.1290,
+     3.0473,
+     {1.6490e3, 2.0777e4, 3.9611e3},
+     {4.6111e1, 2.8438e3, 5.6369e2},
+     {0},
+     {0},
+     16,
+     9.17e6,
+     {0},
+     {0},
+     0,
+     {288, 480, 480},
+     4608,
+     8356,
+     0,
+     17856,
+     0,
+     {0}},
+    {384,
+     1.1317,
+     3.0440,
+     {8.1544e2, 1.3025e4, 2.0241e3},
+     {1.3384e1, 1.5592e3, 2.8100e2},
+     {1.4741e-1, 2.3545, 3.6589e-1},
+     {7.4819e-5, 8.7166e-3, 1.5709e-3},
+     18,
+     0,
+     {-0.2995, 0.1487, -0.0951},
+     {0.4966, 0.6758, 0.5566},
+     0.664,
+     {576, 960, 960},
+     18432,
+     35082,
+     69464,
+     72576,
+     192384,
+     {2931, 2949, 2979}},
 };
 
 /* Mean tangent moduli at N = 384: circ, radial (dyn/cm^2). */
-static const struct { const char *variant; double circ, radial; } ref_moduli[] = {
-    {"standard", 1.4288e8, 5.7471e6},   {"linear", 1.6576e7, 4.7518e5},     {"half_rate", 7.2402e7, 2.8804e6},
+static const struct {
+  const char *variant;
+  double circ, radial;
+} ref_moduli[] = {
+    {"standard", 1.4288e8, 5.7471e6},    {"linear", 1.6576e7, 4.7518e5},     {"half_rate", 7.2402e7, 2.8804e6},
     {"double_rate", 2.8572e8, 1.1494e7}, {"low_strain", 1.4332e8, 5.7489e6}, {"high_strain", 1.4286e8, 5.7471e6},
 };
 
@@ -123,20 +159,27 @@ static int build_valves(void) {
   return 1;
 }
 
-static void stats3(const ibv_stats *s, double out[3]) { out[0] = s->min; out[1] = s->max; out[2] = s->mean; }
+static void stats3(const ibv_stats *s, double out[3]) {
+  out[0] = s->min;
+  out[1] = s->max;
+  out[2] = s->mean;
+}
 
 static int constitutive_case(void) {
   const char *cs = "design-constitutive";
   int ok = 1;
-  FILE *tab = vh_table_open(cs, "N variant sigma_circ sigma_radial ratio residual_new_law kappa_c_mean kappa_r_mean wall_s");
+  FILE *tab =
+      vh_table_open(cs, "N variant sigma_circ sigma_radial ratio residual_new_law kappa_c_mean kappa_r_mean wall_s");
   const char *names[3] = {"min", "max", "mean"};
   for (int i = 0; i < nN(); i++) {
     const ibv_valve *v = &valves[i];
     const reference *rf = &refs[i];
     double w = valve_wall[i], loaded_res = v->loaded.newton.residual[v->loaded.newton.iterations];
     char q[128];
-    printf("\n  N = %d: equilibrium of the new law at the loaded configuration: |F| = %.3e dyn "
-           "(loaded solve %.3e)\n", rf->N, v->residual_new_law, loaded_res);
+    printf(
+        "\n  N = %d: equilibrium of the new law at the loaded configuration: |F| = %.3e dyn "
+        "(loaded solve %.3e)\n",
+        rf->N, v->residual_new_law, loaded_res);
     snprintf(q, sizeof q, "ref_free_edge_N%d", rf->N);
     ok &= check_rel(cs, q, v->ref_free_edge, rf->ref_free_edge, 1e-3, w);
     snprintf(q, sizeof q, "ref_height_N%d", rf->N);
@@ -146,9 +189,13 @@ static int constitutive_case(void) {
     double *gc = malloc(np * sizeof(double)), *gr = malloc(np * sizeof(double));
     ibv_link_forces(&v->reference, gc, gr);
     ibv_stats tc = ibv_link_stats(&v->reference, 0, gc), tr = ibv_link_stats(&v->reference, 1, gr);
-    free(gc); free(gr);
+    free(gc);
+    free(gr);
     double t3[2][3], k3[2][3];
-    stats3(&tc, t3[0]); stats3(&tr, t3[1]); stats3(&v->kappa_circ, k3[0]); stats3(&v->kappa_radial, k3[1]);
+    stats3(&tc, t3[0]);
+    stats3(&tr, t3[1]);
+    stats3(&v->kappa_circ, k3[0]);
+    stats3(&v->kappa_radial, k3[1]);
     printf("  %-7s %-6s %12s %12s %12s\n", "", "", "min", "max", "mean");
     printf("  %-7s %-6s %12.5e %12.5e %12.5e\n", "tension", "circ", t3[0][0], t3[0][1], t3[0][2]);
     printf("  %-7s %-6s %12.5e %12.5e %12.5e\n", "tension", "radial", t3[1][0], t3[1][1], t3[1][2]);
@@ -284,8 +331,10 @@ static int open_case(void) {
     for (int c = 0; c < 3; c++) {
       snprintf(q, sizeof q, "split_vertices_layer%d_N%d", c + 1, N);
       char bound[96];
-      if (rf->split[c]) snprintf(bound, sizeof bound, "reported (reference ~%ld, rounding-sensitive)", rf->split[c]);
-      else snprintf(bound, sizeof bound, "reported (no reference at this N)");
+      if (rf->split[c])
+        snprintf(bound, sizeof bound, "reported (reference ~%ld, rounding-sensitive)", rf->split[c]);
+      else
+        snprintf(bound, sizeof bound, "reported (no reference at this N)");
       vh_check(cs, q, (double)vp->split_per_layer[c], bound, 1, w);
     }
     snprintf(q, sizeof q, "tracers_N%d", N);
@@ -296,8 +345,8 @@ static int open_case(void) {
 }
 
 /* One tuning run, coarse to fine from N = 96; prints and tabulates it. */
-static int tune(FILE *tab, const char *label, int N, double a_fe, double b, double fe, double h,
-                ibv_loaded_params *out, ibv_tuning_report *rep) {
+static int tune(FILE *tab, const char *label, int N, double a_fe, double b, double fe, double h, ibv_loaded_params *out,
+                ibv_tuning_report *rep) {
   ibv_loaded_params p;
   ibv_loaded_params_default(&p);
   p.N = N;
@@ -320,10 +369,14 @@ static int tune(FILE *tab, const char *label, int N, double a_fe, double b, doub
       if (tab) fprintf(tab, "%s %d %d %.8f %.8f %.8f %.8f %.3e\n", label, n, it, hh[0], hh[1], hh[2], hh[3], hh[4]);
     }
   if (tab) fprintf(tab, "\n\n");
-  if (rc) { printf("    FAILED: %s\n", e.msg); return 0; }
-  printf("    -> a_free_edge %.6f, b %.6f (a_annulus %.1f held): %d iterations at N = %d, %d loaded solves "
-         "(%d Newton iterations) in %.2f s\n",
-         p.a_free_edge, p.b, p.a_annulus, rep->iterations, N, rep->solves, rep->newton_iterations, rep->t_total);
+  if (rc) {
+    printf("    FAILED: %s\n", e.msg);
+    return 0;
+  }
+  printf(
+      "    -> a_free_edge %.6f, b %.6f (a_annulus %.1f held): %d iterations at N = %d, %d loaded solves "
+      "(%d Newton iterations) in %.2f s\n",
+      p.a_free_edge, p.b, p.a_annulus, rep->iterations, N, rep->solves, rep->newton_iterations, rep->t_total);
   *out = p;
   return 1;
 }

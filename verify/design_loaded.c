@@ -33,9 +33,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "valve/loaded.h"
-#include "valve/equilibrium.h"
 #include "harness.h"
+#include "valve/equilibrium.h"
+#include "valve/loaded.h"
 
 /* Reference numbers (model_reference_numbers.txt). 0 = not given. */
 typedef struct reference {
@@ -73,7 +73,10 @@ static int jacobian_case(void) {
   p.N = 48;
   ibv_leaflet lf;
   ibv_err e;
-  if (ibv_leaflet_create(&lf, &p, &e)) { fprintf(stderr, "%s\n", e.msg); return 0; }
+  if (ibv_leaflet_create(&lf, &p, &e)) {
+    fprintf(stderr, "%s\n", e.msg);
+    return 0;
+  }
   int n = 3 * lf.n_unknown_points;
   long nnz = ibv_equilibrium_nnz(&lf);
   int *Ti = malloc(sizeof(int) * (size_t)nnz), *Tj = malloc(sizeof(int) * (size_t)nnz);
@@ -106,7 +109,15 @@ static int jacobian_case(void) {
   if (tab) fclose(tab);
   double slope = vh_loglog_slope(eps, rem, NE);
   int ok = vh_check(cs, "taylor_slope_eps1e-1..1e-7", slope, "2 +- 0.1", fabs(slope - 2) <= 0.1, vh_now() - t0);
-  free(Ti); free(Tj); free(Tx); free(x); free(z); free(xe); free(F); free(Fe); free(Jz);
+  free(Ti);
+  free(Tj);
+  free(Tx);
+  free(x);
+  free(z);
+  free(xe);
+  free(F);
+  free(Fe);
+  free(Jz);
   ibv_leaflet_free(&lf);
   return ok;
 }
@@ -120,7 +131,9 @@ static void selfconv(const ibv_leaflet *c, const ibv_leaflet *f, double norms[3]
       const double *a = c->X + 3 * ibv_pt(c, j, k), *b = f->X + 3 * ibv_pt(f, 2 * j, 2 * k);
       for (int q = 0; q < 3; q++) {
         double d = fabs(a[q] - b[q]);
-        l1 += d; l2 += d * d; linf = vh_max(linf, d);
+        l1 += d;
+        l2 += d * d;
+        linf = vh_max(linf, d);
       }
     }
   norms[0] = l1 * c->du * c->du;
@@ -133,8 +146,8 @@ static int loaded_case(void) {
   int nN = vh_full_scale() ? 4 : 3, ok = 1;
   ibv_loaded d[4];
   double wall[4], t_all = vh_now();
-  printf("\n  %-5s %-9s %-6s %-12s %-10s %-10s %-8s\n", "N", "unknowns", "iters", "|F| final", "free edge",
-         "height", "wall s");
+  printf("\n  %-5s %-9s %-6s %-12s %-10s %-10s %-8s\n", "N", "unknowns", "iters", "|F| final", "free edge", "height",
+         "wall s");
   for (int i = 0; i < nN; i++) {
     ibv_loaded_params p;
     ibv_loaded_params_default(&p);
@@ -151,15 +164,16 @@ static int loaded_case(void) {
     printf("  %-5d %-9d %-6d %-12.3e %-10.5f %-10.5f %-8.3f\n", p.N, r->n_unknowns, r->iterations,
            r->residual[r->iterations], d[i].free_edge, d[i].height, wall[i]);
   }
-  FILE *tab = vh_table_open(cs, "N du unknowns iterations final_residual free_edge height "
-                                "L1_diff_to_2N L2_diff_to_2N Linf_diff_to_2N observed_order_L1 wall_s");
+  FILE *tab = vh_table_open(cs,
+                            "N du unknowns iterations final_residual free_edge height "
+                            "L1_diff_to_2N L2_diff_to_2N Linf_diff_to_2N observed_order_L1 wall_s");
   double norms[4][3] = {{0}};
   for (int i = 0; i + 1 < nN; i++) {
     selfconv(&d[i].leaflet, &d[i + 1].leaflet, norms[i]);
     vh_error_time(cs, refs[i].N, norms[i][0], wall[i]);
   }
-  printf("\n  self-convergence of X (coarse (j,k) vs fine (2j,2k))\n  %-9s %-11s %-11s %-11s %s\n", "N,2N",
-         "L1 du^2", "L2 du", "Linf", "order(L1)");
+  printf("\n  self-convergence of X (coarse (j,k) vs fine (2j,2k))\n  %-9s %-11s %-11s %-11s %s\n", "N,2N", "L1 du^2",
+         "L2 du", "Linf", "order(L1)");
   for (int i = 0; i < nN; i++) {
     const ibv_newton_report *r = &d[i].newton;
     double order = (i >= 1 && i + 1 < nN) ? log(norms[i - 1][0] / norms[i][0]) / log(2.0) : NAN;
@@ -167,9 +181,9 @@ static int loaded_case(void) {
       printf("  %3d,%-5d %-11.4e %-11.4e %-11.4e %.3f\n", refs[i].N, 2 * refs[i].N, norms[i][0], norms[i][1],
              norms[i][2], order);
     if (tab)
-      fprintf(tab, "%d %.6e %d %d %.4e %.6f %.6f %.6e %.6e %.6e %.4f %.3f\n", refs[i].N, 1.0 / refs[i].N,
-              r->n_unknowns, r->iterations, r->residual[r->iterations], d[i].free_edge, d[i].height, norms[i][0],
-              norms[i][1], norms[i][2], order, wall[i]);
+      fprintf(tab, "%d %.6e %d %d %.4e %.6f %.6f %.6e %.6e %.6e %.4f %.3f\n", refs[i].N, 1.0 / refs[i].N, r->n_unknowns,
+              r->iterations, r->residual[r->iterations], d[i].free_edge, d[i].height, norms[i][0], norms[i][1],
+              norms[i][2], order, wall[i]);
   }
   if (tab) fclose(tab);
   /* the Newton histories, for the convergence figure */

@@ -84,10 +84,11 @@ int main(void) {
   for (int k = 0; k < n[2]; k++)
     for (int j = 0; j < n[1]; j++)
       for (int i = 0; i < n[0]; i++) saw[ibv_grid_index(&g, IBV_CELL, i, j, k)] = -(P / H) * h * k;
-  FILE *tab = vh_table_open("bodyforce-equivalence",
-                            "step t max_du_rel max_dp_minus_sawtooth_over_P drop_b_minus_drop_a_minus_P_over_P drop_b wall_s");
-  printf("bodyforce-equivalence\n  %5s %8s %12s %12s %12s %10s\n", "step", "t", "du/|u|", "dp-s (/P)",
-         "drop-P (/P)", "drop_b");
+  FILE *tab =
+      vh_table_open("bodyforce-equivalence",
+                    "step t max_du_rel max_dp_minus_sawtooth_over_P drop_b_minus_drop_a_minus_P_over_P drop_b wall_s");
+  printf("bodyforce-equivalence\n  %5s %8s %12s %12s %12s %10s\n", "step", "t", "du/|u|", "dp-s (/P)", "drop-P (/P)",
+         "drop_b");
   double max_du = 0, max_dp = 0, max_drop = 0;
   for (int s = 0; s <= steps; s++) {
     if (s > 0) {
@@ -113,18 +114,15 @@ int main(void) {
     max_dp = vh_max(max_dp, dp / P);
     max_drop = vh_max(max_drop, fabs(dd) / P);
     if (s % 5 == 0) printf("  %5d %8.4f %12.3e %12.3e %12.3e %10.5f\n", s, s * dt, du / um, dp / P, dd / P, db);
-    if (tab) fprintf(tab, "%d %.6g %.4e %.4e %.4e %.8g %.4f\n", s, s * dt, du / um, dp / P, dd / P, db,
-                     vh_now() - t0);
+    if (tab) fprintf(tab, "%d %.6g %.4e %.4e %.4e %.8g %.4f\n", s, s * dt, du / um, dp / P, dd / P, db, vh_now() - t0);
   }
   if (tab) fclose(tab);
   double wall = vh_now() - t0;
   int ok = 1;
-  ok &= vh_check("bodyforce-equivalence", "max rel. velocity difference", max_du, "<= 1e-11",
-                 max_du <= 1e-11, wall);
-  ok &= vh_check("bodyforce-equivalence", "max |p_b - p_a - sawtooth| / P", max_dp, "<= 1e-10",
-                 max_dp <= 1e-10, wall);
-  ok &= vh_check("bodyforce-equivalence", "max |drop_b - drop_a - P| / P", max_drop, "<= 1e-10",
-                 max_drop <= 1e-10, wall);
+  ok &= vh_check("bodyforce-equivalence", "max rel. velocity difference", max_du, "<= 1e-11", max_du <= 1e-11, wall);
+  ok &= vh_check("bodyforce-equivalence", "max |p_b - p_a - sawtooth| / P", max_dp, "<= 1e-10", max_dp <= 1e-10, wall);
+  ok &=
+      vh_check("bodyforce-equivalence", "max |drop_b - drop_a - P| / P", max_drop, "<= 1e-10", max_drop <= 1e-10, wall);
   free(layer);
   free(saw);
   ibv_fluid_free(fa);

@@ -43,8 +43,7 @@ static inline void fc_set(ibv_fluid *fl, fc_exact_fn f, void *ctx, double t, int
 
 /* Max-norm errors: eu = max over components and faces of |u - u_exact(t)|,
  * ep = max |(p - mean p) - (p_exact(tp) - mean p_exact)|. */
-static inline void fc_errors(ibv_fluid *fl, fc_exact_fn f, void *ctx, double t, double tp,
-                             double *eu, double *ep) {
+static inline void fc_errors(ibv_fluid *fl, fc_exact_fn f, void *ctx, double t, double tp, double *eu, double *ep) {
   const ibv_grid *g = ibv_fluid_grid(fl);
   double e = 0;
   for (int c = 0; c < 3; c++) {

@@ -80,8 +80,7 @@ static void startup_series(int N, double t, double *w) {
 /* Space-discrete exact w at cell (i, j) of an N x N cross-section at time t. */
 static void discrete_startup(int N, double t, double *w) {
   const double h = 2 * A / N, nu = MU / RHO;
-  double *S = malloc((size_t)N * N * sizeof *S), *lam = malloc(N * sizeof *lam),
-         *c = malloc(N * sizeof *c);
+  double *S = malloc((size_t)N * N * sizeof *S), *lam = malloc(N * sizeof *lam), *c = malloc(N * sizeof *c);
   for (int k = 1; k <= N; k++) {
     double norm = 0, sum = 0;
     for (int i = 0; i < N; i++) {
@@ -107,7 +106,10 @@ static void discrete_startup(int N, double t, double *w) {
       for (int l = 0; l < N; l++) s += tmp[l * N + i] * S[l * N + j];
       w[i + (size_t)N * j] = s;
     }
-  free(S); free(lam); free(c); free(tmp);
+  free(S);
+  free(lam);
+  free(c);
+  free(tmp);
 }
 
 static ibv_fluid *make_duct(int N) {
@@ -157,8 +159,8 @@ int main(void) {
   {
     FILE *tab = vh_table_open("duct-poiseuille", "N h err_w_Linf order max_uv steady_residual wall_s");
     double e[8], hs[8], uvmax = 0, resmax = 0, t_all = vh_now();
-    printf("duct-poiseuille\n  %5s %10s %12s %6s %12s %12s %8s\n", "N", "h", "err_w", "ord", "max|u,v|",
-           "|dw/dt|", "wall_s");
+    printf("duct-poiseuille\n  %5s %10s %12s %6s %12s %12s %8s\n", "N", "h", "err_w", "ord", "max|u,v|", "|dw/dt|",
+           "wall_s");
     for (int r = 0; r < nN; r++) {
       int N = Ns[r];
       double h = 2 * A / N, t0 = vh_now();
@@ -194,10 +196,8 @@ int main(void) {
     double wall = vh_now() - t_all;
     double o = vh_order(e[nN - 2], hs[nN - 2], e[nN - 1], hs[nN - 1]);
     ok &= vh_check("duct-poiseuille", "order w Linf (finest pair)", o, ">= 1.8", o >= 1.8, wall);
-    ok &= vh_check("duct-poiseuille", "max |u|,|v| (unidirectional)", uvmax, "<= 1e-12",
-                   uvmax <= 1e-12, wall);
-    ok &= vh_check("duct-poiseuille", "max |dw/dt| at the end (steady)", resmax, "<= 1e-9",
-                   resmax <= 1e-9, wall);
+    ok &= vh_check("duct-poiseuille", "max |u|,|v| (unidirectional)", uvmax, "<= 1e-12", uvmax <= 1e-12, wall);
+    ok &= vh_check("duct-poiseuille", "max |dw/dt| at the end (steady)", resmax, "<= 1e-9", resmax <= 1e-9, wall);
   }
 
   /* ---- duct-startup ------------------------------------------------------------------- */
@@ -211,8 +211,8 @@ int main(void) {
     double *ref = malloc((size_t)N * N * sizeof *ref);
     discrete_startup(N, T, ref);
     double e[8], dts[8];
-    printf("duct-startup, time (N = %d, T = %g, against the space-discrete series)\n  %6s %12s %12s %6s\n",
-           N, T, "steps", "dt", "err_w", "ord");
+    printf("duct-startup, time (N = %d, T = %g, against the space-discrete series)\n  %6s %12s %12s %6s\n", N, T,
+           "steps", "dt", "err_w", "ord");
     for (int r = 0; r < nS; r++) {
       double t0 = vh_now();
       ibv_fluid *fl = make_duct(N);
@@ -222,16 +222,16 @@ int main(void) {
       ibv_fluid_free(fl);
       double o = r ? vh_order(e[r - 1], dts[r - 1], e[r], dts[r]) : NAN;
       printf("  %6d %12.4e %12.4e %6.2f\n", S[r], dts[r], e[r], o);
-      if (tab) fprintf(tab, "time %d %d %.6g %.6g %.6e %.4f %.4f\n", N, S[r], dts[r], 2 * A / N, e[r], o,
-                       vh_now() - t0);
+      if (tab)
+        fprintf(tab, "time %d %d %.6g %.6g %.6e %.4f %.4f\n", N, S[r], dts[r], 2 * A / N, e[r], o, vh_now() - t0);
     }
     free(ref);
     double wall = vh_now() - t_all;
     double ot = vh_order(e[nS - 2], dts[nS - 2], e[nS - 1], dts[nS - 1]);
     ok &= vh_check("duct-startup", "order in dt w Linf (finest pair)", ot, ">= 1.8", ot >= 1.8, wall);
     /* space: against the continuous series, dt = T/256 */
-    printf("duct-startup, space (T = %g, dt = T/256, against the series)\n  %5s %10s %12s %6s\n", T, "N",
-           "h", "err_w", "ord");
+    printf("duct-startup, space (T = %g, dt = T/256, against the series)\n  %5s %10s %12s %6s\n", T, "N", "h", "err_w",
+           "ord");
     double es[8], hs[8];
     for (int r = 0; r < nN; r++) {
       int Nr = Ns[r];
@@ -246,8 +246,7 @@ int main(void) {
       ibv_fluid_free(fl);
       double o = r ? vh_order(es[r - 1], hs[r - 1], es[r], hs[r]) : NAN;
       printf("  %5d %10.6f %12.4e %6.2f\n", Nr, hs[r], es[r], o);
-      if (tab) fprintf(tab, "space %d 256 %.6g %.6g %.6e %.4f %.4f\n", Nr, T / 256, hs[r], es[r], o,
-                       vh_now() - t0);
+      if (tab) fprintf(tab, "space %d 256 %.6g %.6g %.6e %.4f %.4f\n", Nr, T / 256, hs[r], es[r], o, vh_now() - t0);
     }
     if (tab) fclose(tab);
     wall = vh_now() - t_all;

@@ -50,9 +50,7 @@ static ibv_fluid *make_scaled(int N, double L, double U, double mu, int conv) {
   return fl;
 }
 
-static ibv_fluid *make(int N, double mu, int conv) {
-  return make_scaled(N, 2 * IBV_PI, 1.0, mu, conv);
-}
+static ibv_fluid *make(int N, double mu, int conv) { return make_scaled(N, 2 * IBV_PI, 1.0, mu, conv); }
 
 int main(void) {
   int ok = 1;
@@ -81,8 +79,7 @@ int main(void) {
   double wall = vh_now() - t_all;
   double o = vh_order(dr[0], hs[0], dr[nN - 1], hs[nN - 1]);
   ok &= vh_check("energy", "order of inviscid drift (first-to-last)", o, ">= 1.8", o >= 1.8, wall);
-  ok &= vh_check("energy", "inviscid rel. drift, finest grid", dr[nN - 1], "<= 1e-3", dr[nN - 1] <= 1e-3,
-                 wall);
+  ok &= vh_check("energy", "inviscid rel. drift, finest grid", dr[nN - 1], "<= 1e-3", dr[nN - 1] <= 1e-3, wall);
   const int convs[2] = {IBV_CONV_UPWIND3, IBV_CONV_CENTRED};
   const char *names[2] = {"upwind3", "centred"};
   for (int q = 0; q < 2; q++) {
@@ -97,8 +94,7 @@ int main(void) {
       E = En;
     }
     ibv_fluid_free(fl);
-    printf("energy (b): viscous, %s: E(2)/E(0) = %.6f, steps with E not decreasing: %d\n", names[q], E / E0,
-           increases);
+    printf("energy (b): viscous, %s: E(2)/E(0) = %.6f, steps with E not decreasing: %d\n", names[q], E / E0, increases);
     char qn[96];
     snprintf(qn, sizeof qn, "viscous steps with E not decreasing (%s)", names[q]);
     ok &= vh_check("energy", qn, increases, "== 0", increases == 0, vh_now() - t0);

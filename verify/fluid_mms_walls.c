@@ -49,7 +49,8 @@ static fac f_cos(double s, double k) {
   return r;
 }
 static fac f_Z(double z) {
-  fac r = {1 + 0.5 * cos(4 * IBV_PI * z), -2 * IBV_PI * sin(4 * IBV_PI * z), -8 * IBV_PI * IBV_PI * cos(4 * IBV_PI * z)};
+  fac r = {1 + 0.5 * cos(4 * IBV_PI * z), -2 * IBV_PI * sin(4 * IBV_PI * z),
+           -8 * IBV_PI * IBV_PI * cos(4 * IBV_PI * z)};
   return r;
 }
 static fac f_one(void) {
@@ -62,10 +63,28 @@ static void spatial(int c, const double x[3], double *val, double grad[3], doubl
   fac A, B, C;
   double K = 1;
   switch (c) {
-    case 0: K = IBV_PI; A = f_sin2(x[0], IBV_PI); B = f_sin(x[1], 2 * IBV_PI); C = f_Z(x[2]); break;
-    case 1: K = -IBV_PI; A = f_sin(x[0], 2 * IBV_PI); B = f_sin2(x[1], IBV_PI); C = f_Z(x[2]); break;
-    case 2: A = f_sin(x[0], IBV_PI); B = f_sin(x[1], IBV_PI); C = f_one(); break;
-    default: A = f_sin(x[0], IBV_PI); B = f_cos(x[1], IBV_PI); C = f_cos(x[2], 4 * IBV_PI); break;
+    case 0:
+      K = IBV_PI;
+      A = f_sin2(x[0], IBV_PI);
+      B = f_sin(x[1], 2 * IBV_PI);
+      C = f_Z(x[2]);
+      break;
+    case 1:
+      K = -IBV_PI;
+      A = f_sin(x[0], 2 * IBV_PI);
+      B = f_sin2(x[1], IBV_PI);
+      C = f_Z(x[2]);
+      break;
+    case 2:
+      A = f_sin(x[0], IBV_PI);
+      B = f_sin(x[1], IBV_PI);
+      C = f_one();
+      break;
+    default:
+      A = f_sin(x[0], IBV_PI);
+      B = f_cos(x[1], IBV_PI);
+      C = f_cos(x[2], 4 * IBV_PI);
+      break;
   }
   *val = K * A.f * B.f * C.f;
   grad[0] = K * A.d1 * B.f * C.f;
@@ -133,8 +152,7 @@ static result run(int N, int conv) {
     double a1 = gt1(t), a2 = gt(t), a3 = gt(t) * gt(t);
     for (int c = 0; c < 3; c++) {
       size_t np = ibv_grid_size(&g, c);
-      for (size_t id = 0; id < np; id++)
-        force[c][id] = a1 * F[c][0][id] + a2 * F[c][1][id] + a3 * F[c][2][id];
+      for (size_t id = 0; id < np; id++) force[c][id] = a1 * F[c][0][id] + a2 * F[c][1][id] + a3 * F[c][2][id];
     }
     if (s == 0)
       fc_ok(ibv_fluid_init_pressure(fl, &f, &err), &err);
@@ -164,17 +182,17 @@ int main(void) {
   int ok = 1;
   FILE *tab = vh_table_open("mms-walls", "convection N h err_u_Linf order_u err_p_Linf order_p wall_s");
   for (int q = 0; q < 2; q++) {
-    printf("mms-walls (%s convection)\n  %5s %10s %12s %6s %12s %6s %8s\n", names[q], "N", "h", "err_u",
-           "ord", "err_p", "ord", "wall_s");
+    printf("mms-walls (%s convection)\n  %5s %10s %12s %6s %12s %6s %8s\n", names[q], "N", "h", "err_u", "ord", "err_p",
+           "ord", "wall_s");
     for (int i = 0; i < nN; i++) {
       result *x = r[q];
       x[i] = run(Ns[i], convs[q]);
       double ou = i ? vh_order(x[i - 1].eu, x[i - 1].h, x[i].eu, x[i].h) : NAN;
       double op = i ? vh_order(x[i - 1].ep, x[i - 1].h, x[i].ep, x[i].h) : NAN;
-      printf("  %5d %10.6f %12.4e %6.2f %12.4e %6.2f %8.3f\n", Ns[i], x[i].h, x[i].eu, ou, x[i].ep, op,
-             x[i].wall);
-      if (tab) fprintf(tab, "%s %d %.8g %.6e %.4f %.6e %.4f %.4f\n", names[q], Ns[i], x[i].h, x[i].eu, ou,
-                       x[i].ep, op, x[i].wall);
+      printf("  %5d %10.6f %12.4e %6.2f %12.4e %6.2f %8.3f\n", Ns[i], x[i].h, x[i].eu, ou, x[i].ep, op, x[i].wall);
+      if (tab)
+        fprintf(tab, "%s %d %.8g %.6e %.4f %.6e %.4f %.4f\n", names[q], Ns[i], x[i].h, x[i].eu, ou, x[i].ep, op,
+                x[i].wall);
     }
   }
   if (tab) fclose(tab);

@@ -117,15 +117,15 @@ static result run(int dim, int N, int conv, tg_ctx *ctx, double T, double umax) 
 }
 
 /* Both schemes on every grid of the sweep, then the bounds of the header. */
-static int sweep(const char *case_name, int dim, const int *Ns, int nN, tg_ctx *ctx, double umax,
-                 double exact_rate, FILE *tab) {
+static int sweep(const char *case_name, int dim, const int *Ns, int nN, tg_ctx *ctx, double umax, double exact_rate,
+                 FILE *tab) {
   const int convs[2] = {IBV_CONV_CENTRED, IBV_CONV_UPWIND3};
   const char *labels[2] = {"centred", "upwind3"};
   result r[2][8];
   double d[8], hs[8], tstart = vh_now();
   for (int q = 0; q < 2; q++) {
-    printf("%s (%s convection)\n  %5s %10s %12s %6s %12s %6s %12s %6s %8s\n", case_name, labels[q], "N",
-           "h", "err_u", "ord", "err_p", "ord", "err_rate", "ord", "wall_s");
+    printf("%s (%s convection)\n  %5s %10s %12s %6s %12s %6s %12s %6s %8s\n", case_name, labels[q], "N", "h", "err_u",
+           "ord", "err_p", "ord", "err_rate", "ord", "wall_s");
     result *x = r[q];
     for (int i = 0; i < nN; i++) {
       x[i] = run(dim, Ns[i], convs[q], ctx, 1.0, umax);
@@ -133,12 +133,12 @@ static int sweep(const char *case_name, int dim, const int *Ns, int nN, tg_ctx *
       double op = i ? vh_order(x[i - 1].ep, x[i - 1].h, x[i].ep, x[i].h) : NAN;
       double er = fabs(x[i].rate - exact_rate);
       double or = i ? vh_order(fabs(x[i - 1].rate - exact_rate), x[i - 1].h, er, x[i].h) : NAN;
-      printf("  %5d %10.5f %12.4e %6.2f %12.4e %6.2f %12.4e %6.2f %8.3f\n", Ns[i], x[i].h, x[i].eu, ou,
-             x[i].ep, op, er, or, x[i].wall);
+      printf("  %5d %10.5f %12.4e %6.2f %12.4e %6.2f %12.4e %6.2f %8.3f\n", Ns[i], x[i].h, x[i].eu, ou, x[i].ep, op, er,
+             or, x[i].wall);
       vh_error_time(case_name, Ns[i], x[i].eu, x[i].wall);
       if (tab)
-        fprintf(tab, "%s %d %.8g %.6e %.4f %.6e %.4f %.6e %.4f %.4f\n", labels[q], Ns[i], x[i].h, x[i].eu,
-                ou, x[i].ep, op, er, or, x[i].wall);
+        fprintf(tab, "%s %d %.8g %.6e %.4f %.6e %.4f %.6e %.4f %.4f\n", labels[q], Ns[i], x[i].h, x[i].eu, ou, x[i].ep,
+                op, er, or, x[i].wall);
     }
   }
   /* the difference of the two schemes' velocities, and what the two-term model predicts */
@@ -158,8 +158,7 @@ static int sweep(const char *case_name, int dim, const int *Ns, int nN, tg_ctx *
   /* centred: a pure O(h^2) error, every order asserted on the finest pair */
   double ou = vh_order(r[0][k - 1].eu, r[0][k - 1].h, r[0][k].eu, r[0][k].h);
   double op = vh_order(r[0][k - 1].ep, r[0][k - 1].h, r[0][k].ep, r[0][k].h);
-  double or = vh_order(fabs(r[0][k - 1].rate - exact_rate), r[0][k - 1].h, fabs(r[0][k].rate - exact_rate),
-                       r[0][k].h);
+  double or = vh_order(fabs(r[0][k - 1].rate - exact_rate), r[0][k - 1].h, fabs(r[0][k].rate - exact_rate), r[0][k].h);
   ok &= vh_check(case_name, "order u Linf, finest pair (centred)", ou, ">= 1.9", ou >= 1.9, wall);
   ok &= vh_check(case_name, "order p Linf, finest pair (centred)", op, ">= 1.9", op >= 1.9, wall);
   ok &= vh_check(case_name, "order decay rate, finest pair (centred)", or, ">= 1.9", or >= 1.9, wall);
@@ -203,8 +202,8 @@ static int sweep(const char *case_name, int dim, const int *Ns, int nN, tg_ctx *
  * Velocity is compared at T; each run's pressure p^{n-1/2} at T - dt/2 is compared with the
  * reference pressure at that time, interpolated linearly in time from the reference's last
  * two pressures. Bound: first-to-last order in dt >= 1.8. */
-static void run_steps(int N, int conv, tg_ctx *ctx, int steps, double *u_out, double *p_out,
-                      double *p_prev_out, size_t *nu, size_t *np) {
+static void run_steps(int N, int conv, tg_ctx *ctx, int steps, double *u_out, double *p_out, double *p_prev_out,
+                      size_t *nu, size_t *np) {
   const double L = 2 * IBV_PI, h = L / N, T = 1.0;
   const int n[3] = {N, N, 1}, per[3] = {1, 1, 1};
   const double lo[3] = {0, 0, 0};
@@ -220,8 +219,7 @@ static void run_steps(int N, int conv, tg_ctx *ctx, int steps, double *u_out, do
   double dt = T / steps;
   size_t n0 = ibv_grid_size(&g, 0), n1 = ibv_grid_size(&g, 1), nc = ibv_grid_size(&g, IBV_CELL);
   for (int s = 0; s < steps; s++) {
-    if (s == steps - 1 && p_prev_out)
-      memcpy(p_prev_out, ibv_fluid_pressure(fl), nc * sizeof(double));
+    if (s == steps - 1 && p_prev_out) memcpy(p_prev_out, ibv_fluid_pressure(fl), nc * sizeof(double));
     fc_ok(ibv_fluid_step(fl, dt, NULL, &err), &err);
   }
   memcpy(u_out, ibv_fluid_velocity(fl, 0), n0 * sizeof(double));
@@ -235,15 +233,14 @@ static void run_steps(int N, int conv, tg_ctx *ctx, int steps, double *u_out, do
 static int time_sweep(int conv, const char *label, tg_ctx *ctx, FILE *tab) {
   const int N = 64, ref_steps = 1024, nS = 4, S[] = {8, 16, 32, 64};
   size_t maxn = (size_t)2 * N * N;
-  double *ur = malloc(maxn * sizeof *ur), *pr = malloc(maxn * sizeof *pr),
-         *pr_prev = malloc(maxn * sizeof *pr_prev), *u = malloc(maxn * sizeof *u),
-         *p = malloc(maxn * sizeof *p);
+  double *ur = malloc(maxn * sizeof *ur), *pr = malloc(maxn * sizeof *pr), *pr_prev = malloc(maxn * sizeof *pr_prev),
+         *u = malloc(maxn * sizeof *u), *p = malloc(maxn * sizeof *p);
   size_t nu, np;
   double t0 = vh_now();
   run_steps(N, conv, ctx, ref_steps, ur, pr, pr_prev, &nu, &np);
   double eu[8], ep[8], dts[8];
-  printf("taylor-green-2d time order (%s, N = %d, reference dt = T/%d)\n  %6s %12s %6s %12s %6s\n",
-         label, N, ref_steps, "steps", "err_u", "ord", "err_p", "ord");
+  printf("taylor-green-2d time order (%s, N = %d, reference dt = T/%d)\n  %6s %12s %6s %12s %6s\n", label, N, ref_steps,
+         "steps", "err_u", "ord", "err_p", "ord");
   for (int i = 0; i < nS; i++) {
     run_steps(N, conv, ctx, S[i], u, p, NULL, &nu, &np);
     dts[i] = 1.0 / S[i];
@@ -266,8 +263,8 @@ static int time_sweep(int conv, const char *label, tg_ctx *ctx, FILE *tab) {
     double ou = i ? vh_order(eu[i - 1], dts[i - 1], eu[i], dts[i]) : NAN;
     double op = i ? vh_order(ep[i - 1], dts[i - 1], ep[i], dts[i]) : NAN;
     printf("  %6d %12.4e %6.2f %12.4e %6.2f\n", S[i], eu[i], ou, ep[i], op);
-    if (tab) fprintf(tab, "# time-order %s steps %d dt %.6g err_u %.6e err_p %.6e\n", label, S[i],
-                     dts[i], eu[i], ep[i]);
+    if (tab)
+      fprintf(tab, "# time-order %s steps %d dt %.6g err_u %.6e err_p %.6e\n", label, S[i], dts[i], eu[i], ep[i]);
   }
   double wall = vh_now() - t0;
   double ou = vh_order(eu[0], dts[0], eu[nS - 1], dts[nS - 1]);
@@ -278,7 +275,11 @@ static int time_sweep(int conv, const char *label, tg_ctx *ctx, FILE *tab) {
   ok &= vh_check("taylor-green-2d", q, ou, ">= 1.8", ou >= 1.8, wall);
   snprintf(q, sizeof q, "order in dt p Linf (%s)", label);
   ok &= vh_check("taylor-green-2d", q, op, ">= 1.8", op >= 1.8, wall);
-  free(ur); free(pr); free(pr_prev); free(u); free(p);
+  free(ur);
+  free(pr);
+  free(pr_prev);
+  free(u);
+  free(p);
   return ok;
 }
 
@@ -289,8 +290,8 @@ int main(void) {
     tg_ctx ctx = {0.05, 1.0, 0, 0, 0};
     const int Ns[] = {32, 64, 128, 256, 512};
     int nN = full ? 5 : 4;
-    FILE *tab = vh_table_open("taylor-green-2d",
-                              "convection N h err_u order_u err_p order_p err_rate order_rate wall_s");
+    FILE *tab =
+        vh_table_open("taylor-green-2d", "convection N h err_u order_u err_p order_p err_rate order_rate wall_s");
     ok &= sweep("taylor-green-2d", 2, Ns, nN, &ctx, 1.0, 4 * ctx.nu, tab);
     ok &= time_sweep(IBV_CONV_UPWIND3, "upwind3", &ctx, tab);
     ok &= time_sweep(IBV_CONV_CENTRED, "centred", &ctx, tab);
@@ -300,8 +301,8 @@ int main(void) {
     tg_ctx ctx = {0.1, 1.0, 1.0, 0.8, 0.6};
     const int Ns[] = {16, 32, 64, 128};
     int nN = full ? 4 : 3;
-    FILE *tab = vh_table_open("taylor-green-3d",
-                              "convection N h err_u order_u err_p order_p err_rate order_rate wall_s");
+    FILE *tab =
+        vh_table_open("taylor-green-3d", "convection N h err_u order_u err_p order_p err_rate order_rate wall_s");
     ok &= sweep("taylor-green-3d", 3, Ns, nN, &ctx, 2.4, 2 * ctx.nu, tab);
     if (tab) fclose(tab);
   }

@@ -39,15 +39,15 @@
 #include <stdlib.h>
 
 #include "cardio/fsi.h"
-#include "valve/h5io.h"
 #include "harness.h"
 #include "ib/structure.h"
+#include "valve/h5io.h"
 #include "valve/valve.h"
 
 typedef struct run_result {
-  double q_tail;    /* mean |Q| over the last 0.02 s, ml/s */
-  double p_ao_end;  /* mmHg */
-  double p_lv_end;  /* mmHg */
+  double q_tail;   /* mean |Q| over the last 0.02 s, ml/s */
+  double p_ao_end; /* mmHg */
+  double p_lv_end; /* mmHg */
   double cfl_max;
   double wall;
   int ok;
@@ -64,11 +64,18 @@ static run_result run(const ibv_structure *s, int nx, double dt, double t_end, F
   p.fft_estimate = 1;
   ibv_fsi *f;
   ibv_err e;
-  if (ibv_fsi_create(&f, &p, s, &e)) { fprintf(stderr, "valve-closure: %s\n", e.msg); return r; }
+  if (ibv_fsi_create(&f, &p, s, &e)) {
+    fprintf(stderr, "valve-closure: %s\n", e.msg);
+    return r;
+  }
   long steps = lround(t_end / dt), tail = lround(0.02 / dt), every = lround(1e-3 / dt);
   ibv_fsi_state st = {0};
   for (long n = 0; n < steps; n++) {
-    if (ibv_fsi_step(f, &e)) { fprintf(stderr, "valve-closure (%s): %s\n", label, e.msg); ibv_fsi_free(f); return r; }
+    if (ibv_fsi_step(f, &e)) {
+      fprintf(stderr, "valve-closure (%s): %s\n", label, e.msg);
+      ibv_fsi_free(f);
+      return r;
+    }
     ibv_fsi_state_get(f, &st);
     r.cfl_max = vh_max(r.cfl_max, st.cfl);
     if (n >= steps - tail) r.q_tail += fabs(st.Q) / (double)tail;
@@ -101,8 +108,7 @@ int main(void) {
   const char *dir = getenv("IBV_RESULTS");
   snprintf(path, sizeof path, "%s/valve-closure-N%d.h5", dir && *dir ? dir : "verify/results", N);
   ibv_structure s;
-  if (ibv_valve_design(&v, &vp, &e) || ibv_h5_write_valve(path, &v, &e) ||
-      ibv_structure_read(path, &s, &e)) {
+  if (ibv_valve_design(&v, &vp, &e) || ibv_h5_write_valve(path, &v, &e) || ibv_structure_read(path, &s, &e)) {
     fprintf(stderr, "valve-closure: %s\n", e.msg);
     return 1;
   }
@@ -114,12 +120,11 @@ int main(void) {
   run_result without = run(NULL, nx, dt, t_end, tab, "channel");
   if (tab) fclose(tab);
   ibv_structure_free(&s);
-  printf("  %-8s %-16s %-10s %-10s %-8s %s\n", "run", "mean|Q| last 20ms", "P_ao end", "P_lv end", "max CFL",
-         "wall s");
+  printf("  %-8s %-16s %-10s %-10s %-8s %s\n", "run", "mean|Q| last 20ms", "P_ao end", "P_lv end", "max CFL", "wall s");
   printf("  %-8s %-16.3f %-10.2f %-10.2f %-8.4f %.1f\n", "valve", with.q_tail, with.p_ao_end, with.p_lv_end,
          with.cfl_max, with.wall);
-  printf("  %-8s %-16.3f %-10.2f %-10.2f %-8.4f %.1f\n", "channel", without.q_tail, without.p_ao_end,
-         without.p_lv_end, without.cfl_max, without.wall);
+  printf("  %-8s %-16.3f %-10.2f %-10.2f %-8.4f %.1f\n", "channel", without.q_tail, without.p_ao_end, without.p_lv_end,
+         without.cfl_max, without.wall);
   int ok = vh_check(cs, "runs_completed", with.ok && without.ok, "= 1", with.ok && without.ok, vh_now() - t0);
   if (!ok) return 1;
   double ratio = with.q_tail / without.q_tail;
@@ -127,8 +132,8 @@ int main(void) {
   ok &= vh_check(cs, "regurgitation_ratio_last_20ms", ratio, "<= 0.01 (gap 0.07 h)", ratio <= 0.01,
                  with.wall + without.wall);
   ok &= vh_check(cs, "P_ao_end_mmHg_valve", with.p_ao_end, ">= 100", with.p_ao_end >= 100, with.wall);
-  ok &= vh_check(cs, "P_ao_end_mmHg_channel (drained)", without.p_ao_end, "<= 20", without.p_ao_end <= 20,
-                 without.wall);
+  ok &=
+      vh_check(cs, "P_ao_end_mmHg_channel (drained)", without.p_ao_end, "<= 20", without.p_ao_end <= 20, without.wall);
   vh_error_time(cs, nx, ratio, with.wall);
   return ok ? 0 : 1;
 }

@@ -34,9 +34,9 @@
 #include <stdlib.h>
 
 #include "harness.h"
-#include "ibcase.h"
 #include "ib/ibstep.h"
 #include "ib/shapes.h"
+#include "ibcase.h"
 
 typedef struct result {
   double leak, leak_rel, umax, disp, wall;
@@ -80,9 +80,7 @@ static int run(int N, int layers, result *r) {
   if (!fl) return 1;
   double ds = 0.5 * h;
   ibv_structure s;
-  if (ibv_shape_sheet(&s, 0.5 * ds, 0.5 * ds, 2 * N, 2 * Ny, ds, 1.0, layers, -0.5 * h,
-                      kt / layers, &err))
-    return 1;
+  if (ibv_shape_sheet(&s, 0.5 * ds, 0.5 * ds, 2 * N, 2 * Ny, ds, 1.0, layers, -0.5 * h, kt / layers, &err)) return 1;
   ibv_ib *ib = ibc_ib(fl, &s, "IB_5");
   if (!ib) return 1;
   double body[3] = {0, 0, dp / Lz};
@@ -107,18 +105,17 @@ int main(void) {
   int Ns[3] = {16, 32, 64}, nN = vh_full_scale() ? 3 : 2;
   FILE *tab = vh_table_open(cs, "N h layers leak_flux leak_over_poiseuille umax max_disp_over_h wall_s");
   int ok = 1;
-  printf("%4s %9s %6s %12s %12s %10s %10s %7s\n", "N", "h", "layers", "leak", "leak/Q_P", "umax",
-         "disp/h", "wall_s");
+  printf("%4s %9s %6s %12s %12s %10s %10s %7s\n", "N", "h", "layers", "leak", "leak/Q_P", "umax", "disp/h", "wall_s");
   for (int q = 0; q < nN; q++) {
     result r[2];
     int L[2] = {1, 3};
     for (int v = 0; v < 2; v++) {
       if (run(Ns[q], L[v], &r[v])) return 1;
-      printf("%4d %9.6f %6d %12.4e %12.4e %10.3e %10.3e %7.2f\n", Ns[q], 1.0 / Ns[q], L[v],
-             r[v].leak, r[v].leak_rel, r[v].umax, r[v].disp, r[v].wall);
+      printf("%4d %9.6f %6d %12.4e %12.4e %10.3e %10.3e %7.2f\n", Ns[q], 1.0 / Ns[q], L[v], r[v].leak, r[v].leak_rel,
+             r[v].umax, r[v].disp, r[v].wall);
       if (tab)
-        fprintf(tab, "%d %.8f %d %.6e %.6e %.6e %.6e %.3f\n", Ns[q], 1.0 / Ns[q], L[v], r[v].leak,
-                r[v].leak_rel, r[v].umax, r[v].disp, r[v].wall);
+        fprintf(tab, "%d %.8f %d %.6e %.6e %.6e %.6e %.3f\n", Ns[q], 1.0 / Ns[q], L[v], r[v].leak, r[v].leak_rel,
+                r[v].umax, r[v].disp, r[v].wall);
     }
     char name[96];
     double ratio = r[1].leak / r[0].leak, wall = r[0].wall + r[1].wall;

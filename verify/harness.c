@@ -22,8 +22,7 @@ int vh_full_scale(void) {
 static const char *results_dir(void) {
   const char *d = getenv("IBV_RESULTS");
   d = (d && *d) ? d : "verify/results";
-  if (mkdir(d, 0777) != 0 && errno != EEXIST)
-    fprintf(stderr, "harness: cannot create %s: %s\n", d, strerror(errno));
+  if (mkdir(d, 0777) != 0 && errno != EEXIST) fprintf(stderr, "harness: cannot create %s: %s\n", d, strerror(errno));
   return d;
 }
 
@@ -47,8 +46,7 @@ static FILE *append(const char *name) {
   return f;
 }
 
-int vh_check(const char *case_name, const char *quantity, double measured,
-             const char *bound, int pass, double wall_s) {
+int vh_check(const char *case_name, const char *quantity, double measured, const char *bound, int pass, double wall_s) {
   /* a value recorded without a bound is information, not a passed check */
   int info = strncmp(bound, "reported", 8) == 0 || strncmp(bound, "(reported", 9) == 0;
   if (!isfinite(measured)) info = 0, pass = 0; /* a non-finite value is never information */
@@ -80,15 +78,16 @@ void vh_error_time(const char *case_name, double resolution, double error, doubl
   }
 }
 
-double vh_order(double e1, double h1, double e2, double h2) {
-  return log(e1 / e2) / log(h1 / h2);
-}
+double vh_order(double e1, double h1, double e2, double h2) { return log(e1 / e2) / log(h1 / h2); }
 
 double vh_loglog_slope(const double *x, const double *y, int n) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (int i = 0; i < n; i++) {
     double lx = log(x[i]), ly = log(y[i]);
-    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
   }
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }

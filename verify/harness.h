@@ -35,8 +35,7 @@ FILE *vh_table_open(const char *case_name, const char *columns);
  * ways, so a verdict written as !(e > tol) would otherwise pass it.
  * Returns the recorded verdict (0 for FAIL) so a caller can write
  * ok &= vh_check(...). */
-int vh_check(const char *case_name, const char *quantity, double measured,
-             const char *bound, int pass, double wall_s);
+int vh_check(const char *case_name, const char *quantity, double measured, const char *bound, int pass, double wall_s);
 
 /* Record one (resolution, error, wall time) point of a convergence study in
  * verify/results/error_time.tsv ("case resolution error wall_s"), from which

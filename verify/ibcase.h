@@ -21,9 +21,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "harness.h"
 #include "base/ibv.h"
 #include "fluid/fluid.h"
+#include "harness.h"
 #include "ib/ibstep.h"
 #include "ib/kernel.h"
 

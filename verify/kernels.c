@@ -79,8 +79,8 @@ static double kernel_ib6(double R) {
   double K = K6, c = ceil(R) - 1, r = R - c; /* R in (c, c+1], r in (0, 1] */
   double r2 = r * r, r3 = r2 * r, r4 = r2 * r2, r6 = r4 * r2;
   double beta = 9.0 / 4 - 1.5 * (K + r2) + (22.0 / 3 - 7 * K) * r - 7.0 / 3 * r3;
-  double gamma = 0.25 * ((161.0 / 36 - 59.0 / 6 * K + 5 * K * K) * 0.5 * r2 +
-                         (-109.0 / 24 + 5 * K) / 3 * r4 + 5.0 / 18 * r6);
+  double gamma =
+      0.25 * ((161.0 / 36 - 59.0 / 6 * K + 5 * K * K) * 0.5 * r2 + (-109.0 / 24 + 5 * K) / 3 * r4 + 5.0 / 18 * r6);
   double q = (-beta + sqrt(fmax(0.0, beta * beta - 112 * gamma))) / 56; /* phi(r - 3) */
   switch ((int)c) {
     case -3: return q;
@@ -154,8 +154,7 @@ static moments kernel_moments(const ibv_kernel *k, int nshift) {
 }
 
 /* The three spreading identities on one grid for one kernel. */
-static void spread_identities(const ibv_kernel *k, const ibv_grid *g, double *adj, double *lin,
-                              double *cons) {
+static void spread_identities(const ibv_kernel *k, const ibv_grid *g, double *adj, double *lin, double *cons) {
   unsigned seed = 3u;
   enum { NM = 400 };
   double *u[3], *f[3], X[3 * NM], F[3 * NM], U[3 * NM];
@@ -186,8 +185,7 @@ static void spread_identities(const ibv_kernel *k, const ibv_grid *g, double *ad
       for (int j = 0; j < ibv_grid_count(g, c, 1); j++)
         for (int i = 0; i < ibv_grid_count(g, c, 0); i++)
           u[c][ibv_grid_index(g, c, i, j, kk)] = 1.0 + c + 2.0 * ibv_grid_coord(g, c, 0, i) -
-                                                 ibv_grid_coord(g, c, 1, j) +
-                                                 0.5 * ibv_grid_coord(g, c, 2, kk);
+                                                 ibv_grid_coord(g, c, 1, j) + 0.5 * ibv_grid_coord(g, c, 2, kk);
   int inside = 1;
   for (int d = 0; d < 3; d++) inside &= g->n[d] >= 2 * 3 + 2;
   if (inside) {
@@ -198,8 +196,7 @@ static void spread_identities(const ibv_kernel *k, const ibv_grid *g, double *ad
     ibv_interp_velocity(g, k, (const double *const *)u, NM, X, U, NULL);
     for (int m = 0; m < NM; m++)
       for (int c = 0; c < 3; c++)
-        *lin = vh_max(*lin, fabs(U[3 * m + c] - (1.0 + c + 2.0 * X[3 * m] - X[3 * m + 1] +
-                                               0.5 * X[3 * m + 2])));
+        *lin = vh_max(*lin, fabs(U[3 * m + c] - (1.0 + c + 2.0 * X[3 * m] - X[3 * m + 1] + 0.5 * X[3 * m + 2])));
   }
   /* conservation on the same grid made periodic */
   ibv_grid gp = *g;
@@ -222,8 +219,9 @@ static void spread_identities(const ibv_kernel *k, const ibv_grid *g, double *ad
 int main(void) {
   const char *cs = "kernels";
   int nshift = vh_full_scale() ? 200000 : 20000;
-  FILE *tab = vh_table_open(cs, "kernel width sum1_err mom1_err m2_min m2_max sumsq_min sumsq_max "
-                                "sym_err adj_box adj_slab lin_err cons_err wall_s");
+  FILE *tab = vh_table_open(cs,
+                            "kernel width sum1_err mom1_err m2_min m2_max sumsq_min sumsq_max "
+                            "sym_err adj_box adj_slab lin_err cons_err wall_s");
   int ok = 1;
   ibv_grid box, slab;
   int nb[3] = {12, 10, 14}, ns[3] = {12, 10, 3}, per[3] = {0, 0, 1};
@@ -241,9 +239,8 @@ int main(void) {
     spread_identities(&k, &slab, &adj_s, &lin_s, &cons_s);
     double wall = vh_now() - t0;
     if (tab)
-      fprintf(tab, "%s %d %.3e %.3e %.12f %.12f %.12f %.12f %.3e %.3e %.3e %.3e %.3e %.3f\n",
-              k.name, k.width, r.e0, r.e1, r.m2lo, r.m2hi, r.sqlo, r.sqhi, r.sym, adj_b, adj_s,
-              lin, vh_max(cons, cons_s), wall);
+      fprintf(tab, "%s %d %.3e %.3e %.12f %.12f %.12f %.12f %.3e %.3e %.3e %.3e %.3e %.3f\n", k.name, k.width, r.e0,
+              r.e1, r.m2lo, r.m2hi, r.sqlo, r.sqhi, r.sym, adj_b, adj_s, lin, vh_max(cons, cons_s), wall);
     char q[128];
     snprintf(q, sizeof q, "%s sum phi - 1", k.name);
     ok &= vh_check(cs, q, r.e0, "<= 1e-13", r.e0 <= 1e-13, wall);
@@ -255,14 +252,27 @@ int main(void) {
     int m3zero = 0, evenodd = 0, nonneg = 0;
     switch (id) {
       case IBV_KERNEL_IB3: sqref = 0.5; break;
-      case IBV_KERNEL_IB4: sqref = 0.375; evenodd = 1; nonneg = 1; break;
-      case IBV_KERNEL_IB5: m2ref = (38 - 8.306623862918075) / 60; sqref = 0.392548; sqtol = 1e-6; nonneg = 1; break;
+      case IBV_KERNEL_IB4:
+        sqref = 0.375;
+        evenodd = 1;
+        nonneg = 1;
+        break;
+      case IBV_KERNEL_IB5:
+        m2ref = (38 - 8.306623862918075) / 60;
+        sqref = 0.392548;
+        sqtol = 1e-6;
+        nonneg = 1;
+        break;
       case IBV_KERNEL_IB6:
         m2ref = K6;
         sqref = (0.625 - K6 / 4) * (0.625 - K6 / 4) + 0.125 + 2 * (K6 / 8 - 1.0 / 16) * (K6 / 8 - 1.0 / 16);
         m3zero = evenodd = nonneg = 1;
         break;
-      default: m2ref = k.width / 12.0; m3zero = k.width >= 4; nonneg = 1; break;
+      default:
+        m2ref = k.width / 12.0;
+        m3zero = k.width >= 4;
+        nonneg = 1;
+        break;
     }
     if (isnan(in.m2) != isnan(m2ref) || isnan(in.sumsq) != isnan(sqref)) {
       fprintf(stderr, "kernels: %s: kernel.h's list of constant moments differs from the literature\n", k.name);

@@ -39,11 +39,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "ib/forces.h"
 #include "harness.h"
-#include "ibcase.h"
+#include "ib/forces.h"
 #include "ib/ibstep.h"
 #include "ib/shapes.h"
+#include "ibcase.h"
 
 typedef struct circle {
   double xc, yc, R;
@@ -110,8 +110,8 @@ int main(void) {
   const char *kernels[2] = {"IB_4", "IB_5"};
   FILE *tab = vh_table_open(cs, "kernel N h dp dp_exact rel_err umax area_drift_per_s wall_s dp_polygon");
   int ok = 1;
-  printf("%-5s %5s %10s %12s %12s %10s %10s %11s %7s\n", "kern", "N", "h", "dp", "dp_exact",
-         "rel_err", "umax", "drift/s", "wall_s");
+  printf("%-5s %5s %10s %12s %12s %10s %10s %11s %7s\n", "kern", "N", "h", "dp", "dp_exact", "rel_err", "umax",
+         "drift/s", "wall_s");
   for (int kk = 0; kk < 2; kk++) {
     double hs[4], um[4], dr[4], worst = 0, wall = 0;
     for (int q = 0; q < nN; q++) {
@@ -123,11 +123,11 @@ int main(void) {
       dr[q] = fabs(r.drift);
       worst = vh_max(worst, rel);
       wall += r.wall;
-      printf("%-5s %5d %10.6f %12.8f %12.8f %10.3e %10.3e %11.3e %7.2f\n", kernels[kk], Ns[q],
-             hs[q], r.dp, r.dp_exact, rel, r.umax, r.drift, r.wall);
+      printf("%-5s %5d %10.6f %12.8f %12.8f %10.3e %10.3e %11.3e %7.2f\n", kernels[kk], Ns[q], hs[q], r.dp, r.dp_exact,
+             rel, r.umax, r.drift, r.wall);
       if (tab)
-        fprintf(tab, "%s %d %.8f %.10f %.10f %.4e %.4e %.4e %.3f %.10f\n", kernels[kk], Ns[q], hs[q],
-                r.dp, r.dp_exact, rel, r.umax, r.drift, r.wall, r.dp_polygon);
+        fprintf(tab, "%s %d %.8f %.10f %.10f %.4e %.4e %.4e %.3f %.10f\n", kernels[kk], Ns[q], hs[q], r.dp, r.dp_exact,
+                rel, r.umax, r.drift, r.wall, r.dp_polygon);
     }
     char q[96];
     snprintf(q, sizeof q, "%s |[p] R/T - 1| (max over h)", kernels[kk]);

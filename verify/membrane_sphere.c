@@ -36,11 +36,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "ib/forces.h"
 #include "harness.h"
-#include "ibcase.h"
+#include "ib/forces.h"
 #include "ib/ibstep.h"
 #include "ib/shapes.h"
+#include "ibcase.h"
 
 typedef struct sphere {
   double c[3], R;
@@ -135,8 +135,7 @@ static int relaxed_get(relaxed *cache, int N, double R, const double c[3]) {
   double SL2 = 0;
   for (size_t e = 0; e < s->ns; e++) {
     const double *a = s->X + 3 * s->ends[2 * e], *b = s->X + 3 * s->ends[2 * e + 1];
-    SL2 += (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-           (b[2] - a[2]) * (b[2] - a[2]);
+    SL2 += (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]);
   }
   for (size_t e = 0; e < s->ns; e++) s->kappa[e] = 8 * IBV_PI * R * R / SL2;
   cache->resid = relax_to_equilibrium(s, cache->faces, cache->nf, 4000);
@@ -191,11 +190,10 @@ int main(void) {
   int full = vh_full_scale();
   int Ns[3] = {16, 32, 64}, nN = full ? 3 : 2;
   const char *kernels[2] = {"IB_4", "IB_5"};
-  FILE *tab = vh_table_open(
-      cs, "kernel N h level markers dp dp_exact rel_err umax vol_drift_per_s wall_s");
+  FILE *tab = vh_table_open(cs, "kernel N h level markers dp dp_exact rel_err umax vol_drift_per_s wall_s");
   int ok = 1;
-  printf("%-5s %4s %9s %3s %7s %11s %11s %10s %10s %11s %7s\n", "kern", "N", "h", "lev", "markers",
-         "dp", "dp_exact", "rel_err", "umax", "drift/s", "wall_s");
+  printf("%-5s %4s %9s %3s %7s %11s %11s %10s %10s %11s %7s\n", "kern", "N", "h", "lev", "markers", "dp", "dp_exact",
+         "rel_err", "umax", "drift/s", "wall_s");
   double hs[4], um[2][4], dr[2][4], re[2][4], wall[2] = {0, 0};
   result res[2][4];
   for (int q = 0; q < nN; q++) /* grids outer: the relaxed membrane is shared */
@@ -213,11 +211,11 @@ int main(void) {
       worst = vh_max(worst, re[kk][q]);
       wall[kk] += r.wall;
       printf("%-5s %4d %9.6f %3d %7zu %11.7f %11.7f %10.3e %10.3e %11.3e %7.2f  (equilibrium residual %.1e)\n",
-             kernels[kk], Ns[q], hs[q], r.level, r.markers, r.dp, r.dp_exact, re[kk][q], r.umax,
-             r.drift, r.wall, r.resid);
+             kernels[kk], Ns[q], hs[q], r.level, r.markers, r.dp, r.dp_exact, re[kk][q], r.umax, r.drift, r.wall,
+             r.resid);
       if (tab)
-        fprintf(tab, "%s %d %.8f %d %zu %.10f %.10f %.4e %.4e %.4e %.3f\n", kernels[kk], Ns[q],
-                hs[q], r.level, r.markers, r.dp, r.dp_exact, re[kk][q], r.umax, r.drift, r.wall);
+        fprintf(tab, "%s %d %.8f %d %zu %.10f %.10f %.4e %.4e %.4e %.3f\n", kernels[kk], Ns[q], hs[q], r.level,
+                r.markers, r.dp, r.dp_exact, re[kk][q], r.umax, r.drift, r.wall);
     }
     char q[96];
     snprintf(q, sizeof q, "%s Laplace jump rel err (max)", kernels[kk]);

@@ -49,8 +49,9 @@ static int lambda_case(FILE *num) {
       return vh_check("lambda-fit", "fit converged", 0, "converged", 0, vh_now() - t0);
     }
   double wall = vh_now() - t0;
-  printf("lambda-fit: sigma = A (exp(lambda E) - 1), May-Newman P35, first point -> (0, 0)\n"
-         "  dir      n   A (Pa)       lambda (fit)        lambda (code)       rel. diff   rms (Pa)  R^2\n");
+  printf(
+      "lambda-fit: sigma = A (exp(lambda E) - 1), May-Newman P35, first point -> (0, 0)\n"
+      "  dir      n   A (Pa)       lambda (fit)        lambda (code)       rel. diff   rms (Pa)  R^2\n");
   for (int d = 0; d < 2; d++) {
     double rel = fit[d].lambda / constant[d] - 1;
     double rss_const = ibv_exp_fit_profile(cv[d]->E, cv[d]->stress, cv[d]->n, 1, constant[d], NULL);
@@ -70,7 +71,8 @@ static int lambda_case(FILE *num) {
     fprintf(num, "lambda_%s_const_rms\t%.6g\tPa\trms residual at the code's constant rate\n", dir[d],
             sqrt(rss_const / fit[d].n));
   }
-  FILE *t = vh_table_open("lambda-fit", "index 0: circ data E stress_Pa; 1: radial data; 2: E fit_circ fit_radial (Pa)");
+  FILE *t =
+      vh_table_open("lambda-fit", "index 0: circ data E stress_Pa; 1: radial data; 2: E fit_circ fit_radial (Pa)");
   if (t) {
     for (int d = 0; d < 2; d++) {
       for (int i = 0; i < cv[d]->n; i++)

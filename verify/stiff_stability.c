@@ -37,9 +37,9 @@
 #include <string.h>
 
 #include "harness.h"
-#include "ibcase.h"
 #include "ib/ibstep.h"
 #include "ib/shapes.h"
+#include "ibcase.h"
 
 enum { NSTEPS = 150 };
 
@@ -95,8 +95,7 @@ int main(void) {
   int ok = 1;
   double lt[4], ld[4], rmin = 1e300, rmax = 0;
   char msg[1024];
-  printf("%7s %11s %11s %7s %7s %7s %6s %7s\n", "T", "dt_max", "dt_est", "ratio", "below", "above",
-         "steps", "wall_s");
+  printf("%7s %11s %11s %7s %7s %7s %6s %7s\n", "T", "dt_max", "dt_est", "ratio", "below", "above", "steps", "wall_s");
   for (int q = 0; q < 4; q++) {
     double t0 = vh_now(), T = Ts[q];
     double est = sqrt(2 * rho * h * h * h / (IBV_PI * IBV_PI * IBV_PI * T));
@@ -127,12 +126,9 @@ int main(void) {
     double wall = vh_now() - t0;
     lt[q] = log(T);
     ld[q] = log(dtmax);
-    printf("%7.0f %11.4e %11.4e %7.3f %7d %7d %6d %7.2f\n", T, dtmax, est, dtmax / est, stb, sta,
-           steps, wall);
+    printf("%7.0f %11.4e %11.4e %7.3f %7d %7d %6d %7.2f\n", T, dtmax, est, dtmax / est, stb, sta, steps, wall);
     if (sta == IBV_EBLOWUP) printf("        guard: %s\n", msg);
-    if (tab)
-      fprintf(tab, "%g %.6e %.6e %.4f %d %d %d %.3f\n", T, dtmax, est, dtmax / est, stb, sta, steps,
-              wall);
+    if (tab) fprintf(tab, "%g %.6e %.6e %.4f %d %d %d %.3f\n", T, dtmax, est, dtmax / est, stb, sta, steps, wall);
     char name[96];
     snprintf(name, sizeof name, "T=%g dt_max/dt_est", T);
     ok &= vh_check(cs, name, dtmax / est, "in [1, 30]", dtmax / est >= 1 && dtmax / est <= 30, wall);

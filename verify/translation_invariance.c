@@ -31,9 +31,9 @@
 #include <string.h>
 
 #include "harness.h"
-#include "ibcase.h"
 #include "ib/ibstep.h"
 #include "ib/shapes.h"
+#include "ibcase.h"
 
 enum { NTH = 120, NZ = 8 };
 

@@ -35,8 +35,7 @@ typedef struct ibv_grid {
 } ibv_grid;
 
 /* Fill g; fails on non-positive counts or width. */
-int ibv_grid_init(ibv_grid *g, const int n[3], double h, const double lo[3],
-                  const int periodic[3], ibv_err *err);
+int ibv_grid_init(ibv_grid *g, const int n[3], double h, const double lo[3], const int periodic[3], ibv_err *err);
 
 /* Number of stored points of component c (0,1,2 faces; IBV_CELL centres) along axis a. */
 static inline int ibv_grid_count(const ibv_grid *g, int c, int a) {
@@ -45,14 +44,12 @@ static inline int ibv_grid_count(const ibv_grid *g, int c, int a) {
 
 /* Total stored points of component c. */
 static inline size_t ibv_grid_size(const ibv_grid *g, int c) {
-  return (size_t)ibv_grid_count(g, c, 0) * (size_t)ibv_grid_count(g, c, 1) *
-         (size_t)ibv_grid_count(g, c, 2);
+  return (size_t)ibv_grid_count(g, c, 0) * (size_t)ibv_grid_count(g, c, 1) * (size_t)ibv_grid_count(g, c, 2);
 }
 
 /* Linear index of point (i,j,k) of component c. */
 static inline size_t ibv_grid_index(const ibv_grid *g, int c, int i, int j, int k) {
-  return (size_t)i + (size_t)ibv_grid_count(g, c, 0) *
-                         ((size_t)j + (size_t)ibv_grid_count(g, c, 1) * (size_t)k);
+  return (size_t)i + (size_t)ibv_grid_count(g, c, 0) * ((size_t)j + (size_t)ibv_grid_count(g, c, 1) * (size_t)k);
 }
 
 /* Coordinate along axis a of point index i of component c. */

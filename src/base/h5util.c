@@ -12,8 +12,7 @@ void ibv_h5_quiet_begin(ibv_h5_quiet *q) {
 
 void ibv_h5_quiet_end(const ibv_h5_quiet *q) { H5Eset_auto2(H5E_DEFAULT, q->fn, q->data); }
 
-int ibv_h5_write_file(const char *path, ibv_h5_fill fill, const void *ctx, const char *what,
-                      ibv_err *err) {
+int ibv_h5_write_file(const char *path, ibv_h5_fill fill, const void *ctx, const char *what, ibv_err *err) {
   char tmp[4096];
   if (!path) return ibv_fail(err, IBV_EINPUT, "no output path for the %s", what);
   if (snprintf(tmp, sizeof tmp, "%s.tmp", path) >= (int)sizeof tmp)
@@ -50,8 +49,7 @@ static hid_t file_type(hid_t type) {
   return t;
 }
 
-int ibv_h5_write_dataset(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims,
-                         const void *data) {
+int ibv_h5_write_dataset(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims, const void *data) {
   hsize_t count = 1;
   for (int r = 0; r < rank; r++) count *= dims[r];
   hid_t ft = file_type(type);
@@ -75,8 +73,7 @@ int ibv_h5_write_attr(hid_t obj, const char *name, hid_t type, hsize_t n, const 
   return st < 0 ? -1 : 0;
 }
 
-void *ibv_h5_read_dataset(hid_t loc, const char *name, hid_t type, size_t elem, int rank,
-                          hsize_t *dims) {
+void *ibv_h5_read_dataset(hid_t loc, const char *name, hid_t type, size_t elem, int rank, hsize_t *dims) {
   hid_t ds = H5Dopen2(loc, name, H5P_DEFAULT);
   if (ds < 0) return NULL;
   hid_t space = H5Dget_space(ds);

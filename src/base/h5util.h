@@ -37,14 +37,12 @@ typedef int (*ibv_h5_fill)(hid_t file, const void *ctx, ibv_err *err);
  * close, rename. On any failure the temporary file is removed and IBV_EIO
  * (or fill's own status) is returned; `what` names the file in the message
  * ("HDF5 design file", "snapshot"). */
-int ibv_h5_write_file(const char *path, ibv_h5_fill fill, const void *ctx, const char *what,
-                      ibv_err *err);
+int ibv_h5_write_file(const char *path, ibv_h5_fill fill, const void *ctx, const char *what, ibv_err *err);
 
 /* Create dataset name under loc with the given rank and dims and write data
  * (of memory type type) into it; nothing is read from data when a dimension
  * is 0. */
-int ibv_h5_write_dataset(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims,
-                         const void *data);
+int ibv_h5_write_dataset(hid_t loc, const char *name, hid_t type, int rank, const hsize_t *dims, const void *data);
 
 /* Create attribute name of obj: a scalar when n = 1, else a 1-D array of n,
  * and write data (of memory type type). */
@@ -54,6 +52,5 @@ int ibv_h5_write_attr(hid_t obj, const char *name, hid_t type, hsize_t n, const 
  * into a malloc'ed buffer of elements of memory type type (elem bytes each);
  * dims receives its extent. Returns NULL on any failure (missing, wrong
  * rank, out of memory, read error). The caller frees the buffer. */
-void *ibv_h5_read_dataset(hid_t loc, const char *name, hid_t type, size_t elem, int rank,
-                          hsize_t *dims);
+void *ibv_h5_read_dataset(hid_t loc, const char *name, hid_t type, size_t elem, int rank, hsize_t *dims);
 #endif

@@ -18,8 +18,8 @@ int ibv_fail(ibv_err *err, int code, const char *fmt, ...) {
 }
 
 int ibv_keep_freed_memory(void) {
-  int ok = mallopt(M_MMAP_MAX, 0);                /* large blocks from the heap too ... */
-  ok = mallopt(M_TRIM_THRESHOLD, 1 << 30) && ok;  /* ... and keep up to 1 GiB of it freed */
+  int ok = mallopt(M_MMAP_MAX, 0);               /* large blocks from the heap too ... */
+  ok = mallopt(M_TRIM_THRESHOLD, 1 << 30) && ok; /* ... and keep up to 1 GiB of it freed */
   return ok;
 }
 

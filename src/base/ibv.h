@@ -14,15 +14,15 @@
 #include <stddef.h>
 
 #define IBV_MMHG 1333.22368 /* dyn/cm^2 per mmHg */
-#define IBV_PI 3.14159265358979323846
+#define IBV_PI   3.14159265358979323846
 
 enum ibv_status {
   IBV_OK = 0,
-  IBV_EINPUT = 2,  /* bad input: file, key, value (exit status 2 of the programs) */
-  IBV_ENOMEM = 3,  /* allocation failed */
-  IBV_EIO = 4,     /* file could not be read or written */
-  IBV_ESOLVE = 5,  /* a solver did not converge or a factorization failed */
-  IBV_EBLOWUP = 6  /* a simulation stopped being finite or stable */
+  IBV_EINPUT = 2, /* bad input: file, key, value (exit status 2 of the programs) */
+  IBV_ENOMEM = 3, /* allocation failed */
+  IBV_EIO = 4,    /* file could not be read or written */
+  IBV_ESOLVE = 5, /* a solver did not converge or a factorization failed */
+  IBV_EBLOWUP = 6 /* a simulation stopped being finite or stable */
 };
 
 typedef struct ibv_err {

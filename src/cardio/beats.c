@@ -67,19 +67,21 @@ int ibv_beats_read(ibv_trace *tr, const char *path, ibv_err *err) {
     }
     while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\n') s++;
     if (k < 5 || *s) {
-      rc = ibv_fail(err, IBV_EINPUT,
-                    "%s:%zu: expected five finite numbers (t P_ao Q P_wk P_lv), %s", path, lineno,
+      rc = ibv_fail(err, IBV_EINPUT, "%s:%zu: expected five finite numbers (t P_ao Q P_wk P_lv), %s", path, lineno,
                     k < 5 ? "found fewer" : "found more text after them");
       break;
     }
     if (tr->n > 0 && !(v[0] > tr->t[tr->n - 1])) {
-      rc = ibv_fail(err, IBV_EINPUT, "%s:%zu: t = %.9g does not increase (previous row t = %.9g)", path, lineno,
-                    v[0], tr->t[tr->n - 1]);
+      rc = ibv_fail(err, IBV_EINPUT, "%s:%zu: t = %.9g does not increase (previous row t = %.9g)", path, lineno, v[0],
+                    tr->t[tr->n - 1]);
       break;
     }
     if (tr->n == cap) {
       cap = cap ? 2 * cap : 4096;
-      if (trace_reserve(tr, cap)) { rc = ibv_fail(err, IBV_ENOMEM, "%s: out of memory at line %zu", path, lineno); break; }
+      if (trace_reserve(tr, cap)) {
+        rc = ibv_fail(err, IBV_ENOMEM, "%s: out of memory at line %zu", path, lineno);
+        break;
+      }
     }
     tr->t[tr->n] = v[0];
     tr->P_ao[tr->n] = v[1];
@@ -148,9 +150,9 @@ static double pos_area(double qa, double qb, double a, double b) {
 typedef struct walk_ctx {
   const ibv_trace *tr;
   ibv_beat *b;
-  double *ep[2];        /* per beat: the ejection [ep[0], ep[1]] (NaN: none) */
-  double *dp_int;       /* per beat: int (P_lv - P_ao) over the ejection */
-  double *close_c[3];   /* per beat: closure times whose windows may reach it */
+  double *ep[2];      /* per beat: the ejection [ep[0], ep[1]] (NaN: none) */
+  double *dp_int;     /* per beat: int (P_lv - P_ao) over the ejection */
+  double *close_c[3]; /* per beat: closure times whose windows may reach it */
   double window;
 } walk_ctx;
 
@@ -220,25 +222,31 @@ static void visit_closing(void *vctx, size_t k, size_t i, double a, double e) {
     double t0 = c->close_c[j][k];
     if (isnan(t0)) continue;
     double l = fmax(a, t0), h = fmin(e, t0 + c->window);
-    if (h > l) { lo[m] = l; hi[m] = h; m++; }
+    if (h > l) {
+      lo[m] = l;
+      hi[m] = h;
+      m++;
+    }
   }
   /* sort the (at most three) pieces by start, then sum their union */
   for (int p = 1; p < m; p++)
     for (int q = p; q > 0 && lo[q] < lo[q - 1]; q--) {
-      double x = lo[q]; lo[q] = lo[q - 1]; lo[q - 1] = x;
-      x = hi[q]; hi[q] = hi[q - 1]; hi[q - 1] = x;
+      double x = lo[q];
+      lo[q] = lo[q - 1];
+      lo[q - 1] = x;
+      x = hi[q];
+      hi[q] = hi[q - 1];
+      hi[q - 1] = x;
     }
   double reach = -INFINITY;
   for (int p = 0; p < m; p++) {
     double l = fmax(lo[p], reach), h = hi[p];
-    if (h > l)
-      c->b[k].closing_ml += pos_area(-lin(tr->Q, tr->t, i, l), -lin(tr->Q, tr->t, i, h), l, h);
+    if (h > l) c->b[k].closing_ml += pos_area(-lin(tr->Q, tr->t, i, l), -lin(tr->Q, tr->t, i, h), l, h);
     if (h > reach) reach = h;
   }
 }
 
-int ibv_beats_compute(const ibv_trace *tr, const ibv_beats_opts *o, ibv_beat **beats, size_t *n_beats,
-                      ibv_err *err) {
+int ibv_beats_compute(const ibv_trace *tr, const ibv_beats_opts *o, ibv_beat **beats, size_t *n_beats, ibv_err *err) {
   *beats = NULL;
   *n_beats = 0;
   double T = o->cycle;
@@ -264,8 +272,12 @@ int ibv_beats_compute(const ibv_trace *tr, const ibv_beats_opts *o, ibv_beat **b
     free(r0);
     return ibv_fail(err, IBV_ENOMEM, "beats: out of memory for %zu beats", nb);
   }
-  walk_ctx c = {tr, b, {scratch, scratch + nb}, scratch + 2 * nb,
-                {scratch + 3 * nb, scratch + 4 * nb, scratch + 5 * nb}, o->closing_window};
+  walk_ctx c = {tr,
+                b,
+                {scratch, scratch + nb},
+                scratch + 2 * nb,
+                {scratch + 3 * nb, scratch + 4 * nb, scratch + 5 * nb},
+                o->closing_window};
   for (size_t k = 0; k < nb; k++) {
     b[k].beat = (int)(k0 + (long)k);
     b[k].t_start = INFINITY;
@@ -291,8 +303,8 @@ int ibv_beats_compute(const ibv_trace *tr, const ibv_beats_opts *o, ibv_beat **b
     x->regurgitant_fraction = x->forward > 0 ? x->reverse / x->forward : 0;
     x->partial = x->t_start - (double)x->beat * T > tol || (double)(x->beat + 1) * T - x->t_end > tol;
     x->q_threshold = o->q_threshold_ml_s > 0 ? o->q_threshold_ml_s
-                     : x->Q_peak > 0        ? o->q_threshold_frac * x->Q_peak
-                                            : NAN;
+                     : x->Q_peak > 0         ? o->q_threshold_frac * x->Q_peak
+                                             : NAN;
   }
   for (size_t k = 0; k < nb; k++) ejection(tr, &b[k], r0[k], r0[k + 1], &c.ep[0][k], &c.ep[1][k]);
   /* closures whose windows may reach beat k: its own, the previous beat's, and t = 0 */
@@ -339,19 +351,18 @@ int ibv_beats_write_detail_tsv(const char *path, const ibv_beat *b, size_t n, ib
 }
 
 void ibv_beats_print(FILE *out, const ibv_beat *b, size_t n) {
-  fprintf(out, "%4s %8s %8s %7s %7s %7s %7s %8s %8s %8s %8s %6s\n", "beat", "t_start", "t_end", "Pao_min",
-          "Pao_max", "Pao_avg", "Plv_max", "Q_peak", "fwd_ml", "rev_ml", "net_ml", "RF");
+  fprintf(out, "%4s %8s %8s %7s %7s %7s %7s %8s %8s %8s %8s %6s\n", "beat", "t_start", "t_end", "Pao_min", "Pao_max",
+          "Pao_avg", "Plv_max", "Q_peak", "fwd_ml", "rev_ml", "net_ml", "RF");
   fprintf(out, "%4s %8s %8s %7s %7s %7s %7s %8s %8s %8s %8s %6s\n", "", "s", "s", "mmHg", "mmHg", "mmHg", "mmHg",
           "ml/s", "ml", "ml", "ml", "");
   for (size_t k = 0; k < n; k++)
-    fprintf(out, "%4d %8.4f %8.4f %7.2f %7.2f %7.2f %7.2f %8.2f %8.3f %8.3f %8.3f %6.3f%s\n", b[k].beat,
-            b[k].t_start, b[k].t_end, b[k].P_ao_min, b[k].P_ao_max, b[k].P_ao_mean, b[k].P_lv_max, b[k].Q_peak,
-            b[k].forward, b[k].reverse, b[k].net, b[k].regurgitant_fraction, b[k].partial ? "  partial" : "");
+    fprintf(out, "%4d %8.4f %8.4f %7.2f %7.2f %7.2f %7.2f %8.2f %8.3f %8.3f %8.3f %6.3f%s\n", b[k].beat, b[k].t_start,
+            b[k].t_end, b[k].P_ao_min, b[k].P_ao_max, b[k].P_ao_mean, b[k].P_lv_max, b[k].Q_peak, b[k].forward,
+            b[k].reverse, b[k].net, b[k].regurgitant_fraction, b[k].partial ? "  partial" : "");
   fprintf(out, "\n%4s %8s %8s %8s %10s %10s %10s\n", "beat", "t_open", "t_close", "Q_thr", "dP_fwd", "closing",
           "leakage");
   fprintf(out, "%4s %8s %8s %8s %10s %10s %10s\n", "", "s", "s", "ml/s", "mmHg", "ml", "ml");
   for (size_t k = 0; k < n; k++)
     fprintf(out, "%4d %8.4f %8.4f %8.2f %10.3f %10.4f %10.4f%s\n", b[k].beat, b[k].t_open, b[k].t_close,
-            b[k].q_threshold, b[k].dp_forward_mmHg, b[k].closing_ml, b[k].leakage_ml,
-            b[k].partial ? "  partial" : "");
+            b[k].q_threshold, b[k].dp_forward_mmHg, b[k].closing_ml, b[k].leakage_ml, b[k].partial ? "  partial" : "");
 }

@@ -70,12 +70,12 @@
 
 /* The rows of a _bc.dat file, one array per column. */
 typedef struct ibv_trace {
-  size_t n;        /* rows */
-  double *t;       /* s, strictly increasing */
-  double *P_ao;    /* mmHg */
-  double *Q;       /* ml/s, + toward the aorta */
-  double *P_wk;    /* mmHg */
-  double *P_lv;    /* mmHg */
+  size_t n;         /* rows */
+  double *t;        /* s, strictly increasing */
+  double *P_ao;     /* mmHg */
+  double *Q;        /* ml/s, + toward the aorta */
+  double *P_wk;     /* mmHg */
+  double *P_lv;     /* mmHg */
   int dropped_tail; /* 1 if an unterminated last line (a run still writing) was ignored */
 } ibv_trace;
 
@@ -88,22 +88,22 @@ typedef struct ibv_beats_opts {
 
 /* One beat. Pressures mmHg, flows ml/s, volumes ml, times s. */
 typedef struct ibv_beat {
-  int beat;                 /* k: spans [k T, (k+1) T) */
-  int partial;              /* 1: the trace covers only part of the beat */
-  size_t rows;              /* rows with t in the beat */
-  double t_start, t_end;    /* the part the trace covers */
+  int beat;              /* k: spans [k T, (k+1) T) */
+  int partial;           /* 1: the trace covers only part of the beat */
+  size_t rows;           /* rows with t in the beat */
+  double t_start, t_end; /* the part the trace covers */
   double P_ao_min, P_ao_max, P_ao_mean, P_lv_max;
-  double Q_peak;            /* max Q (ml/s) */
-  double forward, reverse, net; /* ml: int max(Q,0), int max(-Q,0), forward - reverse */
-  double regurgitant_fraction;  /* reverse / forward, 0 when forward = 0 */
-  double q_threshold;       /* ml/s, the threshold used for t_open, t_close */
-  double t_open, t_close;   /* s, NaN if none */
-  double dp_forward_mmHg;   /* mean P_lv - P_ao while Q > 0, NaN if never */
+  double Q_peak;                 /* max Q (ml/s) */
+  double forward, reverse, net;  /* ml: int max(Q,0), int max(-Q,0), forward - reverse */
+  double regurgitant_fraction;   /* reverse / forward, 0 when forward = 0 */
+  double q_threshold;            /* ml/s, the threshold used for t_open, t_close */
+  double t_open, t_close;        /* s, NaN if none */
+  double dp_forward_mmHg;        /* mean P_lv - P_ao while Q > 0, NaN if never */
   double closing_ml, leakage_ml; /* reverse = closing + leakage */
 } ibv_beat;
 
 /* The columns of PREFIX_beats.tsv, tab-separated, in order (the per-beat analysis of README.md, "Analysing a run"). */
-#define IBV_BEATS_COLUMNS                                                                         \
+#define IBV_BEATS_COLUMNS                                                                          \
   "beat\tt_start\tt_end\tP_ao_min_mmHg\tP_ao_max_mmHg\tP_ao_mean_mmHg\tP_lv_max_mmHg\tQ_peak_ml_s" \
   "\tforward_ml\treverse_ml\tnet_ml\tregurgitant_fraction"
 /* The columns of PREFIX_beats_detail.tsv: the valve events of each beat. */
@@ -130,8 +130,7 @@ void ibv_beats_trace_free(ibv_trace *tr);
  * entries, the beats from the one holding t[0] to the one holding t[n-1]
  * (a last row exactly at a boundary k T opens no empty beat). IBV_EINPUT for
  * bad options or a trace that is not increasing, IBV_ENOMEM. */
-int ibv_beats_compute(const ibv_trace *tr, const ibv_beats_opts *o, ibv_beat **beats, size_t *n_beats,
-                      ibv_err *err);
+int ibv_beats_compute(const ibv_trace *tr, const ibv_beats_opts *o, ibv_beat **beats, size_t *n_beats, ibv_err *err);
 
 /* ---- output ---- */
 

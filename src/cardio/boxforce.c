@@ -16,8 +16,7 @@ void ibv_box_params_default(ibv_box_params *p) {
 int ibv_box_init(ibv_box *b, const ibv_box_params *p, const ibv_fluid *fl, ibv_err *err) {
   const ibv_grid *g = ibv_fluid_grid(fl);
   if (p->straightener && !(p->straightener_height > 0))
-    return ibv_fail(err, IBV_EINPUT, "box: straightener_height = %g, expected > 0",
-                    p->straightener_height);
+    return ibv_fail(err, IBV_EINPUT, "box: straightener_height = %g, expected > 0", p->straightener_height);
   if (p->straightener && !(p->clamp_time >= 0))
     return ibv_fail(err, IBV_EINPUT, "box: clamp_time = %g, expected >= 0", p->clamp_time);
   if (p->meter) {
@@ -25,8 +24,7 @@ int ibv_box_init(ibv_box *b, const ibv_box_params *p, const ibv_fluid *fl, ibv_e
     if (!(p->meter_radius > 0))
       return ibv_fail(err, IBV_EINPUT, "box: meter_radius = %g, expected > 0", p->meter_radius);
     if (!(zm >= g->lo[2]) || !(zm <= top))
-      return ibv_fail(err, IBV_EINPUT, "box: meter plane z = %g, expected inside the box [%g, %g]",
-                      zm, g->lo[2], top);
+      return ibv_fail(err, IBV_EINPUT, "box: meter plane z = %g, expected inside the box [%g, %g]", zm, g->lo[2], top);
   }
   b->p = *p;
   b->flux = 0;
@@ -34,8 +32,7 @@ int ibv_box_init(ibv_box *b, const ibv_box_params *p, const ibv_fluid *fl, ibv_e
 }
 
 /* rhs_c += dt/rho * (the start-up clamp or the straightener, from u^n). */
-void ibv_box_state_force(void *ctx, const ibv_fluid *fl, int c, double dt, const double *u,
-                         double *rhs) {
+void ibv_box_state_force(void *ctx, const ibv_fluid *fl, int c, double dt, const double *u, double *rhs) {
   const ibv_box *b = ctx;
   const ibv_grid *g = ibv_fluid_grid(fl);
   const double t = ibv_fluid_time(fl);

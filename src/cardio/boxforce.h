@@ -48,8 +48,7 @@ void ibv_box_params_default(ibv_box_params *p);
 int ibv_box_init(ibv_box *b, const ibv_box_params *p, const ibv_fluid *fl, ibv_err *err);
 
 /* The clamp and straightener as a state force of fluid.h (ctx: the ibv_box). */
-void ibv_box_state_force(void *ctx, const ibv_fluid *fl, int c, double dt, const double *un,
-                         double *rhs);
+void ibv_box_state_force(void *ctx, const ibv_fluid *fl, int c, double dt, const double *un, double *rhs);
 
 /* Q through the meter disk now (cm^3/s, +z positive); recorded as the straightener's goal. */
 double ibv_box_measure(ibv_box *b, const ibv_fluid *fl);

@@ -9,26 +9,24 @@
 #include <string.h>
 
 int ibv_load_from_name(const char *name, ibv_load *load, ibv_err *err) {
-  if (!strcmp(name, "normal")) *load = IBV_LOAD_NORMAL;
-  else if (!strcmp(name, "hypotensive")) *load = IBV_LOAD_HYPO;
-  else if (!strcmp(name, "hypertensive")) *load = IBV_LOAD_HYPER;
-  else return ibv_fail(err, IBV_EINPUT, "load '%s': expected normal, hypotensive or hypertensive", name);
+  if (!strcmp(name, "normal"))
+    *load = IBV_LOAD_NORMAL;
+  else if (!strcmp(name, "hypotensive"))
+    *load = IBV_LOAD_HYPO;
+  else if (!strcmp(name, "hypertensive"))
+    *load = IBV_LOAD_HYPER;
+  else
+    return ibv_fail(err, IBV_EINPUT, "load '%s': expected normal, hypotensive or hypertensive", name);
   return IBV_OK;
 }
 
 void ibv_rcr_preset(ibv_rcr *w, ibv_load load) {
   /* model.md §S7; verify/data/rcr_windkessel_parameters.txt */
   switch (load) {
-  case IBV_LOAD_HYPO:
-    *w = (ibv_rcr){38.4058199679, 591.050605999, 0.00363942043993, 60.0, 60.0};
-    break;
-  case IBV_LOAD_HYPER:
-    *w = (ibv_rcr){153.623279872, 2364.202424, 0.000909855109983, 240.0, 240.0};
-    break;
-  case IBV_LOAD_NORMAL:
-  default:
-    *w = (ibv_rcr){76.8116399358, 1182.101212, 0.00181971021997, 120.0, 120.0};
-    break;
+    case IBV_LOAD_HYPO: *w = (ibv_rcr){38.4058199679, 591.050605999, 0.00363942043993, 60.0, 60.0}; break;
+    case IBV_LOAD_HYPER: *w = (ibv_rcr){153.623279872, 2364.202424, 0.000909855109983, 240.0, 240.0}; break;
+    case IBV_LOAD_NORMAL:
+    default: *w = (ibv_rcr){76.8116399358, 1182.101212, 0.00181971021997, 120.0, 120.0}; break;
   }
   w->P_wk *= IBV_MMHG;
   w->P_ao *= IBV_MMHG;
@@ -80,7 +78,10 @@ int ibv_fourier_lv_pressure(ibv_fourier *f, ibv_load load, int n_terms, int shif
   double *y = fftw_alloc_real((size_t)M), *k = fftw_alloc_real((size_t)M);
   fftw_complex *Y = fftw_alloc_complex((size_t)M / 2 + 1), *Kf = fftw_alloc_complex((size_t)M / 2 + 1);
   if (!y || !k || !Y || !Kf) {
-    fftw_free(y); fftw_free(k); fftw_free(Y); fftw_free(Kf);
+    fftw_free(y);
+    fftw_free(k);
+    fftw_free(Y);
+    fftw_free(Kf);
     return ibv_fail(err, IBV_ENOMEM, "fourier: out of memory");
   }
   /* 1. piecewise-linear samples */
@@ -119,7 +120,10 @@ int ibv_fourier_lv_pressure(ibv_fourier *f, ibv_load load, int n_terms, int shif
   }
   fftw_destroy_plan(py);
   fftw_destroy_plan(pk);
-  fftw_free(y); fftw_free(k); fftw_free(Y); fftw_free(Kf);
+  fftw_free(y);
+  fftw_free(k);
+  fftw_free(Y);
+  fftw_free(Kf);
   return rc;
 }
 
@@ -144,11 +148,16 @@ int ibv_fourier_read(ibv_fourier *f, const char *path, ibv_err *err) {
         rc = ibv_fail(err, IBV_EINPUT, "%s:%d: expected the period T > 0 (s)", path, lineno);
       stage = 2;
     } else if (stage == 2) {
-      if (sscanf(p, "%lf", &a0) != 1) rc = ibv_fail(err, IBV_EINPUT, "%s:%d: expected a_0", path, lineno);
-      else if ((rc = fourier_alloc(f, n, T, err)) == IBV_OK) f->a0 = a0;
+      if (sscanf(p, "%lf", &a0) != 1)
+        rc = ibv_fail(err, IBV_EINPUT, "%s:%d: expected a_0", path, lineno);
+      else if ((rc = fourier_alloc(f, n, T, err)) == IBV_OK)
+        f->a0 = a0;
       stage = 3;
     } else {
-      if (got >= n) { rc = ibv_fail(err, IBV_EINPUT, "%s:%d: more than %d coefficient pairs", path, lineno, n); break; }
+      if (got >= n) {
+        rc = ibv_fail(err, IBV_EINPUT, "%s:%d: more than %d coefficient pairs", path, lineno, n);
+        break;
+      }
       if (sscanf(p, "%lf %lf", &f->a[got], &f->b[got]) != 2)
         rc = ibv_fail(err, IBV_EINPUT, "%s:%d: expected two numbers \"a_n b_n\"", path, lineno);
       got++;

@@ -38,17 +38,17 @@ void ibv_rcr_preset(ibv_rcr *w, ibv_load load);
 void ibv_rcr_step(ibv_rcr *w, double Q, double dt);
 
 typedef struct ibv_fourier {
-  int n_terms;      /* pairs (a_n, b_n), n = 1..n_terms */
-  double period;    /* s */
+  int n_terms;   /* pairs (a_n, b_n), n = 1..n_terms */
+  double period; /* s */
   double a0;
-  double *a, *b;    /* n_terms each (index n-1) */
+  double *a, *b; /* n_terms each (index n-1) */
 } ibv_fourier;
 
 /* The ventricular pressure series of the FSI runs (model.md §S9): the authors' coefficient files
  * hold n = IBV_LV_FOURIER_TERMS pairs (a_n, b_n); their IBAMR reader takes n as the count
  * including a_0, so a run sums a_0 and the first n - 1 = IBV_LV_FOURIER_USED pairs. */
 #define IBV_LV_FOURIER_TERMS 600
-#define IBV_LV_FOURIER_USED (IBV_LV_FOURIER_TERMS - 1)
+#define IBV_LV_FOURIER_USED  (IBV_LV_FOURIER_TERMS - 1)
 
 /* Coefficients of the smoothed ventricular pressure of a load (model.md §S9):
  * hypo- and hypertensive scale the two systolic peaks by 0.5 and 2.

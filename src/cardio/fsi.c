@@ -16,13 +16,13 @@ struct ibv_fsi {
   ibv_fsi_params p;
   ibv_grid grid;
   ibv_fluid *fluid;
-  ibv_box box;             /* clamp, straightener, meter; the fluid's state force */
-  ibv_ib *ib;              /* NULL without a structure */
+  ibv_box box; /* clamp, straightener, meter; the fluid's state force */
+  ibv_ib *ib;  /* NULL without a structure */
   const ibv_structure *s;
   ibv_kernel kernel;
   ibv_rcr rcr;
-  ibv_fourier lv;          /* mmHg */
-  double height;           /* box height H, cm */
+  ibv_fourier lv; /* mmHg */
+  double height;  /* box height H, cm */
   ibv_fsi_state st;
 };
 
@@ -69,8 +69,8 @@ int ibv_fsi_params_check(const ibv_fsi_params *p, ibv_err *err) {
     return ibv_fail(err, IBV_EINPUT, "meter_radius = %g, expected meter_radius > 0 (cm)", p->meter_radius);
   double top = p->z_lo + 2 * p->nx * (2 * p->half_width / p->nx); /* the fluid grid's top */
   if (!(p->meter_z >= p->z_lo) || !(p->meter_z <= top))
-    return ibv_fail(err, IBV_EINPUT, "meter_z = %g, expected inside the box, %g <= meter_z <= %g (cm)",
-                    p->meter_z, p->z_lo, top);
+    return ibv_fail(err, IBV_EINPUT, "meter_z = %g, expected inside the box, %g <= meter_z <= %g (cm)", p->meter_z,
+                    p->z_lo, top);
   if (p->threads < 1) return ibv_fail(err, IBV_EINPUT, "threads = %d, expected threads >= 1", p->threads);
   return IBV_OK;
 }
@@ -104,14 +104,19 @@ int ibv_fsi_create(ibv_fsi **out, const ibv_fsi_params *p, const ibv_structure *
     ibv_box_params_default(&bp);
     bp.straightener = p->straightener;
     bp.meter = 1;
-    bp.meter_centre[0] = 0; bp.meter_centre[1] = 0; bp.meter_centre[2] = p->meter_z;
+    bp.meter_centre[0] = 0;
+    bp.meter_centre[1] = 0;
+    bp.meter_centre[2] = p->meter_z;
     bp.meter_radius = p->meter_radius;
     rc = ibv_box_init(&f->box, &bp, f->fluid, err);
     if (!rc) ibv_fluid_set_state_force(f->fluid, ibv_box_state_force, &f->box);
   }
   if (!rc && s) rc = ibv_ib_create(&f->ib, f->fluid, s, &f->kernel, err);
   if (!rc) rc = ibv_fourier_lv_pressure(&f->lv, p->load, IBV_LV_FOURIER_TERMS, -1, err);
-  if (rc) { ibv_fsi_free(f); return rc; }
+  if (rc) {
+    ibv_fsi_free(f);
+    return rc;
+  }
   ibv_rcr_preset(&f->rcr, p->load);
   f->st.P_ao = f->rcr.P_ao;
   f->st.P_wk = f->rcr.P_wk;
@@ -142,7 +147,8 @@ int ibv_fsi_step(ibv_fsi *f, ibv_err *err) {
   if (rc) return rc;
   double Q = ibv_box_measure(&f->box, f->fluid);
   if (!isfinite(Q))
-    return ibv_fail(err, IBV_EBLOWUP, "fsi: step %ld, t = %.6g s: the valve flux is not finite", f->st.step + 1, t + dt);
+    return ibv_fail(err, IBV_EBLOWUP, "fsi: step %ld, t = %.6g s: the valve flux is not finite", f->st.step + 1,
+                    t + dt);
   ibv_rcr_step(&f->rcr, Q, dt);
   f->st.step++;
   f->st.t = t + dt;

@@ -23,18 +23,18 @@
 #include "ib/structure.h"
 
 typedef struct ibv_fsi_params {
-  int nx;               /* cells across x and y (48 coarse, 96 fine); nz = 2 nx */
-  double half_width;    /* L, cm (2.25) */
-  double z_lo;          /* bottom of the box, cm (-4.0, the authors' runs) */
-  double dt;            /* s */
-  double rho, mu;       /* g/cm^3, poise (1, 0.04) */
-  ibv_load load;        /* Windkessel and ventricular pressure (normal) */
-  char kernel[16];      /* IB kernel name (IB_5) */
-  int straightener;     /* 1: start-up clamp and bottom straightener (1) */
-  double meter_radius;  /* cm (1.25) */
-  double meter_z;       /* cm (0) */
-  int threads;          /* OpenMP and FFTW threads (2) */
-  int fft_estimate;     /* 1: quick FFTW planning (tests) */
+  int nx;                  /* cells across x and y (48 coarse, 96 fine); nz = 2 nx */
+  double half_width;       /* L, cm (2.25) */
+  double z_lo;             /* bottom of the box, cm (-4.0, the authors' runs) */
+  double dt;               /* s */
+  double rho, mu;          /* g/cm^3, poise (1, 0.04) */
+  ibv_load load;           /* Windkessel and ventricular pressure (normal) */
+  char kernel[16];         /* IB kernel name (IB_5) */
+  int straightener;        /* 1: start-up clamp and bottom straightener (1) */
+  double meter_radius;     /* cm (1.25) */
+  double meter_z;          /* cm (0) */
+  int threads;             /* OpenMP and FFTW threads (2) */
+  int fft_estimate;        /* 1: quick FFTW planning (tests) */
   const char *wisdom_path; /* FFTW wisdom cache, or NULL */
 } ibv_fsi_params;
 
@@ -53,10 +53,10 @@ typedef struct ibv_fsi ibv_fsi;
 /* The state a report or a data file needs. */
 typedef struct ibv_fsi_state {
   long step;
-  double t;                 /* s */
-  double P_lv, P_ao, P_wk;  /* dyn/cm^2 */
-  double Q;                 /* ml/s, + toward the aorta */
-  double cfl;               /* max|u| dt / h of the last step */
+  double t;                /* s */
+  double P_lv, P_ao, P_wk; /* dyn/cm^2 */
+  double Q;                /* ml/s, + toward the aorta */
+  double cfl;              /* max|u| dt / h of the last step */
 } ibv_fsi_state;
 
 /* A simulation at rest at t = 0 with P_ao = P_wk at the load's initial

@@ -20,12 +20,12 @@
 #include "cardio/circulation.h"
 
 typedef struct ibv_rcr_recipe {
-  double Q_mean;        /* mean flow, ml/s (6100/60) */
-  double P_sys, P_dia;  /* target pressures, mmHg (120, 80) */
-  double f_sys;         /* systolic fraction of the beat (0.4) */
-  double period;        /* beat, s (0.8) */
-  double ratio;         /* R_p / R_d (77/1185) */
-  double P_1, P_2;      /* early- and end-diastolic pressures of C, mmHg (100, 80) */
+  double Q_mean;       /* mean flow, ml/s (6100/60) */
+  double P_sys, P_dia; /* target pressures, mmHg (120, 80) */
+  double f_sys;        /* systolic fraction of the beat (0.4) */
+  double period;       /* beat, s (0.8) */
+  double ratio;        /* R_p / R_d (77/1185) */
+  double P_1, P_2;     /* early- and end-diastolic pressures of C, mmHg (100, 80) */
 } ibv_rcr_recipe;
 
 /* The recipe of a load: normal (above), hypotensive (all pressures x 0.5),
@@ -33,10 +33,10 @@ typedef struct ibv_rcr_recipe {
 void ibv_rcr_recipe_preset(ibv_rcr_recipe *r, ibv_load load);
 
 typedef struct ibv_rcr_derived {
-  double P_mean;         /* mmHg */
+  double P_mean;            /* mmHg */
   double R_total, R_p, R_d; /* dyn s cm^-5 */
-  double C;              /* cm^5 dyn^-1 */
-  double t_dia;          /* s */
+  double C;                 /* cm^5 dyn^-1 */
+  double t_dia;             /* s */
 } ibv_rcr_derived;
 
 /* Apply the recipe; IBV_EINPUT for non-positive flows, pressures or times,

@@ -31,8 +31,7 @@ typedef struct key {
   void *dst;
 } key;
 
-static int read_group(config_setting_t *group, const key *keys, size_t nkeys, const char *src,
-                      ibv_err *err) {
+static int read_group(config_setting_t *group, const key *keys, size_t nkeys, const char *src, ibv_err *err) {
   int n = config_setting_length(group);
   for (int i = 0; i < n; i++) {
     config_setting_t *s = config_setting_get_elem(group, (unsigned)i);
@@ -47,8 +46,8 @@ static int read_group(config_setting_t *group, const key *keys, size_t nkeys, co
         strncat(known, keys[q].name, sizeof known - strlen(known) - 3);
         if (q + 1 < nkeys) strncat(known, ", ", sizeof known - strlen(known) - 1);
       }
-      return ibv_fail(err, IBV_EINPUT, "%s:%d: unknown key '%s' in group '%s' (expected one of: %s)",
-                      src, line, name ? name : "?", config_setting_name(group), known);
+      return ibv_fail(err, IBV_EINPUT, "%s:%d: unknown key '%s' in group '%s' (expected one of: %s)", src, line,
+                      name ? name : "?", config_setting_name(group), known);
     }
     int type = config_setting_type(s);
     if (k->is_int >= 2) {
@@ -63,9 +62,12 @@ static int read_group(config_setting_t *group, const key *keys, size_t nkeys, co
         return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects an integer", src, line, name);
       *(int *)k->dst = config_setting_get_int(s);
     } else {
-      if (type == CONFIG_TYPE_INT) *(double *)k->dst = config_setting_get_int(s);
-      else if (type == CONFIG_TYPE_FLOAT) *(double *)k->dst = config_setting_get_float(s);
-      else return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects a number", src, line, name);
+      if (type == CONFIG_TYPE_INT)
+        *(double *)k->dst = config_setting_get_int(s);
+      else if (type == CONFIG_TYPE_FLOAT)
+        *(double *)k->dst = config_setting_get_float(s);
+      else
+        return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects a number", src, line, name);
     }
   }
   return IBV_OK;
@@ -123,8 +125,8 @@ static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_
   if (ibv_constitutive_params_check(lp, &e2))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: design: %s", src, config_setting_source_line(g), e2.msg);
   if ((sc->tune_free_edge > 0) != (sc->tune_height > 0) || sc->tune_free_edge < 0 || sc->tune_height < 0)
-    return ibv_fail(err, IBV_EINPUT, "%s:%d: design: tune_free_edge and tune_height must both be > 0 (or both 0)",
-                    src, config_setting_source_line(g));
+    return ibv_fail(err, IBV_EINPUT, "%s:%d: design: tune_free_edge and tune_height must both be > 0 (or both 0)", src,
+                    config_setting_source_line(g));
   sc->has_design = 1;
   return IBV_OK;
 }
@@ -132,11 +134,16 @@ static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_
 static int read_fsi(ibv_scene *sc, config_setting_t *g, const char *src, ibv_err *err) {
   ibv_fsi_params *p = &sc->fsi;
   const key keys[] = {
-      {"structure", 3, sc->fsi_structure}, {"nx", 1, &p->nx},
-      {"z_lo", 0, &p->z_lo},               {"dt", 0, &p->dt},
-      {"t_end", 0, &sc->fsi_t_end},        {"load", 2, sc->fsi_load},
-      {"kernel", 2, p->kernel},            {"straightener", 1, &p->straightener},
-      {"threads", 1, &p->threads},         {"output", 3, sc->fsi_output},
+      {"structure", 3, sc->fsi_structure},
+      {"nx", 1, &p->nx},
+      {"z_lo", 0, &p->z_lo},
+      {"dt", 0, &p->dt},
+      {"t_end", 0, &sc->fsi_t_end},
+      {"load", 2, sc->fsi_load},
+      {"kernel", 2, p->kernel},
+      {"straightener", 1, &p->straightener},
+      {"threads", 1, &p->threads},
+      {"output", 3, sc->fsi_output},
       {"output_interval", 0, &sc->fsi_output_interval},
   };
   int rc = read_group(g, keys, sizeof keys / sizeof keys[0], src, err);
@@ -153,11 +160,9 @@ static int read_fsi(ibv_scene *sc, config_setting_t *g, const char *src, ibv_err
 int ibv_scene_fsi_check(const ibv_scene *sc, ibv_err *err) {
   int rc = ibv_fsi_params_check(&sc->fsi, err);
   if (rc) return rc;
-  if (!(sc->fsi_t_end >= 0))
-    return ibv_fail(err, IBV_EINPUT, "t_end = %g, expected t_end >= 0 (s)", sc->fsi_t_end);
+  if (!(sc->fsi_t_end >= 0)) return ibv_fail(err, IBV_EINPUT, "t_end = %g, expected t_end >= 0 (s)", sc->fsi_t_end);
   if (!(sc->fsi_output_interval > 0))
-    return ibv_fail(err, IBV_EINPUT, "output_interval = %g, expected output_interval > 0 (s)",
-                    sc->fsi_output_interval);
+    return ibv_fail(err, IBV_EINPUT, "output_interval = %g, expected output_interval > 0 (s)", sc->fsi_output_interval);
   return IBV_OK;
 }
 
@@ -166,8 +171,8 @@ static int read_config(ibv_scene *sc, config_t *cfg, const char *src, ibv_err *e
   config_setting_t *v = config_setting_get_member(root, "version");
   if (!v) return ibv_fail(err, IBV_EINPUT, "%s:1: missing 'version = 1;'", src);
   if (config_setting_type(v) != CONFIG_TYPE_INT || config_setting_get_int(v) != 1)
-    return ibv_fail(err, IBV_EINPUT, "%s:%d: version: expected the integer 1 (the only scene version)",
-                    src, config_setting_source_line(v));
+    return ibv_fail(err, IBV_EINPUT, "%s:%d: version: expected the integer 1 (the only scene version)", src,
+                    config_setting_source_line(v));
   sc->version = 1;
   int n = config_setting_length(root);
   for (int i = 0; i < n; i++) {
@@ -189,8 +194,8 @@ static int read_config(ibv_scene *sc, config_t *cfg, const char *src, ibv_err *e
       if (rc) return rc;
       continue;
     }
-    return ibv_fail(err, IBV_EINPUT, "%s:%d: unknown top-level key '%s' (expected version, design or fsi)", src,
-                    line, name);
+    return ibv_fail(err, IBV_EINPUT, "%s:%d: unknown top-level key '%s' (expected version, design or fsi)", src, line,
+                    name);
   }
   return IBV_OK;
 }

@@ -53,8 +53,8 @@
  * message names the file, the line and what was expected. */
 #ifndef IBV_SCENE_H
 #define IBV_SCENE_H
-#include "valve/constitutive.h"
 #include "cardio/fsi.h"
+#include "valve/constitutive.h"
 #include "valve/loaded.h"
 
 typedef struct ibv_scene {
@@ -62,17 +62,17 @@ typedef struct ibv_scene {
   int has_design;
   ibv_loaded_params design;
   ibv_constitutive_params constitutive; /* the constitutive law (defaults: the paper's) */
-  char geometry[32];         /* geometry variant name */
-  char law_variant[32];      /* law variant name */
-  double tune_free_edge, tune_height; /* 0: no tuning */
-  char source[512]; /* file name, or "<default scene>" */
+  char geometry[32];                    /* geometry variant name */
+  char law_variant[32];                 /* law variant name */
+  double tune_free_edge, tune_height;   /* 0: no tuning */
+  char source[512];                     /* file name, or "<default scene>" */
   /* group fsi (ibvalve fsi) */
   int has_fsi;
   ibv_fsi_params fsi;
-  char fsi_structure[512];   /* design file holding /structure; "" = no structure */
-  char fsi_load[32];         /* normal, hypotensive, hypertensive */
-  char fsi_output[512];      /* prefix of the output files */
-  double fsi_t_end;          /* s */
+  char fsi_structure[512];    /* design file holding /structure; "" = no structure */
+  char fsi_load[32];          /* normal, hypotensive, hypertensive */
+  char fsi_output[512];       /* prefix of the output files */
+  double fsi_t_end;           /* s */
   double fsi_output_interval; /* s between snapshots */
 } ibv_scene;
 

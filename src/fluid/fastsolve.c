@@ -14,15 +14,15 @@
 
 struct ibv_fastsolve {
   ibv_grid g;
-  int c;                 /* component */
-  int kind[3];           /* IBV_AX_* of stencil.h per axis */
-  int m[3];              /* packed (transformed) length per axis */
-  int off[3];            /* first stored index that is packed (1 for DIR_FACE, else 0) */
-  double norm;           /* product of the per-axis transform norms */
-  double *eig[3];        /* per-axis eigenvalues of the 1-D second difference, 1/cm^2 */
-  double *work;          /* packed array, m0*m1*m2 */
-  int singular;          /* constant null vector when alpha = 0 */
-  int nthreads;          /* threads of the loops and of FFTW (1 on small grids) */
+  int c;          /* component */
+  int kind[3];    /* IBV_AX_* of stencil.h per axis */
+  int m[3];       /* packed (transformed) length per axis */
+  int off[3];     /* first stored index that is packed (1 for DIR_FACE, else 0) */
+  double norm;    /* product of the per-axis transform norms */
+  double *eig[3]; /* per-axis eigenvalues of the 1-D second difference, 1/cm^2 */
+  double *work;   /* packed array, m0*m1*m2 */
+  int singular;   /* constant null vector when alpha = 0 */
+  int nthreads;   /* threads of the loops and of FFTW (1 on small grids) */
   fftw_plan forward, backward;
 };
 
@@ -31,7 +31,6 @@ void ibv_fastsolve_opts_default(ibv_fastsolve_opts *o) {
   o->estimate = 0;
   o->wisdom_path = NULL;
 }
-
 
 int ibv_fastsolve_singular(const ibv_grid *g, int c) {
   for (int a = 0; a < 3; a++) {
@@ -50,18 +49,15 @@ void ibv_fastsolve_free(ibv_fastsolve *fs) {
   free(fs);
 }
 
-int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
-                         const ibv_fastsolve_opts *opts, ibv_err *err) {
+int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c, const ibv_fastsolve_opts *opts, ibv_err *err) {
   *out = NULL;
-  if (c < 0 || c > IBV_CELL)
-    return ibv_fail(err, IBV_EINPUT, "fastsolve: component %d is not 0, 1, 2 or IBV_CELL", c);
+  if (c < 0 || c > IBV_CELL) return ibv_fail(err, IBV_EINPUT, "fastsolve: component %d is not 0, 1, 2 or IBV_CELL", c);
   ibv_fastsolve_opts def;
   if (!opts) {
     ibv_fastsolve_opts_default(&def);
     opts = &def;
   }
-  if (opts->threads < 1)
-    return ibv_fail(err, IBV_EINPUT, "fastsolve: threads = %d must be >= 1", opts->threads);
+  if (opts->threads < 1) return ibv_fail(err, IBV_EINPUT, "fastsolve: threads = %d must be >= 1", opts->threads);
   ibv_fastsolve *fs = calloc(1, sizeof *fs);
   if (!fs) return ibv_fail(err, IBV_ENOMEM, "fastsolve: out of memory");
   fs->g = *g;
@@ -93,10 +89,22 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
       fs->eig[a][k] = -4 * s * s / (g->h * g->h);
     }
     switch (kind) {
-      case IBV_AX_PERIODIC: fk[a] = FFTW_R2HC; bk[a] = FFTW_HC2R; break;
-      case IBV_AX_NEU: fk[a] = FFTW_REDFT10; bk[a] = FFTW_REDFT01; break;
-      case IBV_AX_DIR_CELL: fk[a] = FFTW_RODFT10; bk[a] = FFTW_RODFT01; break;
-      default: fk[a] = FFTW_RODFT00; bk[a] = FFTW_RODFT00; break;
+      case IBV_AX_PERIODIC:
+        fk[a] = FFTW_R2HC;
+        bk[a] = FFTW_HC2R;
+        break;
+      case IBV_AX_NEU:
+        fk[a] = FFTW_REDFT10;
+        bk[a] = FFTW_REDFT01;
+        break;
+      case IBV_AX_DIR_CELL:
+        fk[a] = FFTW_RODFT10;
+        bk[a] = FFTW_RODFT01;
+        break;
+      default:
+        fk[a] = FFTW_RODFT00;
+        bk[a] = FFTW_RODFT00;
+        break;
     }
   }
   fs->singular = ibv_fastsolve_singular(g, c);
@@ -114,14 +122,12 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
   if (opts->wisdom_path) fftw_import_wisdom_from_filename(opts->wisdom_path); /* absent: fine */
   unsigned flags = opts->estimate ? FFTW_ESTIMATE : FFTW_MEASURE;
   /* FFTW_MEASURE overwrites the array while planning: plan before any data is there. */
-  fs->forward = fftw_plan_r2r_3d(fs->m[2], fs->m[1], fs->m[0], fs->work, fs->work, fk[2], fk[1],
-                                 fk[0], flags);
-  fs->backward = fftw_plan_r2r_3d(fs->m[2], fs->m[1], fs->m[0], fs->work, fs->work, bk[2], bk[1],
-                                  bk[0], flags);
+  fs->forward = fftw_plan_r2r_3d(fs->m[2], fs->m[1], fs->m[0], fs->work, fs->work, fk[2], fk[1], fk[0], flags);
+  fs->backward = fftw_plan_r2r_3d(fs->m[2], fs->m[1], fs->m[0], fs->work, fs->work, bk[2], bk[1], bk[0], flags);
   if (!fs->forward || !fs->backward) {
     ibv_fastsolve_free(fs);
-    return ibv_fail(err, IBV_ESOLVE, "fastsolve: FFTW could not plan a %dx%dx%d transform",
-                    fs->m[0], fs->m[1], fs->m[2]);
+    return ibv_fail(err, IBV_ESOLVE, "fastsolve: FFTW could not plan a %dx%dx%d transform", fs->m[0], fs->m[1],
+                    fs->m[2]);
   }
   if (opts->wisdom_path && !fftw_export_wisdom_to_filename(opts->wisdom_path)) {
     ibv_fastsolve_free(fs);
@@ -131,8 +137,7 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
   return IBV_OK;
 }
 
-int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const double *b, double *x,
-                        ibv_err *err) {
+int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const double *b, double *x, ibv_err *err) {
   const ibv_grid *g = &fs->g;
   const int c = fs->c, m0 = fs->m[0], m1 = fs->m[1], m2 = fs->m[2];
   const int o0 = fs->off[0], o1 = fs->off[1], o2 = fs->off[2];
@@ -166,15 +171,13 @@ int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const doub
         }
       }
     }
-  if (bad)
-    return ibv_fail(err, IBV_ESOLVE, "fastsolve: alpha = %g, beta = %g make the operator singular",
-                    alpha, beta);
+  if (bad) return ibv_fail(err, IBV_ESOLVE, "fastsolve: alpha = %g, beta = %g make the operator singular", alpha, beta);
   fftw_execute(fs->backward);
   /* The walls of a DIR_FACE axis (only the component's own axis can be one) are not in the
    * packed array: zero them in x. */
   if (c < 3 && fs->kind[c] == IBV_AX_DIR_FACE) {
-    const int cnt0 = ibv_grid_count(g, c, 0), cnt1 = ibv_grid_count(g, c, 1),
-              cnt2 = ibv_grid_count(g, c, 2), n = g->n[c];
+    const int cnt0 = ibv_grid_count(g, c, 0), cnt1 = ibv_grid_count(g, c, 1), cnt2 = ibv_grid_count(g, c, 2),
+              n = g->n[c];
     for (int k = 0; k < cnt2; k++)
       for (int j = 0; j < cnt1; j++) {
         double *row = x + ibv_grid_index(g, c, 0, j, k);
@@ -202,8 +205,7 @@ void ibv_fastsolve_transforms_only(ibv_fastsolve *fs) {
 
 /* The 7-point Laplacian with the per-axis rules of fastsolve.h, row by row (stencil.h); the
  * wall faces of a velocity component on its own wall axis must hold 0 (grid.h). */
-void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, const double *x,
-                         double *y, int threads) {
+void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, const double *x, double *y, int threads) {
   if (threads < 1) threads = 1;
   int kind[3], cnt[3];
   for (int a = 0; a < 3; a++) {
@@ -219,8 +221,7 @@ void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, co
       const double *row = x + s1 * j + s2 * k;
       double *out = y + s1 * j + s2 * k;
       ibv_nbr ny, nz;
-      if (!ibv_nbr_rows(kind[1], j, cnt[1], row, s1, &ny) ||
-          !ibv_nbr_rows(kind[2], k, cnt[2], row, s2, &nz)) {
+      if (!ibv_nbr_rows(kind[1], j, cnt[1], row, s1, &ny) || !ibv_nbr_rows(kind[2], k, cnt[2], row, s2, &nz)) {
         for (int i = 0; i < cnt[0]; i++) out[i] = 0;
         continue;
       }

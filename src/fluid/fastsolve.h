@@ -61,19 +61,16 @@ typedef struct ibv_fastsolve_opts {
 void ibv_fastsolve_opts_default(ibv_fastsolve_opts *o);
 
 /* Plan the solver for component c (0, 1, 2: velocity faces; IBV_CELL: pressure). */
-int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c,
-                         const ibv_fastsolve_opts *opts, ibv_err *err);
+int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c, const ibv_fastsolve_opts *opts, ibv_err *err);
 
 /* x = (alpha I + beta L)^{-1} b. b and x are stored fields of component c (grid.h layout);
  * they may be the same array. Fails (IBV_ESOLVE) if the operator is singular other than by
  * the constant null vector described above. */
-int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const double *b, double *x,
-                        ibv_err *err);
+int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const double *b, double *x, ibv_err *err);
 
 /* y = (alpha I + beta L) x with the same boundary rules (walls of y set to 0). x != y.
  * threads: OpenMP threads (grids under IBV_FLUID_OMP_MIN_POINTS points use 1). */
-void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, const double *x,
-                         double *y, int threads);
+void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, const double *x, double *y, int threads);
 
 /* 1 when (alpha = 0) solves drop a constant null vector for this grid and component. */
 int ibv_fastsolve_singular(const ibv_grid *g, int c);

@@ -27,23 +27,23 @@
 struct ibv_fluid {
   ibv_grid g;
   ibv_fluid_params par;
-  int cnt[4][3];        /* stored counts of component c along axis a */
-  size_t size[4];       /* stored points of component c */
-  int pcnt[3][3];       /* padded counts (cnt + 4) for the convection copies */
-  double *u[3];         /* velocity, cm/s */
-  double *p;            /* pressure p^{n-1/2}, dyn/cm^2 */
-  double *phi, *div;    /* cell work arrays */
-  double *rhs;          /* face work array (largest component) */
-  double *N[3], *Nold[3]; /* convection N^n and N^{n-1} (only with convection) */
-  double *pad[3];       /* padded velocity copies (only with convection) */
+  int cnt[4][3];                 /* stored counts of component c along axis a */
+  size_t size[4];                /* stored points of component c */
+  int pcnt[3][3];                /* padded counts (cnt + 4) for the convection copies */
+  double *u[3];                  /* velocity, cm/s */
+  double *p;                     /* pressure p^{n-1/2}, dyn/cm^2 */
+  double *phi, *div;             /* cell work arrays */
+  double *rhs;                   /* face work array (largest component) */
+  double *N[3], *Nold[3];        /* convection N^n and N^{n-1} (only with convection) */
+  double *pad[3];                /* padded velocity copies (only with convection) */
   ibv_fluid_state_force *sforce; /* NULL or the caller's state force (fluid.h) */
-  void *sforce_ctx;     /* its context, borrowed */
+  void *sforce_ctx;              /* its context, borrowed */
   ibv_fastsolve *fs[4];
-  int have_old;         /* N^{n-1} is available */
-  double dt_old;        /* the step that produced N^{n-1}'s successor (for variable-step AB2) */
-  int nthreads;         /* OpenMP threads of the loops: params.threads, 1 on grids below
+  int have_old;  /* N^{n-1} is available */
+  double dt_old; /* the step that produced N^{n-1}'s successor (for variable-step AB2) */
+  int nthreads;  /* OpenMP threads of the loops: params.threads, 1 on grids below
                          * IBV_FLUID_OMP_MIN_POINTS cells (fastsolve.h) */
-  double t;             /* s */
+  double t;      /* s */
   size_t bytes;
 };
 
@@ -101,8 +101,7 @@ static double quadrant_area(double x, double y, double R) {
 
 /* Area of the rectangle [x0,x1] x [y0,y1] inside the disk of radius R at the origin. */
 static double rect_disk_area(double x0, double x1, double y0, double y1, double R) {
-  return quadrant_area(x1, y1, R) - quadrant_area(x0, y1, R) - quadrant_area(x1, y0, R) +
-         quadrant_area(x0, y0, R);
+  return quadrant_area(x1, y1, R) - quadrant_area(x0, y1, R) - quadrant_area(x1, y0, R) + quadrant_area(x0, y0, R);
 }
 
 int ibv_fluid_create(ibv_fluid **out, const ibv_grid *g, const ibv_fluid_params *p, ibv_err *err) {
@@ -143,8 +142,7 @@ int ibv_fluid_create(ibv_fluid **out, const ibv_grid *g, const ibv_fluid_params 
   }
   if (!ok) {
     ibv_fluid_free(fl);
-    return ibv_fail(err, IBV_ENOMEM, "fluid: out of memory for a %dx%dx%d grid", g->n[0], g->n[1],
-                    g->n[2]);
+    return ibv_fail(err, IBV_ENOMEM, "fluid: out of memory for a %dx%dx%d grid", g->n[0], g->n[1], g->n[2]);
   }
   fl->nthreads = (p->threads > 0 && fl->size[3] >= IBV_FLUID_OMP_MIN_POINTS) ? p->threads : 1;
   ibv_fastsolve_opts fo;
@@ -207,8 +205,7 @@ static void divergence(const ibv_fluid *fl, double *const u[3], double *div) {
 
 /* One row (j, k) of component c: y[i] += s (G_c p)_i on its interior faces (the caller skips
  * wall rows of c's own axis). */
-static inline void gradient_row(const ibv_grid *g, int c, int j, int k, double sh, const double *p,
-                                double *y) {
+static inline void gradient_row(const ibv_grid *g, int c, int j, int k, double sh, const double *p, double *y) {
   const int n0 = g->n[0];
   const ptrdiff_t ps1 = n0, ps2 = (ptrdiff_t)n0 * g->n[1];
   if (c == 0) {
@@ -250,8 +247,8 @@ static void add_gradient(const ibv_fluid *fl, int c, double s, const double *p, 
 /* The explicit part of step 2 of fluid.h for component c, fused row by row:
  * rhs = (I + nu dt/2 L) u^n - dt (wa Na + wb Nb) - (dt/rho) G p^{n-1/2} + (dt/rho) f, with f the
  * caller's body and face forces (the state force is added after it, by step_core). */
-static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3], double wa,
-                      double *const Nb[3], double wb, const ibv_fluid_forcing *f, double *rhs) {
+static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3], double wa, double *const Nb[3],
+                      double wb, const ibv_fluid_forcing *f, double *rhs) {
   const ibv_grid *g = &fl->g;
   const int *cnt = fl->cnt[c];
   int kind[3];
@@ -271,8 +268,7 @@ static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3]
       const double *row = u + off;
       double *out = rhs + off;
       ibv_nbr ny, nz;
-      if (!ibv_nbr_rows(kind[1], j, cnt[1], row, s1, &ny) ||
-          !ibv_nbr_rows(kind[2], k, cnt[2], row, s2, &nz)) {
+      if (!ibv_nbr_rows(kind[1], j, cnt[1], row, s1, &ny) || !ibv_nbr_rows(kind[2], k, cnt[2], row, s2, &nz)) {
         for (int i = 0; i < cnt[0]; i++) out[i] = 0;
         continue;
       }
@@ -303,8 +299,7 @@ static void fill_pad(ibv_fluid *fl, int c, const double *u) {
 #pragma omp parallel for collapse(2) num_threads(fl->nthreads)
   for (int k = 0; k < cnt[2]; k++)
     for (int j = 0; j < cnt[1]; j++)
-      memcpy(q + 2 + s1 * (j + 2) + s2 * (k + 2), u + ibv_grid_index(g, c, 0, j, k),
-             (size_t)cnt[0] * sizeof(double));
+      memcpy(q + 2 + s1 * (j + 2) + s2 * (k + 2), u + ibv_grid_index(g, c, 0, j, k), (size_t)cnt[0] * sizeof(double));
   const size_t st[3] = {1, s1, s2};
   for (int a = 0; a < 3; a++) {
     const int n = cnt[a];
@@ -390,8 +385,8 @@ static void convection(ibv_fluid *fl, double *const u[3], double *const N[3]) {
 
 /* From fl->u = u^n, fl->p = p^{n-1/2}: u^{n+1}, p^{n+1/2}, with the explicit convection
  * wa * Na + wb * Nb (Na, Nb may be NULL). */
-static int step_core(ibv_fluid *fl, double dt, double *const Na[3], double wa, double *const Nb[3],
-                     double wb, const ibv_fluid_forcing *f, ibv_err *err) {
+static int step_core(ibv_fluid *fl, double dt, double *const Na[3], double wa, double *const Nb[3], double wb,
+                     const ibv_fluid_forcing *f, ibv_err *err) {
   const double rho = fl->par.rho, nu = fl->par.mu / rho;
   double *rhs = fl->rhs;
   for (int c = 0; c < 3; c++) {
@@ -557,8 +552,7 @@ double ibv_fluid_disk_flux(const ibv_fluid *fl, const double centre[3], double r
       if (x0 > radius || y0 > radius || x0 + h < -radius || y0 + h < -radius) continue;
       double a = rect_disk_area(x0, x0 + h, y0, y0 + h, radius);
       if (a == 0) continue;
-      q += a * ((1 - th) * fl->u[2][ibv_grid_index(g, 2, i, j, k0)] +
-                th * fl->u[2][ibv_grid_index(g, 2, i, j, k1)]);
+      q += a * ((1 - th) * fl->u[2][ibv_grid_index(g, 2, i, j, k0)] + th * fl->u[2][ibv_grid_index(g, 2, i, j, k1)]);
     }
   return q;
 }

@@ -42,18 +42,18 @@ enum ibv_convection {
 };
 
 typedef struct ibv_fluid_params {
-  double rho;               /* density, g/cm^3 */
-  double mu;                /* dynamic viscosity, poise */
-  int convection;           /* enum ibv_convection */
-  int threads;              /* OpenMP and FFTW threads (2; grids under IBV_FLUID_OMP_MIN_POINTS
+  double rho;              /* density, g/cm^3 */
+  double mu;               /* dynamic viscosity, poise */
+  int convection;          /* enum ibv_convection */
+  int threads;             /* OpenMP and FFTW threads (2; grids under IBV_FLUID_OMP_MIN_POINTS
                              * cells use 1, fastsolve.h) */
-  int fft_estimate;         /* 1: FFTW_ESTIMATE planning (tests); 0: FFTW_MEASURE */
-  const char *wisdom_path;  /* NULL or FFTW wisdom cache file */
+  int fft_estimate;        /* 1: FFTW_ESTIMATE planning (tests); 0: FFTW_MEASURE */
+  const char *wisdom_path; /* NULL or FFTW wisdom cache file */
 } ibv_fluid_params;
 
 typedef struct ibv_fluid_forcing {
-  double body[3];           /* uniform body force at t^{n+1/2}, dyn/cm^3 */
-  const double *face[3];    /* NULL or a face field of component c at t^{n+1/2}, dyn/cm^3 */
+  double body[3];        /* uniform body force at t^{n+1/2}, dyn/cm^3 */
+  const double *face[3]; /* NULL or a face field of component c at t^{n+1/2}, dyn/cm^3 */
 } ibv_fluid_forcing;
 
 /* rho = 1, mu = 0.04, upwind convection, 2 threads, FFTW_MEASURE, no wisdom file. */
@@ -74,8 +74,7 @@ int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, i
  * of a wall axis are not unknowns: what it adds there is ignored. Other components' velocity
  * arrays may already hold the new step: use only un. ibv_fluid_init_pressure leaves the state
  * force out. */
-typedef void ibv_fluid_state_force(void *ctx, const ibv_fluid *fl, int c, double dt,
-                                   const double *un, double *rhs);
+typedef void ibv_fluid_state_force(void *ctx, const ibv_fluid *fl, int c, double dt, const double *un, double *rhs);
 
 /* Set (fn != NULL) or clear (fn == NULL) the state force; ctx is borrowed and passed to fn. */
 void ibv_fluid_set_state_force(ibv_fluid *fl, ibv_fluid_state_force *fn, void *ctx);

@@ -31,8 +31,7 @@ typedef struct {
 
 /* Neighbours of row `row` (index r of cnt along an axis of the given kind, rows `stride`
  * apart). Returns 0 when the row itself is a wall row (DIR_FACE ends: output 0). */
-static inline int ibv_nbr_rows(int kind, int r, int cnt, const double *row, ptrdiff_t stride,
-                               ibv_nbr *nb) {
+static inline int ibv_nbr_rows(int kind, int r, int cnt, const double *row, ptrdiff_t stride, ibv_nbr *nb) {
   nb->sm = nb->sp = 1;
   if (kind == IBV_AX_PERIODIC) {
     nb->m = r > 0 ? row - stride : row + (ptrdiff_t)(cnt - 1) * stride;
@@ -63,13 +62,12 @@ static inline int ibv_nbr_rows(int kind, int r, int cnt, const double *row, ptrd
 
 /* y[i] = alpha x[i] + beta (L x)_i along one row of n points (x-axis kind kind0), given the
  * neighbour rows along y and z. */
-static inline void ibv_lap_row(int kind0, int n, const double *x, const ibv_nbr *ny,
-                               const ibv_nbr *nz, double alpha, double bh2, double *y) {
+static inline void ibv_lap_row(int kind0, int n, const double *x, const ibv_nbr *ny, const ibv_nbr *nz, double alpha,
+                               double bh2, double *y) {
   const double *ym = ny->m, *yp = ny->p, *zm = nz->m, *zp = nz->p;
   const double sym = ny->sm, syp = ny->sp, szm = nz->sm, szp = nz->sp;
-#define IBV_LAP_AT(i, xm, xp)                                                                    \
-  (alpha * x[i] +                                                                                \
-   bh2 * ((xm) + (xp) + sym * ym[i] + syp * yp[i] + szm * zm[i] + szp * zp[i] - 6 * x[i]))
+#define IBV_LAP_AT(i, xm, xp) \
+  (alpha * x[i] + bh2 * ((xm) + (xp) + sym * ym[i] + syp * yp[i] + szm * zm[i] + szp * zp[i] - 6 * x[i]))
   if (n == 1) { /* periodic, one point: x neighbours are the point itself */
     y[0] = IBV_LAP_AT(0, x[0], x[0]);
     return;
@@ -88,9 +86,7 @@ static inline void ibv_lap_row(int kind0, int n, const double *x, const ibv_nbr 
       y[0] = IBV_LAP_AT(0, -x[0], x[1]);
       y[n - 1] = IBV_LAP_AT(n - 1, x[n - 2], -x[n - 1]);
       break;
-    default:
-      y[0] = y[n - 1] = 0;
-      break;
+    default: y[0] = y[n - 1] = 0; break;
   }
 #undef IBV_LAP_AT
 }

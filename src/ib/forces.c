@@ -26,8 +26,7 @@ double ibv_spring_energy(int law, double kappa, double rest, double L) {
   return ibv_spring_energy_rate(law, kappa, rest, standard_lambda(law), L);
 }
 
-int ibv_structure_forces(const ibv_structure *s, const double *X, int which, double *F,
-                         double *energy, ibv_err *err) {
+int ibv_structure_forces(const ibv_structure *s, const double *X, int which, double *F, double *energy, ibv_err *err) {
   if (!s || !X || !F) return ibv_fail(err, IBV_EINPUT, "forces: null argument");
   memset(F, 0, 3 * s->n * sizeof(double));
   double E = 0.0;

@@ -29,8 +29,7 @@ double ibv_spring_energy(int law, double kappa, double rest, double L);
 /* F (n x 3, overwritten) = -dE/dX at positions X (n x 3); *energy = E if
  * energy is not NULL. Springs only, targets only, or both (flags). */
 enum { IBV_FORCE_SPRINGS = 1, IBV_FORCE_TARGETS = 2, IBV_FORCE_ALL = 3 };
-int ibv_structure_forces(const ibv_structure *s, const double *X, int which, double *F,
-                         double *energy, ibv_err *err);
+int ibv_structure_forces(const ibv_structure *s, const double *X, int which, double *F, double *energy, ibv_err *err);
 
 /* The spring with the largest |L/R - 1| at X (for diagnostics); -1 if none. */
 long ibv_structure_worst_spring(const ibv_structure *s, const double *X, double *strain);

@@ -10,20 +10,20 @@
 #include "ib/spread.h"
 
 struct ibv_ib {
-  ibv_fluid *fl;            /* borrowed */
-  const ibv_structure *s;   /* borrowed */
+  ibv_fluid *fl;          /* borrowed */
+  const ibv_structure *s; /* borrowed */
   ibv_kernel k;
-  size_t n;                 /* markers */
-  double *X, *Xh, *Xn;      /* X^n (the array ibv_ib_positions returns), X^{n+1/2}, X^{n+1} (n x 3) */
-  double *U, *F;            /* marker velocity and force (n x 3) */
-  double *un[3];            /* copy of u^n */
-  double *f[3];             /* spread force density */
-  double *uavg[3];          /* (u^n + u^{n+1})/2 */
+  size_t n;            /* markers */
+  double *X, *Xh, *Xn; /* X^n (the array ibv_ib_positions returns), X^{n+1/2}, X^{n+1} (n x 3) */
+  double *U, *F;       /* marker velocity and force (n x 3) */
+  double *un[3];       /* copy of u^n */
+  double *f[3];        /* spread force density */
+  double *uavg[3];     /* (u^n + u^{n+1})/2 */
   long step;
   double cfl;
-  ibv_ib_times times;       /* phase clocks (ibv_ib_get_times) */
-  int oneshot;              /* 1: the one-shot operators (ibv_ib_set_oneshot) */
-  ibv_stencil *st;          /* kernel weights of X^n, then of X^{n+1/2} */
+  ibv_ib_times times; /* phase clocks (ibv_ib_get_times) */
+  int oneshot;        /* 1: the one-shot operators (ibv_ib_set_oneshot) */
+  ibv_stencil *st;    /* kernel weights of X^n, then of X^{n+1/2} */
 };
 
 static double now(void) {
@@ -51,8 +51,7 @@ void ibv_ib_free(ibv_ib *ib) {
   free(ib);
 }
 
-int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv_kernel *k,
-                  ibv_err *err) {
+int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv_kernel *k, ibv_err *err) {
   *out = NULL;
   if (!fl || !s || !k) return ibv_fail(err, IBV_EINPUT, "ib: null argument");
   int st = ibv_structure_check(s, err);
@@ -165,9 +164,8 @@ static int blowup(ibv_ib *ib, double dt, const char *why, double *const u[3], ib
                   "blow-up at step %ld, t = %.6g s (dt = %.3g s): %s; max |u| = %.4g cm/s "
                   "(CFL %.3g) at component %d face (%d,%d,%d); fastest marker %zu at "
                   "(%.5g, %.5g, %.5g) moving %.4g cm/s; largest spring strain %.4g (spring %ld)",
-                  ib->step + 1, ibv_fluid_time(ib->fl), dt, why, umax, umax * dt / g->h, wc,
-                  wijk[0], wijk[1], wijk[2], m, ib->X[3 * m], ib->X[3 * m + 1], ib->X[3 * m + 2],
-                  vmax, strain, e);
+                  ib->step + 1, ibv_fluid_time(ib->fl), dt, why, umax, umax * dt / g->h, wc, wijk[0], wijk[1], wijk[2],
+                  m, ib->X[3 * m], ib->X[3 * m + 1], ib->X[3 * m + 2], vmax, strain, e);
 }
 
 int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {

@@ -44,8 +44,7 @@
 typedef struct ibv_ib ibv_ib;
 
 /* Couple structure s (positions start at s->X) to fluid fl with kernel k. */
-int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv_kernel *k,
-                  ibv_err *err);
+int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv_kernel *k, ibv_err *err);
 
 /* One midpoint step; body (may be NULL) is a uniform body force at t^{n+1/2}, dyn/cm^3. */
 int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err);

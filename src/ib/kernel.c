@@ -20,8 +20,8 @@
 #include <math.h>
 #include <string.h>
 
-static const char *const kernel_names[IBV_KERNEL_COUNT] = {
-    "IB_3", "IB_4", "IB_5", "IB_6", "BSPLINE_3", "BSPLINE_4", "BSPLINE_5", "BSPLINE_6"};
+static const char *const kernel_names[IBV_KERNEL_COUNT] = {"IB_3",      "IB_4",      "IB_5",      "IB_6",
+                                                           "BSPLINE_3", "BSPLINE_4", "BSPLINE_5", "BSPLINE_6"};
 static const int kernel_width[IBV_KERNEL_COUNT] = {3, 4, 5, 6, 3, 4, 5, 6};
 
 /* IB_5 second moment K = (38 - sqrt 69)/60 and IB_6 K6 = 59/60 - sqrt(29)/20. */
@@ -50,8 +50,8 @@ static double phi_ib3(double r) {
 /* IB_5 (model.md §S4): phi0 on |r| <= 1/2; the outer pieces are in ib5_weights. */
 static double ib5_phi0(double r) {
   double K = ib5_K(), r2 = r * r, r4 = r2 * r2, r6 = r4 * r2;
-  double disc = 3123.0 - 6840.0 * K + 3600.0 * K * K - 12440.0 * r2 + 25680.0 * K * r2 -
-                12600.0 * K * K * r2 + 8080.0 * r4 - 8400.0 * K * r4 - 1400.0 * r6;
+  double disc = 3123.0 - 6840.0 * K + 3600.0 * K * K - 12440.0 * r2 + 25680.0 * K * r2 - 12600.0 * K * K * r2 +
+                8080.0 * r4 - 8400.0 * K * r4 - 1400.0 * r6;
   return (136.0 - 40.0 * K - 40.0 * r2 + sqrt(2.0) * sqrt0(disc)) / 280.0;
 }
 /* Cardinal B-spline weights of order n in one O(n^2) pass. With B_n the
@@ -140,17 +140,30 @@ int ibv_kernel_from_name(const char *name, ibv_kernel *k, ibv_err *err) {
   if (!name) return ibv_fail(err, IBV_EINPUT, "kernel name missing");
   for (int id = 0; id < IBV_KERNEL_COUNT; id++)
     if (strcmp(name, kernel_names[id]) == 0) return ibv_kernel_from_id(id, k, err);
-  return ibv_fail(err, IBV_EINPUT,
-                  "unknown kernel \"%s\" (IB_3, IB_4, IB_5, IB_6, BSPLINE_3..BSPLINE_6)", name);
+  return ibv_fail(err, IBV_EINPUT, "unknown kernel \"%s\" (IB_3, IB_4, IB_5, IB_6, BSPLINE_3..BSPLINE_6)", name);
 }
 
 ibv_kernel_info ibv_kernel_get_info(const ibv_kernel *k) {
   ibv_kernel_info in = {NAN, 0.0, NAN, 0};
   switch (k->id) {
-    case IBV_KERNEL_IB3: in.sumsq = 0.5; in.m3 = NAN; break;
-    case IBV_KERNEL_IB4: in.sumsq = 0.375; in.even_odd = 1; in.m3 = NAN; break;
-    case IBV_KERNEL_IB5: in.m2 = ib5_K(); in.sumsq = 0.392548; break;
-    case IBV_KERNEL_IB6: in.m2 = ib6_K(); in.sumsq = ib6_C(); in.even_odd = 1; break;
+    case IBV_KERNEL_IB3:
+      in.sumsq = 0.5;
+      in.m3 = NAN;
+      break;
+    case IBV_KERNEL_IB4:
+      in.sumsq = 0.375;
+      in.even_odd = 1;
+      in.m3 = NAN;
+      break;
+    case IBV_KERNEL_IB5:
+      in.m2 = ib5_K();
+      in.sumsq = 0.392548;
+      break;
+    case IBV_KERNEL_IB6:
+      in.m2 = ib6_K();
+      in.sumsq = ib6_C();
+      in.even_odd = 1;
+      break;
     default: /* B-splines reproduce polynomials of degree < n: moments below n are constant */
       in.m2 = (k->width) / 12.0;
       in.m3 = (k->width >= 4) ? 0.0 : NAN;

@@ -51,10 +51,10 @@ typedef struct ibv_kernel {
 /* What the kernel is known to satisfy, for the tests and the reports.
  * A constant reported as NaN is not constant in the shift. */
 typedef struct ibv_kernel_info {
-  double m2;       /* sum_j (s-j)^2 phi(s-j) */
-  double m3;       /* sum_j (s-j)^3 phi(s-j) */
-  double sumsq;    /* sum_j phi(s-j)^2 */
-  int even_odd;    /* 1: sums over even j and over odd j are each 1/2 */
+  double m2;    /* sum_j (s-j)^2 phi(s-j) */
+  double m3;    /* sum_j (s-j)^3 phi(s-j) */
+  double sumsq; /* sum_j phi(s-j)^2 */
+  int even_odd; /* 1: sums over even j and over odd j are each 1/2 */
 } ibv_kernel_info;
 
 /* Look up a kernel by name (case-sensitive, see the list above). */

@@ -6,10 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-int ibv_shape_rings(ibv_structure *s, double xc, double yc, double R, int ntheta, int nz,
-                    double z0, double dz, double kappa, double rest, ibv_err *err) {
-  if (ntheta < 3 || nz < 1 || !(R > 0))
-    return ibv_fail(err, IBV_EINPUT, "rings: need ntheta >= 3, nz >= 1, R > 0");
+int ibv_shape_rings(ibv_structure *s, double xc, double yc, double R, int ntheta, int nz, double z0, double dz,
+                    double kappa, double rest, ibv_err *err) {
+  if (ntheta < 3 || nz < 1 || !(R > 0)) return ibv_fail(err, IBV_EINPUT, "rings: need ntheta >= 3, nz >= 1, R > 0");
   size_t n = (size_t)ntheta * (size_t)nz;
   int st = ibv_structure_alloc(s, n, n, 0, err);
   if (st) return st;
@@ -39,8 +38,7 @@ int ibv_shape_curve(ibv_structure *s, const ibv_curve_params *p, ibv_err *err) {
   if (p->tension == 0 && !(p->modulus >= 0))
     return ibv_fail(err, IBV_EINPUT, "curve: modulus = %g, expected >= 0", p->modulus);
   if (p->tension == 0 && !(p->rest_fraction > 0 && p->rest_fraction <= 1))
-    return ibv_fail(err, IBV_EINPUT, "curve: rest_fraction = %g, expected 0 < rest_fraction <= 1",
-                    p->rest_fraction);
+    return ibv_fail(err, IBV_EINPUT, "curve: rest_fraction = %g, expected 0 < rest_fraction <= 1", p->rest_fraction);
   const size_t n = (size_t)p->n;
   int st = ibv_structure_alloc(s, n, n, 0, err);
   if (st) return st;
@@ -90,8 +88,7 @@ double ibv_shape_volume(const double *X, const int *faces, size_t nf) {
   double v = 0.0;
   for (size_t f = 0; f < nf; f++) {
     const double *a = X + 3 * faces[3 * f], *b = X + 3 * faces[3 * f + 1], *c = X + 3 * faces[3 * f + 2];
-    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-         a[2] * (b[0] * c[1] - b[1] * c[0]);
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return v / 6.0;
 }
@@ -123,8 +120,8 @@ static int cmp_edge(const void *p, const void *q) {
   return a[0] != b[0] ? (a[0] > b[0]) - (a[0] < b[0]) : (a[1] > b[1]) - (a[1] < b[1]);
 }
 
-int ibv_shape_icosphere(ibv_structure *s, const double centre[3], double R, int level,
-                        double kappa, double rest, int **faces_out, size_t *nf_out, ibv_err *err) {
+int ibv_shape_icosphere(ibv_structure *s, const double centre[3], double R, int level, double kappa, double rest,
+                        int **faces_out, size_t *nf_out, ibv_err *err) {
   if (level < 0 || level > 8 || !(R > 0))
     return ibv_fail(err, IBV_EINPUT, "icosphere: level %d (0..8), R %g", level, R);
   size_t nvmax = 10 * ((size_t)1 << (2 * level)) + 2, nfmax = 20 * ((size_t)1 << (2 * level));
@@ -172,8 +169,7 @@ int ibv_shape_icosphere(ibv_structure *s, const double centre[3], double R, int 
     size_t ng = 0;
     for (size_t f = 0; f < nf; f++) {
       int a = F[3 * f], b = F[3 * f + 1], c = F[3 * f + 2];
-      int ab = midpoint(&m, X, &nv, a, b), bc = midpoint(&m, X, &nv, b, c),
-          ca = midpoint(&m, X, &nv, c, a);
+      int ab = midpoint(&m, X, &nv, a, b), bc = midpoint(&m, X, &nv, b, c), ca = midpoint(&m, X, &nv, c, a);
       int t[4][3] = {{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}};
       memcpy(G + 3 * ng, t, sizeof t);
       ng += 4;
@@ -242,8 +238,8 @@ done:
   return st;
 }
 
-int ibv_shape_sheet(ibv_structure *s, double x0, double y0, int nx, int ny, double ds, double z0,
-                    int layers, double dz, double kt, ibv_err *err) {
+int ibv_shape_sheet(ibv_structure *s, double x0, double y0, int nx, int ny, double ds, double z0, int layers, double dz,
+                    double kt, ibv_err *err) {
   if (nx < 1 || ny < 1 || layers < 1 || !(ds > 0))
     return ibv_fail(err, IBV_EINPUT, "sheet: need nx, ny, layers >= 1 and ds > 0");
   size_t n = (size_t)nx * ny * layers;

@@ -22,16 +22,16 @@
 
 #include "ib/structure.h"
 
-int ibv_shape_rings(ibv_structure *s, double xc, double yc, double R, int ntheta, int nz,
-                    double z0, double dz, double kappa, double rest, ibv_err *err);
+int ibv_shape_rings(ibv_structure *s, double xc, double yc, double R, int ntheta, int nz, double z0, double dz,
+                    double kappa, double rest, ibv_err *err);
 
 /* faces (optional, may be NULL): on return *faces holds nf x 3 vertex
  * indices, oriented with outward normals (caller frees). */
-int ibv_shape_icosphere(ibv_structure *s, const double centre[3], double R, int level,
-                        double kappa, double rest, int **faces, size_t *nf, ibv_err *err);
+int ibv_shape_icosphere(ibv_structure *s, const double centre[3], double R, int level, double kappa, double rest,
+                        int **faces, size_t *nf, ibv_err *err);
 
-int ibv_shape_sheet(ibv_structure *s, double x0, double y0, int nx, int ny, double ds, double z0,
-                    int layers, double dz, double kt, ibv_err *err);
+int ibv_shape_sheet(ibv_structure *s, double x0, double y0, int nx, int ny, double ds, double z0, int layers, double dz,
+                    double kt, ibv_err *err);
 
 /* A closed curve: the ellipse x = x_c + a cos t, y = y_c + b sin t in the plane z = z_c,
  * sampled at t_i = 2 pi i / n (counter-clockwise from +x), one marker per sample, a linear

@@ -57,8 +57,7 @@ typedef struct axis_st {
   double w[IBV_KERNEL_MAXW];
 } axis_st;
 
-static void axis_stencil(const ibv_grid *g, const ibv_kernel *k, int a, int normal, double x,
-                         axis_st *st) {
+static void axis_stencil(const ibv_grid *g, const ibv_kernel *k, int a, int normal, double x, axis_st *st) {
   double s = (x - g->lo[a]) / g->h - (normal ? 0.0 : 0.5);
   if (g->periodic[a]) { /* bring s into [0, n) so the integer indices stay small */
     double n = g->n[a];
@@ -85,8 +84,8 @@ static void axis_stencil(const ibv_grid *g, const ibv_kernel *k, int a, int norm
 }
 
 /* The tensor-product sum  sum w_x w_y w_z u  of component c. */
-static double gather(const ibv_grid *g, int c, int W, const double *u, const axis_st *sx,
-                     const axis_st *sy, const axis_st *sz) {
+static double gather(const ibv_grid *g, int c, int W, const double *u, const axis_st *sx, const axis_st *sy,
+                     const axis_st *sz) {
   const size_t n0 = (size_t)ibv_grid_count(g, c, 0), n1 = (size_t)ibv_grid_count(g, c, 1);
   double sum = 0.0;
   for (int q = 0; q < W; q++) {
@@ -106,8 +105,8 @@ static double gather(const ibv_grid *g, int c, int W, const double *u, const axi
 
 /* f += val * w_x w_y w_z on component c, only on the y rows jlo <= j < jhi
  * (the rows this thread owns). */
-static void scatter(const ibv_grid *g, int c, int W, double *f, double val, const axis_st *sx,
-                    const axis_st *sy, const axis_st *sz, int jlo, int jhi) {
+static void scatter(const ibv_grid *g, int c, int W, double *f, double val, const axis_st *sx, const axis_st *sy,
+                    const axis_st *sz, int jlo, int jhi) {
   const size_t n0 = (size_t)ibv_grid_count(g, c, 0), n1 = (size_t)ibv_grid_count(g, c, 1);
   double wx[IBV_KERNEL_MAXW];
   for (int o = 0; o < W; o++) wx[o] = sx->w[o] * val;
@@ -134,13 +133,11 @@ static int check_markers(const ibv_grid *g, size_t nm, const double *X, ibv_err 
   for (size_t m = 0; m < nm; m++)
     for (int a = 0; a < 3; a++) {
       double x = X[3 * m + a];
-      if (!isfinite(x))
-        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d is not finite", m, a);
+      if (!isfinite(x)) return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d is not finite", m, a);
       double top = g->lo[a] + g->n[a] * g->h;
       if (!g->periodic[a] && (x < g->lo[a] || x > top))
-        return ibv_fail(err, IBV_EINPUT,
-                        "marker %zu: coordinate %d = %g outside the walls [%g, %g]", m, a, x,
-                        g->lo[a], top);
+        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g outside the walls [%g, %g]", m, a, x, g->lo[a],
+                        top);
       if (g->periodic[a] && fabs(x - g->lo[a]) > 1e8 * g->h)
         return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g absurdly far", m, a, x);
     }
@@ -149,9 +146,8 @@ static int check_markers(const ibv_grid *g, size_t nm, const double *X, ibv_err 
 
 /* Interpolate the components c in [c0, c1) (c1 - c0 = 1 with stride, or all
  * three); v[m * stride + (c - c0)] receives component c. */
-static void interp_range(const ibv_grid *g, const ibv_kernel *k, int c0, int c1,
-                         const double *const *u, size_t nm, const double *X, double *v,
-                         ptrdiff_t stride) {
+static void interp_range(const ibv_grid *g, const ibv_kernel *k, int c0, int c1, const double *const *u, size_t nm,
+                         const double *X, double *v, ptrdiff_t stride) {
   const int W = k->width;
 #pragma omp parallel for schedule(static) if (nm >= 16384)
   for (size_t m = 0; m < nm; m++) {
@@ -163,16 +159,15 @@ static void interp_range(const ibv_grid *g, const ibv_kernel *k, int c0, int c1,
         if (need) axis_stencil(g, k, a, nrm, X[3 * m + a], &st[a][nrm]);
       }
     for (int c = c0; c < c1; c++)
-      v[(ptrdiff_t)m * stride + (c - c0)] =
-          gather(g, c, W, u[c - c0], &st[0][c == 0], &st[1][c == 1], &st[2][c == 2]);
+      v[(ptrdiff_t)m * stride + (c - c0)] = gather(g, c, W, u[c - c0], &st[0][c == 0], &st[1][c == 1], &st[2][c == 2]);
   }
 }
 
 /* Spread components [c0, c1): each thread owns a contiguous block of y rows
  * of every component and adds only there, so no two threads write the same
  * point and the sums are taken in marker order whatever the thread count. */
-static void spread_range(const ibv_grid *g, const ibv_kernel *k, int c0, int c1, size_t nm,
-                         const double *X, const double *v, ptrdiff_t stride, double *const *f) {
+static void spread_range(const ibv_grid *g, const ibv_kernel *k, int c0, int c1, size_t nm, const double *X,
+                         const double *v, ptrdiff_t stride, double *const *f) {
   const int W = k->width;
   const double inv_h3 = 1.0 / (g->h * g->h * g->h);
 #pragma omp parallel if (nm >= 16384)
@@ -202,29 +197,27 @@ static void spread_range(const ibv_grid *g, const ibv_kernel *k, int c0, int c1,
           }
           have_xz = 1;
         }
-        scatter(g, c, W, f[c - c0], v[(ptrdiff_t)m * stride + (c - c0)] * inv_h3, &sx[c == 0],
-                &sy[ny_nrm], &sz[c == 2], jlo, jhi);
+        scatter(g, c, W, f[c - c0], v[(ptrdiff_t)m * stride + (c - c0)] * inv_h3, &sx[c == 0], &sy[ny_nrm], &sz[c == 2],
+                jlo, jhi);
       }
     }
   }
 }
 
-int ibv_interp_velocity(const ibv_grid *g, const ibv_kernel *k, const double *const u[3],
-                        size_t nm, const double *X, double *U, ibv_err *err) {
+int ibv_interp_velocity(const ibv_grid *g, const ibv_kernel *k, const double *const u[3], size_t nm, const double *X,
+                        double *U, ibv_err *err) {
   int st = check_markers(g, nm, X, err);
   if (st) return st;
-  if (nm > 0 && (!u || !u[0] || !u[1] || !u[2] || !U))
-    return ibv_fail(err, IBV_EINPUT, "interpolation: null field");
+  if (nm > 0 && (!u || !u[0] || !u[1] || !u[2] || !U)) return ibv_fail(err, IBV_EINPUT, "interpolation: null field");
   interp_range(g, k, 0, 3, u, nm, X, U, 3);
   return IBV_OK;
 }
 
-int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const double *X,
-                     const double *F, double *const f[3], ibv_err *err) {
+int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const double *X, const double *F,
+                     double *const f[3], ibv_err *err) {
   int st = check_markers(g, nm, X, err);
   if (st) return st;
-  if (nm > 0 && (!f || !f[0] || !f[1] || !f[2] || !F))
-    return ibv_fail(err, IBV_EINPUT, "spreading: null field");
+  if (nm > 0 && (!f || !f[0] || !f[1] || !f[2] || !F)) return ibv_fail(err, IBV_EINPUT, "spreading: null field");
   spread_range(g, k, 0, 3, nm, X, F, 3, f);
   return IBV_OK;
 }
@@ -282,8 +275,7 @@ void ibv_stencil_free(ibv_stencil *st) {
   free(st);
 }
 
-int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k, size_t capacity,
-                       ibv_err *err) {
+int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k, size_t capacity, ibv_err *err) {
   *out = NULL;
   if (!g || !k) return ibv_fail(err, IBV_EINPUT, "stencil: null argument");
   ibv_stencil *st = calloc(1, sizeof *st);
@@ -303,8 +295,7 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
 }
 
 int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
-  if (nm > st->cap)
-    return ibv_fail(err, IBV_EINPUT, "stencil: %zu markers, capacity %zu", nm, st->cap);
+  if (nm > st->cap) return ibv_fail(err, IBV_EINPUT, "stencil: %zu markers, capacity %zu", nm, st->cap);
   int rc = check_markers(&st->g, nm, X, err);
   if (rc) return rc;
   const ibv_grid *g = &st->g;
@@ -331,9 +322,8 @@ int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
 /* gather() with the weights of slots sx, sy, sz: rows p and p+1 of a plane
  * go through the two lanes of one SSE2 register, each lane summing over x
  * in the order gather() does, so the result is bitwise gather()'s. */
-IBV_INLINE double gather_st(size_t n0, size_t n01, int W, const double *u, const double *wx,
-                        const int *ix, const double *wy, const int *iy, const double *wz,
-                        const int *iz) {
+IBV_INLINE double gather_st(size_t n0, size_t n01, int W, const double *u, const double *wx, const int *ix,
+                            const double *wy, const int *iy, const double *wz, const int *iz) {
   double sum = 0.0;
   int cx = 1;
   for (int o = 1; o < W; o++) cx &= ix[o] == ix[0] + o;
@@ -381,16 +371,13 @@ IBV_INLINE double gather_st(size_t n0, size_t n01, int W, const double *u, const
   return sum;
 }
 
-IBV_INLINE void interp_marker(const ibv_stencil *st, int W, const size_t n0[3],
-                                 const size_t n01[3], const double *const u[3], size_t m,
-                                 double *U) {
+IBV_INLINE void interp_marker(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
+                              const double *const u[3], size_t m, double *U) {
   const double *w = st->w + 6 * (size_t)W * m;
   const int *ix = st->idx + 6 * (size_t)W * m;
   for (int c = 0; c < 3; c++) {
-    size_t bx = (size_t)(0 + (c == 0)) * W, by = (size_t)(2 + (c == 1)) * W,
-           bz = (size_t)(4 + (c == 2)) * W;
-    U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + bx, ix + bx, w + by, ix + by,
-                                     w + bz, ix + bz);
+    size_t bx = (size_t)(0 + (c == 0)) * W, by = (size_t)(2 + (c == 1)) * W, bz = (size_t)(4 + (c == 2)) * W;
+    U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + bx, ix + bx, w + by, ix + by, w + bz, ix + bz);
   }
 }
 
@@ -418,9 +405,8 @@ void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double 
  * marker away from the x walls) two neighbouring points are updated by one
  * SSE2 operation. Every point still receives one addition per marker, so the
  * sums are bitwise scatter()'s. */
-IBV_INLINE void scatter_st(size_t n0, size_t n01, int W, double *f, double val, const double *swx,
-                       const int *ix, const double *wy, const int *iy, const double *wz,
-                       const int *iz, int jlo, int jhi) {
+IBV_INLINE void scatter_st(size_t n0, size_t n01, int W, double *f, double val, const double *swx, const int *ix,
+                           const double *wy, const int *iy, const double *wz, const int *iz, int jlo, int jhi) {
   double wx[IBV_KERNEL_MAXW];
   for (int o = 0; o < W; o++) wx[o] = swx[o] * val;
   int contig = 1;
@@ -452,16 +438,14 @@ IBV_INLINE void scatter_st(size_t n0, size_t n01, int W, double *f, double val, 
   }
 }
 
-IBV_INLINE void spread_marker(const ibv_stencil *st, int W, const size_t n0[3],
-                                 const size_t n01[3], const double *F, double inv_h3,
-                                 const int jlo[3], const int jhi[3], size_t m, double *const f[3]) {
+IBV_INLINE void spread_marker(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3], const double *F,
+                              double inv_h3, const int jlo[3], const int jhi[3], size_t m, double *const f[3]) {
   const double *w = st->w + 6 * (size_t)W * m;
   const int *ix = st->idx + 6 * (size_t)W * m;
   for (int c = 0; c < 3; c++) {
-    size_t bx = (size_t)(0 + (c == 0)) * W, by = (size_t)(2 + (c == 1)) * W,
-           bz = (size_t)(4 + (c == 2)) * W;
-    scatter_st(n0[c], n01[c], W, f[c], F[3 * m + (size_t)c] * inv_h3, w + bx, ix + bx, w + by,
-               ix + by, w + bz, ix + bz, jlo[c], jhi[c]);
+    size_t bx = (size_t)(0 + (c == 0)) * W, by = (size_t)(2 + (c == 1)) * W, bz = (size_t)(4 + (c == 2)) * W;
+    scatter_st(n0[c], n01[c], W, f[c], F[3 * m + (size_t)c] * inv_h3, w + bx, ix + bx, w + by, ix + by, w + bz, ix + bz,
+               jlo[c], jhi[c]);
   }
 }
 

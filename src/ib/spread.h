@@ -46,13 +46,13 @@
 
 /* U[3m+c] = (J u)_c at marker m, for the three velocity components u[0..2]
  * stored per grid.h. */
-int ibv_interp_velocity(const ibv_grid *g, const ibv_kernel *k, const double *const u[3],
-                        size_t nm, const double *X, double *U, ibv_err *err);
+int ibv_interp_velocity(const ibv_grid *g, const ibv_kernel *k, const double *const u[3], size_t nm, const double *X,
+                        double *U, ibv_err *err);
 
 /* f[c] += (S F)_c: adds the spread marker forces F (nm x 3, dyn) to the
  * force-density fields f[0..2] (dyn/cm^3). Wall faces are left untouched. */
-int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const double *X,
-                     const double *F, double *const f[3], ibv_err *err);
+int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const double *X, const double *F,
+                     double *const f[3], ibv_err *err);
 
 /* The stencil workspace: the kernel weights and stored indices of one set of
  * marker positions, computed once and used by any number of interpolations
@@ -69,8 +69,7 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
  * the spreading splits the y rows between the threads as above. */
 typedef struct ibv_stencil ibv_stencil;
 
-int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k, size_t capacity,
-                       ibv_err *err);
+int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k, size_t capacity, ibv_err *err);
 /* Weights at the nm <= capacity positions X (nm x 3); refuses markers
  * outside the walls or not finite, as the operators above. */
 int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err);

@@ -38,43 +38,36 @@ int ibv_structure_alloc(ibv_structure *s, size_t n, size_t ns, size_t nt, ibv_er
   s->tindex = calloc(nt + 1, sizeof(int));
   s->tkappa = calloc(nt + 1, sizeof(double));
   s->tX = calloc(3 * nt + 1, sizeof(double));
-  if (!s->X || !s->ends || !s->kappa || !s->rest || !s->law || !s->tindex || !s->tkappa ||
-      !s->tX) {
+  if (!s->X || !s->ends || !s->kappa || !s->rest || !s->law || !s->tindex || !s->tkappa || !s->tX) {
     ibv_structure_free(s);
-    return ibv_fail(err, IBV_ENOMEM, "structure: out of memory for %zu vertices, %zu springs",
-                    n, ns);
+    return ibv_fail(err, IBV_ENOMEM, "structure: out of memory for %zu vertices, %zu springs", n, ns);
   }
   return IBV_OK;
 }
 
 int ibv_structure_check(const ibv_structure *s, ibv_err *err) {
-  if (s->n > (size_t)0x7fffffff)
-    return ibv_fail(err, IBV_EINPUT, "structure: %zu vertices is too many", s->n);
+  if (s->n > (size_t)0x7fffffff) return ibv_fail(err, IBV_EINPUT, "structure: %zu vertices is too many", s->n);
   for (size_t i = 0; i < 3 * s->n; i++)
     if (!isfinite(s->X[i]))
       return ibv_fail(err, IBV_EINPUT, "structure: vertex %zu has a non-finite coordinate", i / 3);
   for (size_t e = 0; e < s->ns; e++) {
     int a = s->ends[2 * e], b = s->ends[2 * e + 1], law = s->law[e];
     if (a < 0 || b < 0 || (size_t)a >= s->n || (size_t)b >= s->n || a == b)
-      return ibv_fail(err, IBV_EINPUT, "structure: spring %zu joins vertices %d and %d (n = %zu)",
-                      e, a, b, s->n);
+      return ibv_fail(err, IBV_EINPUT, "structure: spring %zu joins vertices %d and %d (n = %zu)", e, a, b, s->n);
     if (law != IBV_SPRING_LINEAR && law != IBV_SPRING_EXP_CIRC && law != IBV_SPRING_EXP_RADIAL)
-      return ibv_fail(err, IBV_EINPUT, "structure: spring %zu has unknown law id %d (0, 2, 3)", e,
-                      law);
+      return ibv_fail(err, IBV_EINPUT, "structure: spring %zu has unknown law id %d (0, 2, 3)", e, law);
     if (!isfinite(s->kappa[e]) || s->kappa[e] < 0 || !isfinite(s->rest[e]) || s->rest[e] < 0)
-      return ibv_fail(err, IBV_EINPUT, "structure: spring %zu has kappa %g, rest length %g", e,
-                      s->kappa[e], s->rest[e]);
+      return ibv_fail(err, IBV_EINPUT, "structure: spring %zu has kappa %g, rest length %g", e, s->kappa[e],
+                      s->rest[e]);
     if (law != IBV_SPRING_LINEAR && !(s->rest[e] > 0))
-      return ibv_fail(err, IBV_EINPUT,
-                      "structure: exponential spring %zu needs a positive rest length", e);
+      return ibv_fail(err, IBV_EINPUT, "structure: exponential spring %zu needs a positive rest length", e);
   }
   for (size_t t = 0; t < s->nt; t++) {
     int a = s->tindex[t];
     if (a < 0 || (size_t)a >= s->n)
-      return ibv_fail(err, IBV_EINPUT, "structure: target %zu names vertex %d (n = %zu)", t, a,
-                      s->n);
-    if (!isfinite(s->tkappa[t]) || s->tkappa[t] < 0 || !isfinite(s->tX[3 * t]) ||
-        !isfinite(s->tX[3 * t + 1]) || !isfinite(s->tX[3 * t + 2]))
+      return ibv_fail(err, IBV_EINPUT, "structure: target %zu names vertex %d (n = %zu)", t, a, s->n);
+    if (!isfinite(s->tkappa[t]) || s->tkappa[t] < 0 || !isfinite(s->tX[3 * t]) || !isfinite(s->tX[3 * t + 1]) ||
+        !isfinite(s->tX[3 * t + 2]))
       return ibv_fail(err, IBV_EINPUT, "structure: target %zu has a bad stiffness or position", t);
   }
   return IBV_OK;
@@ -84,8 +77,7 @@ int ibv_structure_check(const ibv_structure *s, ibv_err *err) {
 
 /* Open dataset `name` under loc, check rank and trailing dimension (cols = 0:
  * rank 1), and return its row count in *rows. */
-static int ds_shape(hid_t loc, const char *name, int cols, size_t *rows, hid_t *ds,
-                    ibv_err *err) {
+static int ds_shape(hid_t loc, const char *name, int cols, size_t *rows, hid_t *ds, ibv_err *err) {
   *ds = H5Dopen2(loc, name, H5P_DEFAULT);
   if (*ds < 0) return ibv_fail(err, IBV_EINPUT, "structure file: dataset %s missing", name);
   hid_t sp = H5Dget_space(*ds);
@@ -96,24 +88,21 @@ static int ds_shape(hid_t loc, const char *name, int cols, size_t *rows, hid_t *
   H5Sclose(sp);
   if (rank != want || (cols && dims[1] != (hsize_t)cols)) {
     H5Dclose(*ds);
-    if (cols)
-      return ibv_fail(err, IBV_EINPUT, "structure file: %s must have shape (rows, %d)", name, cols);
+    if (cols) return ibv_fail(err, IBV_EINPUT, "structure file: %s must have shape (rows, %d)", name, cols);
     return ibv_fail(err, IBV_EINPUT, "structure file: %s must be one-dimensional", name);
   }
   *rows = (size_t)dims[0];
   return IBV_OK;
 }
 
-static int read_doubles(hid_t loc, const char *name, int cols, size_t rows, double *out,
-                        ibv_err *err) {
+static int read_doubles(hid_t loc, const char *name, int cols, size_t rows, double *out, ibv_err *err) {
   size_t r;
   hid_t ds;
   int st = ds_shape(loc, name, cols, &r, &ds, err);
   if (st) return st;
   if (r != rows) {
     H5Dclose(ds);
-    return ibv_fail(err, IBV_EINPUT, "structure file: %s has %zu rows, expected %zu", name, r,
-                    rows);
+    return ibv_fail(err, IBV_EINPUT, "structure file: %s has %zu rows, expected %zu", name, r, rows);
   }
   herr_t h = rows ? H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) : 0;
   H5Dclose(ds);
@@ -132,16 +121,15 @@ static int read_ints(hid_t loc, const char *name, int cols, size_t rows, int *ou
     H5Dclose(ds);
     return ibv_fail(err, IBV_ENOMEM, "structure file: out of memory reading %s", name);
   }
-  herr_t h = (r == rows && rows) ? H5Dread(ds, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, tmp)
-                                 : 0;
+  herr_t h = (r == rows && rows) ? H5Dread(ds, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, tmp) : 0;
   H5Dclose(ds);
-  if (r != rows) st = ibv_fail(err, IBV_EINPUT, "structure file: %s has %zu rows, expected %zu",
-                               name, r, rows);
-  else if (h < 0) st = ibv_fail(err, IBV_EIO, "structure file: cannot read %s", name);
+  if (r != rows)
+    st = ibv_fail(err, IBV_EINPUT, "structure file: %s has %zu rows, expected %zu", name, r, rows);
+  else if (h < 0)
+    st = ibv_fail(err, IBV_EIO, "structure file: cannot read %s", name);
   for (size_t i = 0; !st && i < cnt; i++) {
     if (tmp[i] < -0x7fffffffLL || tmp[i] > 0x7fffffffLL)
-      st = ibv_fail(err, IBV_EINPUT, "structure file: %s entry %zu = %lld out of range", name, i,
-                    tmp[i]);
+      st = ibv_fail(err, IBV_EINPUT, "structure file: %s entry %zu = %lld out of range", name, i, tmp[i]);
     else
       out[i] = (int)tmp[i];
   }
@@ -159,8 +147,7 @@ static int rows_of(hid_t loc, const char *name, int cols, size_t *rows, ibv_err 
 static int exists(hid_t loc, const char *name) { return H5Lexists(loc, name, H5P_DEFAULT) > 0; }
 
 static int read_open(hid_t f, ibv_structure *s, ibv_err *err) {
-  if (!exists(f, "/structure"))
-    return ibv_fail(err, IBV_EINPUT, "structure file: group /structure missing");
+  if (!exists(f, "/structure")) return ibv_fail(err, IBV_EINPUT, "structure file: group /structure missing");
   hid_t g = H5Gopen2(f, "/structure", H5P_DEFAULT);
   if (g < 0) return ibv_fail(err, IBV_EINPUT, "structure file: cannot open /structure");
   int st = IBV_OK;
@@ -170,8 +157,8 @@ static int read_open(hid_t f, ibv_structure *s, ibv_err *err) {
     if (at < 0 || H5Aread(at, H5T_NATIVE_INT, &ver) < 0)
       st = ibv_fail(err, IBV_EIO, "structure file: cannot read layout_version");
     else if (ver != IBV_STRUCTURE_LAYOUT_VERSION)
-      st = ibv_fail(err, IBV_EINPUT, "structure file: layout_version %d, this reader knows %d",
-                    ver, IBV_STRUCTURE_LAYOUT_VERSION);
+      st = ibv_fail(err, IBV_EINPUT, "structure file: layout_version %d, this reader knows %d", ver,
+                    IBV_STRUCTURE_LAYOUT_VERSION);
     if (at >= 0) H5Aclose(at);
   }
   size_t n = 0, ns = 0, nt = 0;
@@ -224,8 +211,7 @@ int ibv_structure_read(const char *path, ibv_structure *s, ibv_err *err) {
   return st;
 }
 
-static int write_ds(hid_t loc, const char *name, hid_t type, size_t rows, int cols,
-                    const void *data, ibv_err *err) {
+static int write_ds(hid_t loc, const char *name, hid_t type, size_t rows, int cols, const void *data, ibv_err *err) {
   hsize_t dims[2] = {(hsize_t)rows, (hsize_t)cols};
   if (ibv_h5_write_dataset(loc, name, type, cols ? 2 : 1, dims, data))
     return ibv_fail(err, IBV_EIO, "structure file: cannot write %s", name);
@@ -233,8 +219,7 @@ static int write_ds(hid_t loc, const char *name, hid_t type, size_t rows, int co
 }
 
 static int write_open(hid_t f, const ibv_structure *s, ibv_err *err) {
-  if (exists(f, "/structure"))
-    return ibv_fail(err, IBV_EINPUT, "structure file: /structure already present");
+  if (exists(f, "/structure")) return ibv_fail(err, IBV_EINPUT, "structure file: /structure already present");
   hid_t g = H5Gcreate2(f, "/structure", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) return ibv_fail(err, IBV_EIO, "structure file: cannot create /structure");
   int st = IBV_OK, ver = IBV_STRUCTURE_LAYOUT_VERSION;
@@ -280,11 +265,10 @@ int ibv_structure_write(const char *path, const ibv_structure *s, int append, ib
   if (st) return st;
   ibv_h5_quiet q;
   ibv_h5_quiet_begin(&q);
-  hid_t f = append ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT)
-                   : H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t f =
+      append ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0)
-    st = ibv_fail(err, IBV_EIO, "structure file %s: cannot %s", path,
-                  append ? "open for appending" : "create");
+    st = ibv_fail(err, IBV_EIO, "structure file %s: cannot %s", path, append ? "open for appending" : "create");
   else {
     st = write_open(f, s, err);
     if (H5Fclose(f) < 0 && !st) st = ibv_fail(err, IBV_EIO, "structure file %s: close failed", path);

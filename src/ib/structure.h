@@ -47,22 +47,22 @@ enum ibv_spring_law { IBV_SPRING_LINEAR = 0, IBV_SPRING_EXP_CIRC = 2, IBV_SPRING
 
 /* The standard rates of the exponential laws 2 and 3: the collagen-like law of
  * the valve leaflets (constitutive.h), fits to May-Newman's data. */
-#define IBV_LAMBDA_CIRC 57.456509400487398   /* lambda_c of law 2 (model.md §C6) */
-#define IBV_LAMBDA_RADIAL 22.397200094241359 /* lambda_r of law 3 (model.md §C6) */
+#define IBV_LAMBDA_CIRC              57.456509400487398 /* lambda_c of law 2 (model.md §C6) */
+#define IBV_LAMBDA_RADIAL            22.397200094241359 /* lambda_r of law 3 (model.md §C6) */
 #define IBV_STRUCTURE_LAYOUT_VERSION 1
 
 typedef struct ibv_structure {
-  size_t n;        /* vertices */
-  double *X;       /* n x 3 initial positions, cm */
-  size_t ns;       /* springs */
-  int *ends;       /* ns x 2 vertex indices (master, slave) */
-  double *kappa;   /* ns stiffnesses (units by law) */
-  double *rest;    /* ns rest lengths, cm */
-  int *law;        /* ns spring law ids (enum ibv_spring_law) */
-  size_t nt;       /* target points */
-  int *tindex;     /* nt vertex indices */
-  double *tkappa;  /* nt stiffnesses, dyn/cm */
-  double *tX;      /* nt x 3 target positions, cm */
+  size_t n;                          /* vertices */
+  double *X;                         /* n x 3 initial positions, cm */
+  size_t ns;                         /* springs */
+  int *ends;                         /* ns x 2 vertex indices (master, slave) */
+  double *kappa;                     /* ns stiffnesses (units by law) */
+  double *rest;                      /* ns rest lengths, cm */
+  int *law;                          /* ns spring law ids (enum ibv_spring_law) */
+  size_t nt;                         /* target points */
+  int *tindex;                       /* nt vertex indices */
+  double *tkappa;                    /* nt stiffnesses, dyn/cm */
+  double *tX;                        /* nt x 3 target positions, cm */
   double lambda_circ, lambda_radial; /* rates of laws 2 and 3 (default IBV_LAMBDA_*) */
 } ibv_structure;
 

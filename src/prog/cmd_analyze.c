@@ -14,8 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "commands.h"
 #include "cardio/beats.h"
+#include "commands.h"
 
 /* The paper's fine-grid values after the first cardiac cycle (convergence
  * appendix of the seed text): "the fine resolution has aortic minimum and
@@ -75,19 +75,23 @@ static void print_paper(FILE *out, const ibv_beat *b, size_t n, int all) {
   for (size_t k = 0; k < n; k++) {
     if (!all && (b[k].beat < 1 || b[k].partial)) continue;
     if (!any)
-      fprintf(out, "\npaper, fine grid after the first beat: P_ao min %g-%g, max %g-%g mmHg, %g-%g ml per beat\n"
-                   "%4s %18s %18s %18s\n",
+      fprintf(out,
+              "\npaper, fine grid after the first beat: P_ao min %g-%g, max %g-%g mmHg, %g-%g ml per beat\n"
+              "%4s %18s %18s %18s\n",
               PAPER_PAO_MIN[0], PAPER_PAO_MIN[1], PAPER_PAO_MAX[0], PAPER_PAO_MAX[1], PAPER_NET[0], PAPER_NET[1],
               "beat", "P_ao_min (mmHg)", "P_ao_max (mmHg)", "net (ml)");
     any = 1;
     fprintf(out, "%4d %10.2f %s    %10.2f %s    %10.3f %s%s\n", b[k].beat, b[k].P_ao_min,
-            in_range(b[k].P_ao_min, PAPER_PAO_MIN), b[k].P_ao_max, in_range(b[k].P_ao_max, PAPER_PAO_MAX),
-            b[k].net, in_range(b[k].net, PAPER_NET),
-            b[k].partial ? "  (partial beat)" : b[k].beat < 1 ? "  (first beat)" : "");
+            in_range(b[k].P_ao_min, PAPER_PAO_MIN), b[k].P_ao_max, in_range(b[k].P_ao_max, PAPER_PAO_MAX), b[k].net,
+            in_range(b[k].net, PAPER_NET),
+            b[k].partial    ? "  (partial beat)"
+            : b[k].beat < 1 ? "  (first beat)"
+                            : "");
   }
   if (!any && !all)
-    fprintf(out, "\npaper, fine grid after the first beat: P_ao min %g-%g, max %g-%g mmHg, %g-%g ml per beat\n"
-                 "(no full beat k >= 1 in this trace yet; --paper compares the beats there are)\n",
+    fprintf(out,
+            "\npaper, fine grid after the first beat: P_ao min %g-%g, max %g-%g mmHg, %g-%g ml per beat\n"
+            "(no full beat k >= 1 in this trace yet; --paper compares the beats there are)\n",
             PAPER_PAO_MIN[0], PAPER_PAO_MIN[1], PAPER_PAO_MAX[0], PAPER_PAO_MAX[1], PAPER_NET[0], PAPER_NET[1]);
 }
 
@@ -99,24 +103,38 @@ int cmd_analyze(int argc, char **argv) {
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-    int takes = !strcmp(a, "--cycle") || !strcmp(a, "--out") || !strcmp(a, "--q-threshold") ||
-                !strcmp(a, "--closing-window");
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage_analyze(stdout); return 0; }
-    if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) { quiet = 1; continue; }
-    if (!strcmp(a, "--paper")) { paper = 1; continue; }
+    int takes =
+        !strcmp(a, "--cycle") || !strcmp(a, "--out") || !strcmp(a, "--q-threshold") || !strcmp(a, "--closing-window");
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+      usage_analyze(stdout);
+      return 0;
+    }
+    if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+      quiet = 1;
+      continue;
+    }
+    if (!strcmp(a, "--paper")) {
+      paper = 1;
+      continue;
+    }
     if (takes && !val) {
       fprintf(stderr, "ibvalve analyze: command line: %s needs a value (see ibvalve analyze --help)\n", a);
       return 2;
     }
     if (takes) i++;
-    if (!strcmp(a, "--out")) opt_out = val;
-    else if (!strcmp(a, "--cycle")) { if (number(a, val, &o.cycle)) return 2; }
-    else if (!strcmp(a, "--q-threshold")) { if (number(a, val, &o.q_threshold_ml_s)) return 2; }
-    else if (!strcmp(a, "--closing-window")) { if (number(a, val, &o.closing_window)) return 2; }
-    else if (a[0] == '-' && a[1]) {
+    if (!strcmp(a, "--out"))
+      opt_out = val;
+    else if (!strcmp(a, "--cycle")) {
+      if (number(a, val, &o.cycle)) return 2;
+    } else if (!strcmp(a, "--q-threshold")) {
+      if (number(a, val, &o.q_threshold_ml_s)) return 2;
+    } else if (!strcmp(a, "--closing-window")) {
+      if (number(a, val, &o.closing_window)) return 2;
+    } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "ibvalve analyze: command line: unknown option '%s' (see ibvalve analyze --help)\n", a);
       return 2;
-    } else if (!path) path = a;
+    } else if (!path)
+      path = a;
     else {
       fprintf(stderr, "ibvalve analyze: command line: more than one trace ('%s', '%s')\n", path, a);
       return 2;
@@ -131,13 +149,17 @@ int cmd_analyze(int argc, char **argv) {
   size_t len = strlen(path);
   const char *suffix = "_bc.dat";
   size_t sl = strlen(suffix);
-  if (opt_out) snprintf(out, sizeof out, "%s", opt_out);
+  if (opt_out)
+    snprintf(out, sizeof out, "%s", opt_out);
   else if (len > sl && !strcmp(path + len - sl, suffix))
     snprintf(out, sizeof out, "%.*s_beats.tsv", (int)(len - sl), path);
-  else snprintf(out, sizeof out, "%s.beats.tsv", path);
+  else
+    snprintf(out, sizeof out, "%s.beats.tsv", path);
   size_t ol = strlen(out);
-  if (ol > 4 && !strcmp(out + ol - 4, ".tsv")) snprintf(detail, sizeof detail, "%.*s_detail.tsv", (int)(ol - 4), out);
-  else snprintf(detail, sizeof detail, "%s_detail.tsv", out);
+  if (ol > 4 && !strcmp(out + ol - 4, ".tsv"))
+    snprintf(detail, sizeof detail, "%.*s_detail.tsv", (int)(ol - 4), out);
+  else
+    snprintf(detail, sizeof detail, "%s_detail.tsv", out);
 
   ibv_trace tr;
   ibv_err err;
@@ -154,16 +176,18 @@ int cmd_analyze(int argc, char **argv) {
     return rc == IBV_EINPUT ? 2 : 1;
   }
   if (!quiet) {
-    printf("%s: %zu rows, t = %.6f .. %.6f s, cycle %g s, %zu beat%s%s\n", path, tr.n, tr.t[0], tr.t[tr.n - 1],
-           o.cycle, n, n == 1 ? "" : "s",
+    printf("%s: %zu rows, t = %.6f .. %.6f s, cycle %g s, %zu beat%s%s\n", path, tr.n, tr.t[0], tr.t[tr.n - 1], o.cycle,
+           n, n == 1 ? "" : "s",
            tr.dropped_tail ? " (an unterminated last line, a run still writing, was ignored)" : "");
     ibv_beats_print(stdout, b, n);
     print_paper(stdout, b, n, paper);
   }
   rc = ibv_beats_write_tsv(out, b, n, &err);
   if (!rc) rc = ibv_beats_write_detail_tsv(detail, b, n, &err);
-  if (rc) fprintf(stderr, "ibvalve analyze: %s\n", err.msg);
-  else if (!quiet) printf("\nwrote %s and %s\n", out, detail);
+  if (rc)
+    fprintf(stderr, "ibvalve analyze: %s\n", err.msg);
+  else if (!quiet)
+    printf("\nwrote %s and %s\n", out, detail);
   free(b);
   ibv_beats_trace_free(&tr);
   return rc ? 1 : 0;

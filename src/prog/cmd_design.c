@@ -10,8 +10,8 @@
 #include <string.h>
 
 #include "args.h"
-#include "cardio/scene.h"
 #include "cardio/boxforce.h"
+#include "cardio/scene.h"
 #include "commands.h"
 #include "design_figures.h"
 #include "valve/h5io.h"
@@ -63,11 +63,18 @@ static int parse_args(int argc, char **argv, design_args *o) {
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     int has_val = i + 1 < argc;
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage_design(stdout); return 1; }
-    else if (!strcmp(a, "--print-scene")) { fputs(ibv_scene_default_text(), stdout); return 1; }
-    else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) o->quiet = 1;
-    else if (!strcmp(a, "--no-png")) o->png = NULL;
-    else if (!strcmp(a, "--loaded-only")) o->loaded_only = 1;
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+      usage_design(stdout);
+      return 1;
+    } else if (!strcmp(a, "--print-scene")) {
+      fputs(ibv_scene_default_text(), stdout);
+      return 1;
+    } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet"))
+      o->quiet = 1;
+    else if (!strcmp(a, "--no-png"))
+      o->png = NULL;
+    else if (!strcmp(a, "--loaded-only"))
+      o->loaded_only = 1;
     else if (!strcmp(a, "--tune")) {
       if (i + 2 >= argc) {
         fprintf(stderr, "ibvalve design: command line: --tune needs two values FE H (see ibvalve design --help)\n");
@@ -82,26 +89,32 @@ static int parse_args(int argc, char **argv, design_args *o) {
       }
       i += 2;
       o->have_tune = 1;
-    }
-    else if ((!strcmp(a, "--N") || !strcmp(a, "--pressure") || !strcmp(a, "--out") || !strcmp(a, "--png") ||
-              !strcmp(a, "--law") || !strcmp(a, "--geometry") || !strcmp(a, "--data")) && !has_val) {
+    } else if ((!strcmp(a, "--N") || !strcmp(a, "--pressure") || !strcmp(a, "--out") || !strcmp(a, "--png") ||
+                !strcmp(a, "--law") || !strcmp(a, "--geometry") || !strcmp(a, "--data")) &&
+               !has_val) {
       fprintf(stderr, "ibvalve design: command line: %s needs a value (see ibvalve design --help)\n", a);
       return 2;
-    }
-    else if (!strcmp(a, "--N")) { if (arg_int("design", a, argv[++i], &o->N)) return 2; o->have_N = 1; }
-    else if (!strcmp(a, "--pressure")) {
+    } else if (!strcmp(a, "--N")) {
+      if (arg_int("design", a, argv[++i], &o->N)) return 2;
+      o->have_N = 1;
+    } else if (!strcmp(a, "--pressure")) {
       if (arg_number("design", a, argv[++i], &o->pressure)) return 2;
       o->have_pressure = 1;
-    }
-    else if (!strcmp(a, "--out")) o->out = argv[++i];
-    else if (!strcmp(a, "--png")) o->png = argv[++i];
-    else if (!strcmp(a, "--law")) o->law = argv[++i];
-    else if (!strcmp(a, "--geometry")) o->geometry = argv[++i];
-    else if (!strcmp(a, "--data")) o->data_dir = argv[++i];
+    } else if (!strcmp(a, "--out"))
+      o->out = argv[++i];
+    else if (!strcmp(a, "--png"))
+      o->png = argv[++i];
+    else if (!strcmp(a, "--law"))
+      o->law = argv[++i];
+    else if (!strcmp(a, "--geometry"))
+      o->geometry = argv[++i];
+    else if (!strcmp(a, "--data"))
+      o->data_dir = argv[++i];
     else if (a[0] == '-') {
       fprintf(stderr, "ibvalve design: command line: unknown option '%s' (see ibvalve design --help)\n", a);
       return 2;
-    } else if (!o->scene_path) o->scene_path = a;
+    } else if (!o->scene_path)
+      o->scene_path = a;
     else {
       fprintf(stderr, "ibvalve design: command line: more than one scene file ('%s', '%s')\n", o->scene_path, a);
       return 2;
@@ -115,18 +128,24 @@ static int read_scene(ibv_scene *scene, const design_args *o) {
   ibv_err err;
   int rc = o->scene_path ? ibv_scene_read_file(scene, o->scene_path, &err)
                          : ibv_scene_read_string(scene, ibv_scene_default_text(), "<default scene>", &err);
-  if (rc) { fprintf(stderr, "ibvalve design: %s\n", err.msg); return 2; }
+  if (rc) {
+    fprintf(stderr, "ibvalve design: %s\n", err.msg);
+    return 2;
+  }
   if (!scene->has_design && o->scene_path) {
     fprintf(stderr, "ibvalve design: %s: the scene has no 'design' group; nothing to design\n", o->scene_path);
     return 2;
   }
-  if ((o->geometry && ibv_geometry_variant_apply(&scene->design, o->geometry, &scene->tune_free_edge,
-                                                 &scene->tune_height, &err)) ||
+  if ((o->geometry &&
+       ibv_geometry_variant_apply(&scene->design, o->geometry, &scene->tune_free_edge, &scene->tune_height, &err)) ||
       (o->law && ibv_constitutive_variant(&scene->constitutive, o->law, &err))) {
     fprintf(stderr, "ibvalve design: command line: %s\n", err.msg);
     return 2;
   }
-  if (o->have_tune) { scene->tune_free_edge = o->tune_fe; scene->tune_height = o->tune_h; }
+  if (o->have_tune) {
+    scene->tune_free_edge = o->tune_fe;
+    scene->tune_height = o->tune_h;
+  }
   if (o->have_N) scene->design.N = o->N;
   if (o->have_pressure) scene->design.pressure_mmHg = o->pressure;
   if (ibv_loaded_params_check(&scene->design, &err)) {
@@ -150,10 +169,11 @@ static int tune(ibv_scene *scene, int quiet) {
     return 1;
   }
   if (!quiet)
-    printf("tuning        free edge %.4f, height %.4f cm from a_free_edge %g, b %g (a_annulus %g held):\n"
-           "              a_free_edge %.6f, b %.6f; %d loaded solves (N = %d -> %d), %.2f s\n",
-           scene->tune_free_edge, scene->tune_height, a0, b0, p->a_annulus, p->a_free_edge, p->b, rep.solves, Nc,
-           p->N, rep.t_total);
+    printf(
+        "tuning        free edge %.4f, height %.4f cm from a_free_edge %g, b %g (a_annulus %g held):\n"
+        "              a_free_edge %.6f, b %.6f; %d loaded solves (N = %d -> %d), %.2f s\n",
+        scene->tune_free_edge, scene->tune_height, a0, b0, p->a_annulus, p->a_free_edge, p->b, rep.solves, Nc, p->N,
+        rep.t_total);
   return 0;
 }
 
@@ -187,8 +207,10 @@ static int design_loaded(const ibv_scene *scene, const design_args *o) {
   }
   if (!o->quiet) ibv_loaded_report(&d, stdout);
   int rc = ibv_h5_write_design(o->out, &d, &err);
-  if (rc) fprintf(stderr, "ibvalve design: %s\n", err.msg);
-  else if (!o->quiet) printf("  wrote           %s\n", o->out);
+  if (rc)
+    fprintf(stderr, "ibvalve design: %s\n", err.msg);
+  else if (!o->quiet)
+    printf("  wrote           %s\n", o->out);
   if (!rc && o->png) rc = plot_png(&d.leaflet, o->png, &d.params, o->quiet);
   ibv_loaded_free(&d);
   return rc ? 1 : 0;
@@ -213,17 +235,20 @@ static int design_valve(const ibv_scene *scene, const design_args *o) {
   }
   if (!o->quiet) ibv_valve_report(&v, stdout);
   int rc = ibv_h5_write_valve(o->out, &v, &err);
-  if (rc) fprintf(stderr, "ibvalve design: %s\n", err.msg);
-  else if (!o->quiet) printf("  wrote       %s\n", o->out);
+  if (rc)
+    fprintf(stderr, "ibvalve design: %s\n", err.msg);
+  else if (!o->quiet)
+    printf("  wrote       %s\n", o->out);
   if (!rc && o->data_dir) {
     ibv_box_params bp;
     ibv_box_params_default(&bp);
     figures_box box = {scene->fsi.half_width, scene->fsi.z_lo, bp.straightener_height};
     rc = figures_write_data(o->data_dir, &v) || figures_write_paper(o->data_dir, &v, &box);
     if (!rc && !o->quiet)
-      printf("  wrote       %s/{loaded,open,vertex_maps,constitutive_curves}.dat, figures.gp,\n"
-             "              %s/{annulus,leaflet0,leaflet0_mesh8,loaded_mesh8,setup}.dat, numbers.tsv\n",
-             o->data_dir, o->data_dir);
+      printf(
+          "  wrote       %s/{loaded,open,vertex_maps,constitutive_curves}.dat, figures.gp,\n"
+          "              %s/{annulus,leaflet0,leaflet0_mesh8,loaded_mesh8,setup}.dat, numbers.tsv\n",
+          o->data_dir, o->data_dir);
   }
   if (!rc && o->png) rc = plot_png(&v.loaded.leaflet, o->png, &v.loaded.params, o->quiet);
   ibv_valve_free(&v);

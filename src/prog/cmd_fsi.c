@@ -16,9 +16,9 @@
 #include <string.h>
 
 #include "args.h"
-#include "commands.h"
 #include "cardio/fsi.h"
 #include "cardio/scene.h"
+#include "commands.h"
 #include "ib/structure.h"
 
 static void usage_fsi(FILE *out) {
@@ -60,26 +60,44 @@ int cmd_fsi(int argc, char **argv) {
     int takes = !strcmp(a, "--structure") || !strcmp(a, "--nx") || !strcmp(a, "--dt") || !strcmp(a, "--t-end") ||
                 !strcmp(a, "--load") || !strcmp(a, "--kernel") || !strcmp(a, "--threads") || !strcmp(a, "--out") ||
                 !strcmp(a, "--output-interval");
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage_fsi(stdout); return 0; }
-    if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) { quiet = 1; continue; }
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+      usage_fsi(stdout);
+      return 0;
+    }
+    if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+      quiet = 1;
+      continue;
+    }
     if (takes && !val) {
       fprintf(stderr, "ibvalve fsi: command line: %s needs a value (see ibvalve fsi --help)\n", a);
       return 2;
     }
     if (takes) i++;
-    if (!strcmp(a, "--structure")) opt_structure = val;
-    else if (!strcmp(a, "--out")) opt_out = val;
-    else if (!strcmp(a, "--load")) opt_load = val;
-    else if (!strcmp(a, "--kernel")) opt_kernel = val;
-    else if (!strcmp(a, "--nx")) { if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2; opt_nx = v; }
-    else if (!strcmp(a, "--threads")) { if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2; opt_threads = v; }
-    else if (!strcmp(a, "--dt")) { if (arg_number("fsi", a, val, &opt_dt)) return 2; }
-    else if (!strcmp(a, "--t-end")) { if (arg_number("fsi", a, val, &opt_t_end)) return 2; }
-    else if (!strcmp(a, "--output-interval")) { if (arg_number("fsi", a, val, &opt_interval)) return 2; }
-    else if (a[0] == '-') {
+    if (!strcmp(a, "--structure"))
+      opt_structure = val;
+    else if (!strcmp(a, "--out"))
+      opt_out = val;
+    else if (!strcmp(a, "--load"))
+      opt_load = val;
+    else if (!strcmp(a, "--kernel"))
+      opt_kernel = val;
+    else if (!strcmp(a, "--nx")) {
+      if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2;
+      opt_nx = v;
+    } else if (!strcmp(a, "--threads")) {
+      if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2;
+      opt_threads = v;
+    } else if (!strcmp(a, "--dt")) {
+      if (arg_number("fsi", a, val, &opt_dt)) return 2;
+    } else if (!strcmp(a, "--t-end")) {
+      if (arg_number("fsi", a, val, &opt_t_end)) return 2;
+    } else if (!strcmp(a, "--output-interval")) {
+      if (arg_number("fsi", a, val, &opt_interval)) return 2;
+    } else if (a[0] == '-') {
       fprintf(stderr, "ibvalve fsi: command line: unknown option '%s' (see ibvalve fsi --help)\n", a);
       return 2;
-    } else if (!scene_path) scene_path = a;
+    } else if (!scene_path)
+      scene_path = a;
     else {
       fprintf(stderr, "ibvalve fsi: command line: more than one scene file ('%s', '%s')\n", scene_path, a);
       return 2;
@@ -89,7 +107,10 @@ int cmd_fsi(int argc, char **argv) {
   ibv_err err;
   int rc = scene_path ? ibv_scene_read_file(&sc, scene_path, &err)
                       : ibv_scene_read_string(&sc, "version = 1;\n", "<command line>", &err);
-  if (rc) { fprintf(stderr, "ibvalve fsi: %s\n", err.msg); return 2; }
+  if (rc) {
+    fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
+    return 2;
+  }
   ibv_fsi_params *p = &sc.fsi;
   if (opt_structure) snprintf(sc.fsi_structure, sizeof sc.fsi_structure, "%s", opt_structure);
   if (opt_out) snprintf(sc.fsi_output, sizeof sc.fsi_output, "%s", opt_out);
@@ -154,7 +175,8 @@ int cmd_fsi(int argc, char **argv) {
     }
     if (!quiet && ((n + 1) % per_report == 0 || n + 1 == steps)) {
       double el = ibv_wall() - t0;
-      fprintf(stderr, "  step %7ld  t %.5f s  P_lv %7.2f  P_ao %7.2f mmHg  Q %8.2f ml/s  CFL %.3f  %.1f s, %.0f s left\n",
+      fprintf(stderr,
+              "  step %7ld  t %.5f s  P_lv %7.2f  P_ao %7.2f mmHg  Q %8.2f ml/s  CFL %.3f  %.1f s, %.0f s left\n",
               st.step, st.t, st.P_lv / IBV_MMHG, st.P_ao / IBV_MMHG, st.Q, st.cfl, el,
               el / (double)(n + 1) * (double)(steps - n - 1));
     }
@@ -162,8 +184,7 @@ int cmd_fsi(int argc, char **argv) {
   fclose(bc);
   if (rc) {
     fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
-    if (rc == IBV_EBLOWUP)
-      fprintf(stderr, "ibvalve fsi: the last good state is in %s\n", state_path);
+    if (rc == IBV_EBLOWUP) fprintf(stderr, "ibvalve fsi: the last good state is in %s\n", state_path);
     status = rc == IBV_EBLOWUP ? 6 : 1;
   } else if (!quiet) {
     fprintf(stderr, "ibvalve fsi: done in %.1f s; wrote %s and %s\n", ibv_wall() - t0, bc_path, state_path);

@@ -2,7 +2,7 @@
 #ifndef IBV_COMMANDS_H
 #define IBV_COMMANDS_H
 /* argv[0] is the command's name; the return value is the exit status. */
-int cmd_design(int argc, char **argv); /* cmd_design.c */
-int cmd_fsi(int argc, char **argv);    /* cmd_fsi.c */
+int cmd_design(int argc, char **argv);  /* cmd_design.c */
+int cmd_fsi(int argc, char **argv);     /* cmd_fsi.c */
 int cmd_analyze(int argc, char **argv); /* cmd_analyze.c */
 #endif

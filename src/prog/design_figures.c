@@ -22,7 +22,10 @@ int figures_plot_loaded(const ibv_leaflet *lf, const char *png, const char *head
   char dat[4096];
   snprintf(dat, sizeof dat, "%s.dat", png);
   FILE *f = fopen(dat, "w");
-  if (!f) { fprintf(stderr, "ibvalve design: %s: %s\n", dat, strerror(errno)); return 1; }
+  if (!f) {
+    fprintf(stderr, "ibvalve design: %s: %s\n", dat, strerror(errno));
+    return 1;
+  }
   int stride = lf->N >= 96 ? lf->N / 48 : 1;
   for (int m = 0; m < 3; m++) {
     fprintf(f, "# leaflet %d circumferential fibres\n", m);
@@ -45,14 +48,19 @@ int figures_plot_loaded(const ibv_leaflet *lf, const char *png, const char *head
   }
   fclose(f);
   FILE *gp = popen("gnuplot 2>&1", "w");
-  if (!gp) { fprintf(stderr, "ibvalve design: cannot run gnuplot (apt-get install gnuplot-nox)\n"); return 1; }
+  if (!gp) {
+    fprintf(stderr, "ibvalve design: cannot run gnuplot (apt-get install gnuplot-nox)\n");
+    return 1;
+  }
   fprintf(gp, "dat = '%s'\nout = '%s'\nheading = '%s'\n", dat, png, heading);
   fputs(ibv_embed_valve_view_gp, gp);
   int st = pclose(gp);
   remove(dat);
   if (st != 0) {
-    fprintf(stderr, "ibvalve design: gnuplot failed (status %d); is gnuplot installed? "
-                    "(apt-get install gnuplot-nox)\n", st);
+    fprintf(stderr,
+            "ibvalve design: gnuplot failed (status %d); is gnuplot installed? "
+            "(apt-get install gnuplot-nox)\n",
+            st);
     return 1;
   }
   return 0;
@@ -94,12 +102,18 @@ int figures_write_data(const char *dir, const ibv_valve *v) {
   write_grid(f[1], &v->open);
   size_t np = (size_t)lf->N * lf->K;
   double *gc = malloc(np * sizeof(double)), *gr = malloc(np * sizeof(double));
-  if (!gc || !gr) { free(gc); free(gr); for (int q = 0; q < 5; q++) fclose(f[q]); return 1; }
+  if (!gc || !gr) {
+    free(gc);
+    free(gr);
+    for (int q = 0; q < 5; q++) fclose(f[q]);
+    return 1;
+  }
   ibv_link_forces(lf, gc, gr);
-  fprintf(f[2], "# loaded configuration, per grid point (j,k): j k x y z (cm), link force of the circumferential link\n"
-                "# (j,k)-(j+1,k) and radial link (j,k)-(j,k+1) (dyn, 0 if unused), tangent moduli sigma_c sigma_r\n"
-                "# (dyn/cm^2, paper/model.md §C12), kappa of those two links (dyn); a blank line after each row k\n"
-                "# j k x y z T_circ T_radial sigma_circ sigma_radial kappa_circ kappa_radial\n");
+  fprintf(f[2],
+          "# loaded configuration, per grid point (j,k): j k x y z (cm), link force of the circumferential link\n"
+          "# (j,k)-(j+1,k) and radial link (j,k)-(j,k+1) (dyn, 0 if unused), tangent moduli sigma_c sigma_r\n"
+          "# (dyn/cm^2, paper/model.md §C12), kappa of those two links (dyn); a blank line after each row k\n"
+          "# j k x y z T_circ T_radial sigma_circ sigma_radial kappa_circ kappa_radial\n");
   for (int k = 0; k < lf->K; k++) {
     for (int j = 0; j < lf->N; j++) {
       int i = ibv_pt(lf, j, k);
@@ -114,13 +128,18 @@ int figures_write_data(const char *dir, const ibv_valve *v) {
   free(gc);
   free(gr);
   /* tau(E) / f: every law passes through 1 at its prescribed loaded strain */
-  fprintf(f[3], "# constitutive curves of the four laws of the paper, tension / loaded link force against strain E\n"
-                "# (tau = kappa (exp(lambda E) - 1) with kappa = f / (exp(lambda E*) - 1); linear tau = f E / E*;\n"
-                "#  no force in compression), E* = 0.15 circ, 0.54 radial\n"
-                "# E standard_circ standard_radial linear_circ linear_radial half_circ half_radial double_circ double_radial\n");
+  fprintf(
+      f[3],
+      "# constitutive curves of the four laws of the paper, tension / loaded link force against strain E\n"
+      "# (tau = kappa (exp(lambda E) - 1) with kappa = f / (exp(lambda E*) - 1); linear tau = f E / E*;\n"
+      "#  no force in compression), E* = 0.15 circ, 0.54 radial\n"
+      "# E standard_circ standard_radial linear_circ linear_radial half_circ half_radial double_circ double_radial\n");
   const char *laws[4] = {"standard", "linear", "half_rate", "double_rate"};
   ibv_constitutive_params lp[4];
-  for (int q = 0; q < 4; q++) { ibv_err e; ibv_constitutive_variant(&lp[q], laws[q], &e); }
+  for (int q = 0; q < 4; q++) {
+    ibv_err e;
+    ibv_constitutive_variant(&lp[q], laws[q], &e);
+  }
   for (int s = 0; s <= 140; s++) {
     double E = -0.1 + 0.005 * s;
     fprintf(f[3], "%.4f", E);
@@ -152,10 +171,11 @@ static FILE *open_in(const char *dir, const char *name) {
 /* annulus.dat: indices 0-2 the annulus of each leaflet (x y z leaflet, each
  * its own data set), index 3-5 the commissure columns, index 6 the tips. */
 static void write_annulus(FILE *f, const ibv_leaflet *lf) {
-  fprintf(f, "# the annulus (row k = 0) and commissures of the loaded configuration, cm\n"
-             "# index 0-2: annulus of leaflet m = 0, 1, 2 (columns j = m N_each .. (m+1) N_each): x y z m\n"
-             "# index 3-5: commissure columns j = m N_each, k = 0 .. K-1 (the Dirichlet attachment lines): x y z m\n"
-             "# index 6: commissure tips (k = K-1): x y z m\n");
+  fprintf(f,
+          "# the annulus (row k = 0) and commissures of the loaded configuration, cm\n"
+          "# index 0-2: annulus of leaflet m = 0, 1, 2 (columns j = m N_each .. (m+1) N_each): x y z m\n"
+          "# index 3-5: commissure columns j = m N_each, k = 0 .. K-1 (the Dirichlet attachment lines): x y z m\n"
+          "# index 6: commissure tips (k = K-1): x y z m\n");
   for (int m = 0; m < 3; m++) {
     for (int j = m * lf->N_each; j <= (m + 1) * lf->N_each; j++) {
       const double *x = lf->X + 3 * ibv_pt(lf, j, 0);
@@ -185,11 +205,23 @@ static double point_mean(const ibv_leaflet *lf, const double *vals, int j, int k
   double s = 0;
   int n = 0;
   if (!radial) {
-    if (j > 0 && lf->circ[ibv_pt(lf, j - 1, k)].law != IBV_LINK_NONE) { s += vals[ibv_pt(lf, j - 1, k)]; n++; }
-    if (j < lf->N_each && lf->circ[ibv_pt(lf, j, k)].law != IBV_LINK_NONE) { s += vals[ibv_pt(lf, j, k)]; n++; }
+    if (j > 0 && lf->circ[ibv_pt(lf, j - 1, k)].law != IBV_LINK_NONE) {
+      s += vals[ibv_pt(lf, j - 1, k)];
+      n++;
+    }
+    if (j < lf->N_each && lf->circ[ibv_pt(lf, j, k)].law != IBV_LINK_NONE) {
+      s += vals[ibv_pt(lf, j, k)];
+      n++;
+    }
   } else {
-    if (k > 0 && lf->radial[ibv_pt(lf, j, k - 1)].law != IBV_LINK_NONE) { s += vals[ibv_pt(lf, j, k - 1)]; n++; }
-    if (k < lf->K - 1 && lf->radial[ibv_pt(lf, j, k)].law != IBV_LINK_NONE) { s += vals[ibv_pt(lf, j, k)]; n++; }
+    if (k > 0 && lf->radial[ibv_pt(lf, j, k - 1)].law != IBV_LINK_NONE) {
+      s += vals[ibv_pt(lf, j, k - 1)];
+      n++;
+    }
+    if (k < lf->K - 1 && lf->radial[ibv_pt(lf, j, k)].law != IBV_LINK_NONE) {
+      s += vals[ibv_pt(lf, j, k)];
+      n++;
+    }
   }
   return n ? s / n : NAN;
 }
@@ -202,7 +234,12 @@ static void write_leaflet0(FILE *f, FILE *fc, const ibv_valve *v, const double *
   int Ne = lf->N_each;
   size_t np = (size_t)lf->N * lf->K;
   double *tc = malloc(np * sizeof(double)), *tr = malloc(np * sizeof(double)), *sr = malloc(np * sizeof(double));
-  if (!tc || !tr || !sr) { free(tc); free(tr); free(sr); return; }
+  if (!tc || !tr || !sr) {
+    free(tc);
+    free(tr);
+    free(sr);
+    return;
+  }
   for (int k = 0; k < lf->K; k++)
     for (int j = 0; j <= Ne; j++) {
       int i = ibv_pt(lf, j, k);
@@ -218,11 +255,12 @@ static void write_leaflet0(FILE *f, FILE *fc, const ibv_valve *v, const double *
       tr[i] = tr[in];
       sr[i] = v->sigma_r[in];
     }
-  fprintf(f, "# leaflet 0 of the predicted loaded configuration (j = 0 .. N_each = %d, k = 0 .. K-1 = %d), values\n"
-             "# at the grid points: circumferential / radial link force (dyn, mean of the point's links in that\n"
-             "# direction), tangent moduli sigma_c, sigma_r (dyn/cm^2, model.md §C12) and their ratio. At the\n"
-             "# commissure columns, which have no radial link, the radial values are the neighbour column's.\n"
-             "# j k x y z T_circ T_radial sigma_circ sigma_radial ratio   (a blank line after each row k)\n",
+  fprintf(f,
+          "# leaflet 0 of the predicted loaded configuration (j = 0 .. N_each = %d, k = 0 .. K-1 = %d), values\n"
+          "# at the grid points: circumferential / radial link force (dyn, mean of the point's links in that\n"
+          "# direction), tangent moduli sigma_c, sigma_r (dyn/cm^2, model.md §C12) and their ratio. At the\n"
+          "# commissure columns, which have no radial link, the radial values are the neighbour column's.\n"
+          "# j k x y z T_circ T_radial sigma_circ sigma_radial ratio   (a blank line after each row k)\n",
           Ne, lf->K - 1);
   for (int k = 0; k < lf->K; k++) {
     for (int j = 0; j <= Ne; j++) {
@@ -269,11 +307,12 @@ static void write_setup(FILE *f, const ibv_valve *v, const figures_box *box) {
   const ibv_structure *s = &v->structure;
   const ibv_valve_parts *vp = &v->parts;
   double L = box->half_width, z0 = box->z_lo, z1 = box->z_lo + 4 * box->half_width, zs = box->z_lo + box->straightener;
-  fprintf(f, "# simulation set-up: the FSI box [-L, L]^2 x [z_lo, z_lo + 4L] (L = %g, z_lo = %g cm), the flow\n"
-             "# straightener slab z_lo .. z_lo + %g cm, and vertices of the design's /structure (layer 0), cm\n"
-             "# index 0: box edges (x y z); index 1: straightener slab top edges; index 2: partition vertices\n"
-             "# (every 4th, polar and Cartesian net); index 3: cylinder scaffold (every 3rd); index 4: flow-meter\n"
-             "# ring (closed); index 5: open-configuration leaflet layer 0 (every 4th vertex)\n",
+  fprintf(f,
+          "# simulation set-up: the FSI box [-L, L]^2 x [z_lo, z_lo + 4L] (L = %g, z_lo = %g cm), the flow\n"
+          "# straightener slab z_lo .. z_lo + %g cm, and vertices of the design's /structure (layer 0), cm\n"
+          "# index 0: box edges (x y z); index 1: straightener slab top edges; index 2: partition vertices\n"
+          "# (every 4th, polar and Cartesian net); index 3: cylinder scaffold (every 3rd); index 4: flow-meter\n"
+          "# ring (closed); index 5: open-configuration leaflet layer 0 (every 4th vertex)\n",
           L, z0, box->straightener);
   const double sq[5][2] = {{-L, -L}, {L, -L}, {L, L}, {-L, L}, {-L, -L}};
   for (int e = 0; e < 2; e++) {
@@ -319,18 +358,21 @@ static void write_variant_moduli(FILE *f, const ibv_valve *v) {
     if (!ibv_tangent_moduli(&ref, lp.thickness, NULL, NULL, &m, &e)) {
       fprintf(f, "modulus_circ_%s\t%.6e\tdyn/cm^2\tmean circumferential tangent modulus, law %s\n",
               ibv_constitutive_variant_names[q], m.circ_mean, ibv_constitutive_variant_names[q]);
-      fprintf(f, "modulus_radial_%s\t%.6e\tdyn/cm^2\tmean radial tangent modulus, law %s\n", ibv_constitutive_variant_names[q],
-              m.radial_mean, ibv_constitutive_variant_names[q]);
+      fprintf(f, "modulus_radial_%s\t%.6e\tdyn/cm^2\tmean radial tangent modulus, law %s\n",
+              ibv_constitutive_variant_names[q], m.radial_mean, ibv_constitutive_variant_names[q]);
       fprintf(f, "modulus_ratio_%s\t%.6g\t1\tratio of the means, law %s\n", ibv_constitutive_variant_names[q], m.ratio,
               ibv_constitutive_variant_names[q]);
     }
     if (!ibv_tangent_moduli_diagonal(&ref, lp.thickness, &m2, &e)) {
-      fprintf(f, "modulus_circ_%s_diagonal\t%.6e\tdyn/cm^2\tthe same by the diagonal estimator (authors' published code)\n",
-              ibv_constitutive_variant_names[q], m2.circ_mean);
-      fprintf(f, "modulus_radial_%s_diagonal\t%.6e\tdyn/cm^2\tthe same by the diagonal estimator (authors' published code)\n",
-              ibv_constitutive_variant_names[q], m2.radial_mean);
-      fprintf(f, "modulus_ratio_%s_diagonal\t%.6g\t1\tthe same by the diagonal estimator (authors' published code)\n", ibv_constitutive_variant_names[q],
-              m2.ratio);
+      fprintf(
+          f, "modulus_circ_%s_diagonal\t%.6e\tdyn/cm^2\tthe same by the diagonal estimator (authors' published code)\n",
+          ibv_constitutive_variant_names[q], m2.circ_mean);
+      fprintf(
+          f,
+          "modulus_radial_%s_diagonal\t%.6e\tdyn/cm^2\tthe same by the diagonal estimator (authors' published code)\n",
+          ibv_constitutive_variant_names[q], m2.radial_mean);
+      fprintf(f, "modulus_ratio_%s_diagonal\t%.6g\t1\tthe same by the diagonal estimator (authors' published code)\n",
+              ibv_constitutive_variant_names[q], m2.ratio);
     }
     ibv_leaflet_free(&ref);
   }
@@ -418,20 +460,44 @@ int figures_write_paper(const char *dir, const ibv_valve *v, const figures_box *
   const ibv_leaflet *lf = &v->loaded.leaflet;
   size_t np = (size_t)lf->N * lf->K;
   double *gc = malloc(np * sizeof(double)), *gr = malloc(np * sizeof(double));
-  if (!gc || !gr) { free(gc); free(gr); fprintf(stderr, "ibvalve design: out of memory\n"); return 1; }
+  if (!gc || !gr) {
+    free(gc);
+    free(gr);
+    fprintf(stderr, "ibvalve design: out of memory\n");
+    return 1;
+  }
   ibv_link_forces(lf, gc, gr);
   int bad = 0;
   FILE *f;
-  if ((f = open_in(dir, "annulus.dat"))) { write_annulus(f, lf); bad |= fclose(f) != 0; } else bad = 1;
+  if ((f = open_in(dir, "annulus.dat"))) {
+    write_annulus(f, lf);
+    bad |= fclose(f) != 0;
+  } else
+    bad = 1;
   FILE *fc = open_in(dir, "leaflet0_mesh8.dat");
-  if ((f = open_in(dir, "leaflet0.dat")) && fc) write_leaflet0(f, fc, v, gc, gr); else bad = 1;
+  if ((f = open_in(dir, "leaflet0.dat")) && fc)
+    write_leaflet0(f, fc, v, gc, gr);
+  else
+    bad = 1;
   if (f) bad |= fclose(f) != 0;
   if (fc) bad |= fclose(fc) != 0;
-  if ((f = open_in(dir, "loaded_mesh8.dat"))) { write_mesh(f, lf, 0, lf->N, 8); bad |= fclose(f) != 0; } else bad = 1;
+  if ((f = open_in(dir, "loaded_mesh8.dat"))) {
+    write_mesh(f, lf, 0, lf->N, 8);
+    bad |= fclose(f) != 0;
+  } else
+    bad = 1;
   if (v->with_structure) {
-    if ((f = open_in(dir, "setup.dat"))) { write_setup(f, v, box); bad |= fclose(f) != 0; } else bad = 1;
+    if ((f = open_in(dir, "setup.dat"))) {
+      write_setup(f, v, box);
+      bad |= fclose(f) != 0;
+    } else
+      bad = 1;
   }
-  if ((f = open_in(dir, "numbers.tsv"))) { write_numbers(f, v, box); bad |= fclose(f) != 0; } else bad = 1;
+  if ((f = open_in(dir, "numbers.tsv"))) {
+    write_numbers(f, v, box);
+    bad |= fclose(f) != 0;
+  } else
+    bad = 1;
   free(gc);
   free(gr);
   return bad;

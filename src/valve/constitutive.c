@@ -9,8 +9,8 @@
 
 #include "valve/equilibrium.h"
 
-const char *const ibv_constitutive_variant_names[] = {"standard",    "linear",     "half_rate",
-                                                      "double_rate", "low_strain", "high_strain", NULL};
+const char *const ibv_constitutive_variant_names[] = {"standard",   "linear",      "half_rate", "double_rate",
+                                                      "low_strain", "high_strain", NULL};
 
 void ibv_constitutive_params_default(ibv_constitutive_params *lp) {
   lp->linear = 0;
@@ -24,22 +24,46 @@ void ibv_constitutive_params_default(ibv_constitutive_params *lp) {
 int ibv_constitutive_variant(ibv_constitutive_params *lp, const char *name, ibv_err *err) {
   ibv_constitutive_params_default(lp);
   if (!strcmp(name, "standard")) return IBV_OK;
-  if (!strcmp(name, "linear")) { lp->linear = 1; return IBV_OK; }
-  if (!strcmp(name, "half_rate")) { lp->lambda_circ *= 0.5; lp->lambda_radial *= 0.5; return IBV_OK; }
-  if (!strcmp(name, "double_rate")) { lp->lambda_circ *= 2; lp->lambda_radial *= 2; return IBV_OK; }
+  if (!strcmp(name, "linear")) {
+    lp->linear = 1;
+    return IBV_OK;
+  }
+  if (!strcmp(name, "half_rate")) {
+    lp->lambda_circ *= 0.5;
+    lp->lambda_radial *= 0.5;
+    return IBV_OK;
+  }
+  if (!strcmp(name, "double_rate")) {
+    lp->lambda_circ *= 2;
+    lp->lambda_radial *= 2;
+    return IBV_OK;
+  }
   /* both strains times 2/3 or 4/3 (model.md §C14) */
-  if (!strcmp(name, "low_strain")) { lp->strain_circ *= 2.0 / 3.0; lp->strain_radial *= 2.0 / 3.0; return IBV_OK; }
-  if (!strcmp(name, "high_strain")) { lp->strain_circ *= 4.0 / 3.0; lp->strain_radial *= 4.0 / 3.0; return IBV_OK; }
+  if (!strcmp(name, "low_strain")) {
+    lp->strain_circ *= 2.0 / 3.0;
+    lp->strain_radial *= 2.0 / 3.0;
+    return IBV_OK;
+  }
+  if (!strcmp(name, "high_strain")) {
+    lp->strain_circ *= 4.0 / 3.0;
+    lp->strain_radial *= 4.0 / 3.0;
+    return IBV_OK;
+  }
   return ibv_fail(err, IBV_EINPUT,
                   "law variant '%s': expected one of standard, linear, half_rate, double_rate, low_strain, "
-                  "high_strain", name);
+                  "high_strain",
+                  name);
 }
 
 int ibv_constitutive_params_check(const ibv_constitutive_params *lp, ibv_err *err) {
-  struct { const char *name; double v; } pos[] = {
-      {"strain_circ", lp->strain_circ},   {"strain_radial", lp->strain_radial},
-      {"lambda_circ", lp->lambda_circ},   {"lambda_radial", lp->lambda_radial},
-      {"thickness", lp->thickness}};
+  struct {
+    const char *name;
+    double v;
+  } pos[] = {{"strain_circ", lp->strain_circ},
+             {"strain_radial", lp->strain_radial},
+             {"lambda_circ", lp->lambda_circ},
+             {"lambda_radial", lp->lambda_radial},
+             {"thickness", lp->thickness}};
   for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++)
     if (!(pos[i].v > 0) || !isfinite(pos[i].v))
       return ibv_fail(err, IBV_EINPUT, "%s = %g: expected a finite value > 0", pos[i].name, pos[i].v);
@@ -90,7 +114,9 @@ int ibv_reference_from_loaded(ibv_leaflet *ref, const ibv_leaflet *loaded, const
   size_t np = (size_t)loaded->N * loaded->K;
   double *gc = malloc(np * sizeof(double)), *gr = malloc(np * sizeof(double));
   if (!gc || !gr) {
-    free(gc); free(gr); ibv_leaflet_free(ref);
+    free(gc);
+    free(gr);
+    ibv_leaflet_free(ref);
     return ibv_fail(err, IBV_ENOMEM, "reference: out of memory");
   }
   ibv_link_forces(loaded, gc, gr);
@@ -102,8 +128,7 @@ int ibv_reference_from_loaded(ibv_leaflet *ref, const ibv_leaflet *loaded, const
       ref->circ[i] = collagen_link(&loaded->circ[i], Lc, gc[i], lp->strain_circ, lp->lambda_circ, lp->linear);
       if (k < loaded->K - 1) {
         double Lr = ibv_dist3(X + 3 * i, X + 3 * ibv_pt(loaded, j, k + 1));
-        ref->radial[i] =
-            collagen_link(&loaded->radial[i], Lr, gr[i], lp->strain_radial, lp->lambda_radial, lp->linear);
+        ref->radial[i] = collagen_link(&loaded->radial[i], Lr, gr[i], lp->strain_radial, lp->lambda_radial, lp->linear);
       }
     }
   free(gc);
@@ -147,8 +172,8 @@ static double link_dtau_dE(const ibv_link *link, double L) {
   return d;
 }
 
-int ibv_tangent_moduli(const ibv_leaflet *ref, double thickness, double *sigma_c, double *sigma_r,
-                       ibv_moduli *out, ibv_err *err) {
+int ibv_tangent_moduli(const ibv_leaflet *ref, double thickness, double *sigma_c, double *sigma_r, ibv_moduli *out,
+                       ibv_err *err) {
   memset(out, 0, sizeof *out);
   if (!(thickness > 0)) return ibv_fail(err, IBV_EINPUT, "tangent moduli: thickness = %g must be > 0", thickness);
   const double *X = ref->X;
@@ -168,7 +193,10 @@ int ibv_tangent_moduli(const ibv_leaflet *ref, double thickness, double *sigma_c
       double lr = 0.5 * ibv_dist3(x, X + 3 * ie) + 0.5 * ibv_dist3(x, X + 3 * iw);
       double dr = 0;
       int nr = 0;
-      if (k < ref->K - 1) { dr += link_dtau_dE(&ref->radial[i], ibv_dist3(x, X + 3 * ibv_pt(ref, j, k + 1))); nr++; }
+      if (k < ref->K - 1) {
+        dr += link_dtau_dE(&ref->radial[i], ibv_dist3(x, X + 3 * ibv_pt(ref, j, k + 1)));
+        nr++;
+      }
       if (k > 0) {
         int is = ibv_pt(ref, j, k - 1);
         dr += link_dtau_dE(&ref->radial[is], ibv_dist3(x, X + 3 * is));
@@ -177,8 +205,14 @@ int ibv_tangent_moduli(const ibv_leaflet *ref, double thickness, double *sigma_c
       double sr = dr / nr / (lr * thickness);
       if (sigma_c) sigma_c[i] = sc;
       if (sigma_r) sigma_r[i] = sr;
-      if (sc != 0) { sum_c += sc; out->circ_count++; }
-      if (sr != 0) { sum_r += sr; out->radial_count++; }
+      if (sc != 0) {
+        sum_c += sc;
+        out->circ_count++;
+      }
+      if (sr != 0) {
+        sum_r += sr;
+        out->radial_count++;
+      }
     }
   if (!out->circ_count || !out->radial_count)
     return ibv_fail(err, IBV_EINPUT, "tangent moduli: no link carries a collagen law (call ibv_reference_from_loaded)");

@@ -42,8 +42,8 @@
 #ifndef IBV_CONSTITUTIVE_H
 #define IBV_CONSTITUTIVE_H
 #include "ib/structure.h"
-#include "valve/loaded.h"
 #include "valve/leaflet.h"
+#include "valve/loaded.h"
 
 /* The standard rates lambda_c, lambda_r are IBV_LAMBDA_CIRC and
  * IBV_LAMBDA_RADIAL (ib/structure.h): the rates of the exponential springs
@@ -53,12 +53,12 @@
  * (model.md §C14). The links of the leaflet mesh then carry IBV_LINK_EXP or
  * IBV_LINK_LINEAR (leaflet.h). */
 typedef struct ibv_constitutive_params {
-  int linear;            /* 0: exponential law (paper), 1: linear law with no compression */
-  double strain_circ;    /* E_c prescribed in the loaded configuration (0.15) */
-  double strain_radial;  /* E_r (0.54); the open configuration's stretch is 1 + E_r */
-  double lambda_circ;    /* exponential rate lambda_c (57.456509400487398) */
-  double lambda_radial;  /* exponential rate lambda_r (22.397200094241359) */
-  double thickness;      /* leaflet thickness h, cm, of the modulus estimate (0.044) */
+  int linear;           /* 0: exponential law (paper), 1: linear law with no compression */
+  double strain_circ;   /* E_c prescribed in the loaded configuration (0.15) */
+  double strain_radial; /* E_r (0.54); the open configuration's stretch is 1 + E_r */
+  double lambda_circ;   /* exponential rate lambda_c (57.456509400487398) */
+  double lambda_radial; /* exponential rate lambda_r (22.397200094241359) */
+  double thickness;     /* leaflet thickness h, cm, of the modulus estimate (0.044) */
 } ibv_constitutive_params;
 
 /* The paper's standard law. */
@@ -104,6 +104,6 @@ typedef struct ibv_moduli {
 
 /* Tangent moduli of ref at its current positions (model.md §C12).
  * sigma_c, sigma_r (N*K each, may be NULL) receive the per-point values. */
-int ibv_tangent_moduli(const ibv_leaflet *ref, double thickness, double *sigma_c, double *sigma_r,
-                       ibv_moduli *out, ibv_err *err);
+int ibv_tangent_moduli(const ibv_leaflet *ref, double thickness, double *sigma_c, double *sigma_r, ibv_moduli *out,
+                       ibv_err *err);
 #endif

@@ -27,11 +27,11 @@ typedef struct ibv_stats {
 
 typedef struct ibv_design {
   ibv_design_params params;
-  ibv_leaflet loaded;          /* the predicted loaded configuration */
+  ibv_leaflet loaded; /* the predicted loaded configuration */
   ibv_newton_report newton;
-  double free_edge, height;    /* cm */
+  double free_edge, height;               /* cm */
   ibv_stats circ_tension, radial_tension; /* dyn */
-  double t_setup, t_total;     /* seconds */
+  double t_setup, t_total;                /* seconds */
 } ibv_design;
 
 /* Run steps 1-3. On failure d holds nothing that needs freeing. */
@@ -47,8 +47,8 @@ int ibv_design_loaded_from(ibv_design *d, const ibv_design_params *p, const doub
 /* The general form: warm start X0 (may be NULL) and a progress report
  * (may be NULL) called after every Newton step. */
 int ibv_design_loaded_progress(ibv_design *d, const ibv_design_params *p, const double *X0,
-                               void (*progress)(void *ctx, int iteration, double residual, double step),
-                               void *ctx, ibv_err *err);
+                               void (*progress)(void *ctx, int iteration, double residual, double step), void *ctx,
+                               ibv_err *err);
 
 /* min/max/mean of the forces of the used links (law != IBV_LINK_NONE). */
 ibv_stats ibv_link_stats(const ibv_leaflet *lf, int radial, const double *g);

@@ -5,32 +5,35 @@
 
 void ibv_link_force(const ibv_link *link, double du, double L, double *g, double *dg) {
   switch (link->law) {
-  case IBV_LINK_DECREASING: {
-    double alpha = link->p1, ad = link->p2 * du, q = L * L + ad * ad;
-    *g = du * alpha * L * L / q;
-    *dg = du * alpha * 2 * L * ad * ad / (q * q);
-    return;
-  }
-  case IBV_LINK_EXP: {
-    double kappa = link->p1, R = link->p2, E = L / R - 1;
-    if (E >= 0) {
-      double e = exp(link->lambda * E);
-      *g = kappa * (e - 1);
-      *dg = kappa * link->lambda * e / R;
-    } else {
-      *g = *dg = 0;
+    case IBV_LINK_DECREASING: {
+      double alpha = link->p1, ad = link->p2 * du, q = L * L + ad * ad;
+      *g = du * alpha * L * L / q;
+      *dg = du * alpha * 2 * L * ad * ad / (q * q);
+      return;
     }
-    return;
-  }
-  case IBV_LINK_LINEAR: {
-    double kappa = link->p1, R = link->p2, E = L / R - 1;
-    if (E >= 0) { *g = kappa * E; *dg = kappa / R; } else { *g = *dg = 0; }
-    return;
-  }
-  case IBV_LINK_NONE:
-  default:
-    *g = *dg = 0;
-    return;
+    case IBV_LINK_EXP: {
+      double kappa = link->p1, R = link->p2, E = L / R - 1;
+      if (E >= 0) {
+        double e = exp(link->lambda * E);
+        *g = kappa * (e - 1);
+        *dg = kappa * link->lambda * e / R;
+      } else {
+        *g = *dg = 0;
+      }
+      return;
+    }
+    case IBV_LINK_LINEAR: {
+      double kappa = link->p1, R = link->p2, E = L / R - 1;
+      if (E >= 0) {
+        *g = kappa * E;
+        *dg = kappa / R;
+      } else {
+        *g = *dg = 0;
+      }
+      return;
+    }
+    case IBV_LINK_NONE:
+    default: *g = *dg = 0; return;
   }
 }
 
@@ -43,10 +46,18 @@ typedef struct neighbours {
 
 static neighbours find_neighbours(const ibv_leaflet *lf, int j, int k) {
   neighbours nb = {0, {0}, {0}};
-  nb.pt[nb.n] = ibv_pt(lf, j + 1, k); nb.link[nb.n++] = &lf->circ[ibv_pt(lf, j, k)];
-  nb.pt[nb.n] = ibv_pt(lf, j - 1, k); nb.link[nb.n++] = &lf->circ[ibv_pt(lf, j - 1, k)];
-  if (k < lf->K - 1) { nb.pt[nb.n] = ibv_pt(lf, j, k + 1); nb.link[nb.n++] = &lf->radial[ibv_pt(lf, j, k)]; }
-  if (k > 0) { nb.pt[nb.n] = ibv_pt(lf, j, k - 1); nb.link[nb.n++] = &lf->radial[ibv_pt(lf, j, k - 1)]; }
+  nb.pt[nb.n] = ibv_pt(lf, j + 1, k);
+  nb.link[nb.n++] = &lf->circ[ibv_pt(lf, j, k)];
+  nb.pt[nb.n] = ibv_pt(lf, j - 1, k);
+  nb.link[nb.n++] = &lf->circ[ibv_pt(lf, j - 1, k)];
+  if (k < lf->K - 1) {
+    nb.pt[nb.n] = ibv_pt(lf, j, k + 1);
+    nb.link[nb.n++] = &lf->radial[ibv_pt(lf, j, k)];
+  }
+  if (k > 0) {
+    nb.pt[nb.n] = ibv_pt(lf, j, k - 1);
+    nb.link[nb.n++] = &lf->radial[ibv_pt(lf, j, k - 1)];
+  }
   return nb;
 }
 
@@ -57,8 +68,7 @@ static double norm3(const double *a) { return sqrt(a[0] * a[0] + a[1] * a[1] + a
 
 /* Pressure stencil of model.md §C3: A, B and the weight m at (j,k); the "k+1" and
  * "k-1" points actually used are returned in up, down. */
-static double pressure_stencil(const ibv_leaflet *lf, int j, int k, double *A, double *B,
-                               int *up, int *down) {
+static double pressure_stencil(const ibv_leaflet *lf, int j, int k, double *A, double *B, int *up, int *down) {
   const double *X = lf->X;
   sub3(A, X + 3 * ibv_pt(lf, j + 1, k), X + 3 * ibv_pt(lf, j - 1, k));
   double m = 0.25;
@@ -123,9 +133,15 @@ static void put_block(triplets *t, int r, int c, const double M[9], double s) {
 }
 
 static void cross_matrix(double M[9], const double v[3]) {
-  M[0] = 0;     M[1] = -v[2]; M[2] = v[1];
-  M[3] = v[2];  M[4] = 0;     M[5] = -v[0];
-  M[6] = -v[1]; M[7] = v[0];  M[8] = 0;
+  M[0] = 0;
+  M[1] = -v[2];
+  M[2] = v[1];
+  M[3] = v[2];
+  M[4] = 0;
+  M[5] = -v[0];
+  M[6] = -v[1];
+  M[7] = v[0];
+  M[8] = 0;
 }
 
 long ibv_equilibrium_jacobian(const ibv_leaflet *lf, int *Ti, int *Tj, double *Tx) {

@@ -74,7 +74,10 @@ static int write_reference(hid_t file, const ibv_valve *v) {
     fail |= ibv_h5_write_attr(g, "mean_tangent_modulus_radial", H5T_NATIVE_DOUBLE, 1, &v->moduli.radial_mean);
   }
   if (g >= 0) H5Gclose(g);
-  free(R); free(kappa); free(lambda); free(law);
+  free(R);
+  free(kappa);
+  free(lambda);
+  free(law);
   return fail ? -1 : 0;
 }
 
@@ -104,7 +107,8 @@ static int write_structure(hid_t file, const ibv_structure *s, const ibv_valve_p
   fail |= ibv_h5_write_dataset(g, "group", H5T_NATIVE_INT, 1, &n1, vp->group);
   fail |= ibv_h5_write_dataset(g, "meter", H5T_NATIVE_INT, 1, &m1, vp->meter);
   hid_t sg = H5Gopen2(g, "springs", H5P_DEFAULT);
-  if (sg < 0) fail = 1;
+  if (sg < 0)
+    fail = 1;
   else {
     fail |= ibv_h5_write_dataset(sg, "kind", H5T_NATIVE_INT, 1, &s1, vp->kind);
     H5Gclose(sg);

@@ -17,17 +17,28 @@ int ibv_may_newman_read(const char *path, ibv_stress_curve *radial, ibv_stress_c
   while (fgets(line, sizeof line, f)) {
     lineno++;
     if (line[0] == '#') {
-      if (strstr(line, "--- radial")) cur = radial;
-      else if (strstr(line, "--- circumferential")) cur = circ;
+      if (strstr(line, "--- radial"))
+        cur = radial;
+      else if (strstr(line, "--- circumferential"))
+        cur = circ;
       continue;
     }
     double stretch, stress;
     char extra;
     int got = sscanf(line, "%lf %lf %c", &stretch, &stress, &extra);
     if (got <= 0) continue; /* blank line */
-    if (got != 2) { rc = ibv_fail(err, IBV_EINPUT, "%s:%d: expected two numbers (stretch, stress)", path, lineno); break; }
-    if (!cur) { rc = ibv_fail(err, IBV_EINPUT, "%s:%d: data before a '# --- radial/circumferential ---' line", path, lineno); break; }
-    if (cur->n == 64) { rc = ibv_fail(err, IBV_EINPUT, "%s:%d: more than 64 points in one curve", path, lineno); break; }
+    if (got != 2) {
+      rc = ibv_fail(err, IBV_EINPUT, "%s:%d: expected two numbers (stretch, stress)", path, lineno);
+      break;
+    }
+    if (!cur) {
+      rc = ibv_fail(err, IBV_EINPUT, "%s:%d: data before a '# --- radial/circumferential ---' line", path, lineno);
+      break;
+    }
+    if (cur->n == 64) {
+      rc = ibv_fail(err, IBV_EINPUT, "%s:%d: more than 64 points in one curve", path, lineno);
+      break;
+    }
     cur->E[cur->n] = stretch - 1;
     cur->stress[cur->n] = stress;
     cur->n++;
@@ -82,15 +93,29 @@ int ibv_exp_fit_rate(const double *E, const double *s, int n, int zero_first, do
   int ib = 0;
   for (int m = 0; m <= M; m++) {
     double r = profile_exact(E, s, n, zero_first, lambda_lo * pow(q, m));
-    if (r < best) { best = r; ib = m; }
+    if (r < best) {
+      best = r;
+      ib = m;
+    }
   }
   double a = lambda_lo * pow(q, ib > 0 ? ib - 1 : 0), b = lambda_lo * pow(q, ib < M ? ib + 1 : M);
   const double g = 0.5 * (sqrt(5.0) - 1);
   double c = b - g * (b - a), d = a + g * (b - a);
   double fc = profile_exact(E, s, n, zero_first, c), fd = profile_exact(E, s, n, zero_first, d);
   for (int it = 0; it < 200 && (b - a) > 1e-12 * b; it++) {
-    if (fc < fd) { b = d; d = c; fd = fc; c = b - g * (b - a); fc = profile_exact(E, s, n, zero_first, c); }
-    else { a = c; c = d; fc = fd; d = a + g * (b - a); fd = profile_exact(E, s, n, zero_first, d); }
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - g * (b - a);
+      fc = profile_exact(E, s, n, zero_first, c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + g * (b - a);
+      fd = profile_exact(E, s, n, zero_first, d);
+    }
   }
   double lam = 0.5 * (a + b), A;
   ibv_exp_fit_profile(E, s, n, zero_first, lam, &A);

@@ -36,12 +36,12 @@ typedef struct ibv_stress_curve {
 int ibv_may_newman_read(const char *path, ibv_stress_curve *radial, ibv_stress_curve *circ, ibv_err *err);
 
 typedef struct ibv_exp_fit {
-  double A;       /* stress scale, units of the stresses (Pa) */
-  double lambda;  /* exponential rate (dimensionless) */
-  double rss;     /* residual sum of squares at the minimum, Pa^2 */
-  double rms;     /* sqrt(rss / n), Pa */
-  double r2;      /* 1 - rss / sum (sigma - mean sigma)^2 */
-  int n;          /* points fitted */
+  double A;      /* stress scale, units of the stresses (Pa) */
+  double lambda; /* exponential rate (dimensionless) */
+  double rss;    /* residual sum of squares at the minimum, Pa^2 */
+  double rms;    /* sqrt(rss / n), Pa */
+  double r2;     /* 1 - rss / sum (sigma - mean sigma)^2 */
+  int n;         /* points fitted */
 } ibv_exp_fit;
 
 /* Fit sigma = A (exp(lambda E) - 1) to the n points (E_i, s_i), lambda in

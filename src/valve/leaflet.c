@@ -80,7 +80,11 @@ int ibv_leaflet_create(ibv_leaflet *lf, const ibv_loaded_params *p, ibv_err *err
   int rc = ibv_loaded_params_check(p, err);
   if (rc) return rc;
   int N = p->N, Ne = N / 3, K = Ne / 2 + 1, np = N * K;
-  lf->N = N; lf->N_each = Ne; lf->K = K; lf->du = 1.0 / N; lf->radius = p->radius;
+  lf->N = N;
+  lf->N_each = Ne;
+  lf->K = K;
+  lf->du = 1.0 / N;
+  lf->radius = p->radius;
   double p_phys = p->pressure_mmHg * IBV_MMHG;
   lf->pressure = -p_phys; /* outward normal convention of the residual (model.md §C3) */
   lf->X = calloc(3 * (size_t)np, sizeof(double));
@@ -97,7 +101,9 @@ int ibv_leaflet_create(ibv_leaflet *lf, const ibv_loaded_params *p, ibv_err *err
   /* annulus row */
   for (int j = 0; j < N; j++) {
     double th = 2 * IBV_PI * j / N, *x = lf->X + 3 * ibv_pt(lf, j, 0);
-    x[0] = r * cos(th); x[1] = r * sin(th); x[2] = ibv_annulus_z(lf, h1, j);
+    x[0] = r * cos(th);
+    x[1] = r * sin(th);
+    x[2] = ibv_annulus_z(lf, h1, j);
   }
   /* free edge: tip -> axis point -> next tip */
   double rho = 2 * IBV_PI * r / 6, centre[3] = {0, 0, rho + 0.5 * (tip - rho)};
@@ -107,16 +113,14 @@ int ibv_leaflet_create(ibv_leaflet *lf, const ibv_loaded_params *p, ibv_err *err
     double c0[3] = {r * cos(th0), r * sin(th0), tip}, c1[3] = {r * cos(th1), r * sin(th1), tip};
     int half = Ne / 2;
     lerp(lf->X + 3 * ibv_pt(lf, j0, K - 1), c0, c0, 0);
-    for (int i = 1; i <= half; i++)
-      lerp(lf->X + 3 * ibv_pt(lf, j0 + i, K - 1), c0, centre, (double)i / half);
-    for (int i = 1; i < half; i++)
-      lerp(lf->X + 3 * ibv_pt(lf, j0 + half + i, K - 1), centre, c1, (double)i / half);
+    for (int i = 1; i <= half; i++) lerp(lf->X + 3 * ibv_pt(lf, j0 + i, K - 1), c0, centre, (double)i / half);
+    for (int i = 1; i < half; i++) lerp(lf->X + 3 * ibv_pt(lf, j0 + half + i, K - 1), centre, c1, (double)i / half);
   }
   /* interior rows: straight segments in k */
   for (int k = 1; k < K - 1; k++)
     for (int j = 0; j < N; j++)
-      lerp(lf->X + 3 * ibv_pt(lf, j, k), lf->X + 3 * ibv_pt(lf, j, 0),
-           lf->X + 3 * ibv_pt(lf, j, K - 1), (double)k / (K - 1));
+      lerp(lf->X + 3 * ibv_pt(lf, j, k), lf->X + 3 * ibv_pt(lf, j, 0), lf->X + 3 * ibv_pt(lf, j, K - 1),
+           (double)k / (K - 1));
 
   /* boundary sets */
   for (int j = 0; j < N; j++) lf->dirichlet[ibv_pt(lf, j, 0)] = 1;
@@ -131,8 +135,7 @@ int ibv_leaflet_create(ibv_leaflet *lf, const ibv_loaded_params *p, ibv_err *err
     double t = (double)k / (K - 1), a = (1 - t) * p->a_annulus + t * p->a_free_edge;
     for (int j = 0; j < N; j++) {
       int i = ibv_pt(lf, j, k), ic = ibv_pt(lf, j + 1, k);
-      if (!(lf->dirichlet[i] && lf->dirichlet[ic]))
-        lf->circ[i] = (ibv_link){IBV_LINK_DECREASING, alpha, a, 0};
+      if (!(lf->dirichlet[i] && lf->dirichlet[ic])) lf->circ[i] = (ibv_link){IBV_LINK_DECREASING, alpha, a, 0};
       if (k < K - 1 && !(lf->dirichlet[i] && lf->dirichlet[ibv_pt(lf, j, k + 1)]))
         lf->radial[i] = (ibv_link){IBV_LINK_DECREASING, beta, p->b, 0};
     }
@@ -167,7 +170,10 @@ void ibv_leaflet_normals(const ibv_leaflet *lf, double *normals) {
       const double *up = X + 3 * ibv_pt(lf, j, k < lf->K - 1 ? k + 1 : k);
       const double *dn = X + 3 * ibv_pt(lf, j, k > 0 ? k - 1 : k);
       double A[3], B[3], n[3];
-      for (int d = 0; d < 3; d++) { A[d] = e[d] - w[d]; B[d] = up[d] - dn[d]; }
+      for (int d = 0; d < 3; d++) {
+        A[d] = e[d] - w[d];
+        B[d] = up[d] - dn[d];
+      }
       n[0] = A[1] * B[2] - A[2] * B[1];
       n[1] = A[2] * B[0] - A[0] * B[2];
       n[2] = A[0] * B[1] - A[1] * B[0];

@@ -33,29 +33,29 @@ typedef struct ibv_loaded_params ibv_loaded_params;
  * spring law ids either. The valve structure builder converts one into the
  * other (valve_structure.h). */
 typedef enum ibv_link_law {
-  IBV_LINK_NONE = 0,        /* link not used (both ends Dirichlet) */
-  IBV_LINK_DECREASING = 1,  /* tension du*alpha*L^2/(L^2 + (a du)^2): p1 = alpha, p2 = a */
-  IBV_LINK_EXP = 2,         /* kappa (exp(lambda (L/R - 1)) - 1), L >= R, else 0: p1 = kappa, p2 = R */
-  IBV_LINK_LINEAR = 3       /* kappa (L/R - 1), L >= R, else 0: p1 = kappa, p2 = R */
+  IBV_LINK_NONE = 0,       /* link not used (both ends Dirichlet) */
+  IBV_LINK_DECREASING = 1, /* tension du*alpha*L^2/(L^2 + (a du)^2): p1 = alpha, p2 = a */
+  IBV_LINK_EXP = 2,        /* kappa (exp(lambda (L/R - 1)) - 1), L >= R, else 0: p1 = kappa, p2 = R */
+  IBV_LINK_LINEAR = 3      /* kappa (L/R - 1), L >= R, else 0: p1 = kappa, p2 = R */
 } ibv_link_law;
 
 typedef struct ibv_link {
   ibv_link_law law;
-  double p1, p2;   /* see ibv_link_law */
-  double lambda;   /* exponential rate (IBV_LINK_EXP only) */
+  double p1, p2; /* see ibv_link_law */
+  double lambda; /* exponential rate (IBV_LINK_EXP only) */
 } ibv_link;
 
 typedef struct ibv_leaflet {
   int N, N_each, K;
   double du;
   double radius;
-  double pressure;     /* p0 of the residual, dyn/cm^2; negative = loaded side (code convention) */
-  double *X;           /* 3*N*K positions */
+  double pressure;          /* p0 of the residual, dyn/cm^2; negative = loaded side (code convention) */
+  double *X;                /* 3*N*K positions */
   unsigned char *dirichlet; /* N*K flags */
-  int *unknown;        /* N*K: index of the point among the unknowns, or -1 */
+  int *unknown;             /* N*K: index of the point among the unknowns, or -1 */
   int n_unknown_points;
-  ibv_link *circ;      /* N*K circumferential links */
-  ibv_link *radial;    /* N*K radial links (row K-1 unused) */
+  ibv_link *circ;   /* N*K circumferential links */
+  ibv_link *radial; /* N*K radial links (row K-1 unused) */
 } ibv_leaflet;
 
 /* Allocate the mesh of p->N, lay down the annulus skeleton and the initial

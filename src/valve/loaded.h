@@ -24,19 +24,19 @@
 /* Geometry and decreasing-tension parameters of the loaded configuration.
  * Defaults (ibv_loaded_params_default) are the paper's standard valve. */
 struct ibv_loaded_params {
-  int N;                 /* columns, 3 * 2^k */
-  double radius;         /* annulus radius r, cm (1.25) */
-  double h1_factor;      /* commissure annulus height / r (0.9) */
-  double tip_factor;     /* commissure tip height / r (1.4) */
-  double pressure_mmHg;  /* loading pressure of the design (60) */
-  double tension_ratio;  /* tension_base = pressure / tension_ratio (0.00477) */
-  double alpha_factor;   /* alpha = alpha_factor * tension_base (1.6) */
-  double beta_factor;    /* beta  = beta_factor  * tension_base (0.055) */
-  double a_annulus;      /* decreasing-tension a at the annulus (36.0) */
-  double a_free_edge;    /* a at the free edge (91.6), linear in k between */
-  double b;              /* decreasing-tension b, uniform (24.0) */
-  double tol;            /* Newton tolerance on the 2-norm of F, dyn (1e-3) */
-  int extra_iterations;  /* Newton iterations after reaching tol (2) */
+  int N;                /* columns, 3 * 2^k */
+  double radius;        /* annulus radius r, cm (1.25) */
+  double h1_factor;     /* commissure annulus height / r (0.9) */
+  double tip_factor;    /* commissure tip height / r (1.4) */
+  double pressure_mmHg; /* loading pressure of the design (60) */
+  double tension_ratio; /* tension_base = pressure / tension_ratio (0.00477) */
+  double alpha_factor;  /* alpha = alpha_factor * tension_base (1.6) */
+  double beta_factor;   /* beta  = beta_factor  * tension_base (0.055) */
+  double a_annulus;     /* decreasing-tension a at the annulus (36.0) */
+  double a_free_edge;   /* a at the free edge (91.6), linear in k between */
+  double b;             /* decreasing-tension b, uniform (24.0) */
+  double tol;           /* Newton tolerance on the 2-norm of F, dyn (1e-3) */
+  int extra_iterations; /* Newton iterations after reaching tol (2) */
 };
 
 void ibv_loaded_params_default(ibv_loaded_params *p);
@@ -55,11 +55,11 @@ typedef struct ibv_stats {
 
 typedef struct ibv_loaded {
   ibv_loaded_params params;
-  ibv_leaflet leaflet;         /* the predicted loaded configuration */
+  ibv_leaflet leaflet; /* the predicted loaded configuration */
   ibv_newton_report newton;
-  double free_edge, height;    /* cm */
+  double free_edge, height;               /* cm */
   ibv_stats circ_tension, radial_tension; /* dyn */
-  double t_setup, t_total;     /* seconds */
+  double t_setup, t_total;                /* seconds */
 } ibv_loaded;
 
 /* Options of the loaded solve; a NULL ibv_loaded_opts pointer is all of them NULL. */

@@ -42,8 +42,14 @@ int ibv_tangent_moduli_diagonal(const ibv_leaflet *ref, double thickness, ibv_mo
       }
       sc /= nc;
       sr /= nr;
-      if (sc != 0) { sum_c += sc; out->circ_count++; }
-      if (sr != 0) { sum_r += sr; out->radial_count++; }
+      if (sc != 0) {
+        sum_c += sc;
+        out->circ_count++;
+      }
+      if (sr != 0) {
+        sum_r += sr;
+        out->radial_count++;
+      }
     }
   if (!out->circ_count) return ibv_fail(err, IBV_EINPUT, "tangent moduli (diagonal estimator): no unknown points");
   out->circ_mean = sum_c / (double)out->circ_count;

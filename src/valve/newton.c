@@ -19,8 +19,8 @@ void ibv_newton_opts_default(ibv_newton_opts *o) {
 
 /* Work arrays of one solve. */
 typedef struct workspace {
-  int n;            /* unknowns */
-  long nt;          /* triplets */
+  int n;   /* unknowns */
+  long nt; /* triplets */
   int *Ti, *Tj, *Map, *Ap, *Ai;
   double *Tx, *Ax;
   double *x, *x_trial, *F, *delta, *rhs, *x_best;
@@ -28,9 +28,19 @@ typedef struct workspace {
 } workspace;
 
 static void workspace_free(workspace *w) {
-  free(w->Ti); free(w->Tj); free(w->Map); free(w->Ap); free(w->Ai);
-  free(w->Tx); free(w->Ax);
-  free(w->x); free(w->x_trial); free(w->F); free(w->delta); free(w->rhs); free(w->x_best);
+  free(w->Ti);
+  free(w->Tj);
+  free(w->Map);
+  free(w->Ap);
+  free(w->Ai);
+  free(w->Tx);
+  free(w->Ax);
+  free(w->x);
+  free(w->x_trial);
+  free(w->F);
+  free(w->delta);
+  free(w->rhs);
+  free(w->x_best);
   if (w->symbolic) umfpack_di_free_symbolic(&w->symbolic);
 }
 
@@ -52,7 +62,8 @@ static int assemble(ibv_leaflet *lf, workspace *w, int first, ibv_newton_report 
     int st = umfpack_di_triplet_to_col(w->n, w->n, (int)nt, w->Ti, w->Tj, w->Tx, w->Ap, w->Ai, w->Ax, w->Map);
     if (st != UMFPACK_OK) return ibv_fail(err, IBV_ESOLVE, "newton: triplet_to_col failed (UMFPACK status %d)", st);
   } else {
-    if (nt != w->nt) return ibv_fail(err, IBV_ESOLVE, "newton: Jacobian pattern changed (%ld vs %ld triplets)", nt, w->nt);
+    if (nt != w->nt)
+      return ibv_fail(err, IBV_ESOLVE, "newton: Jacobian pattern changed (%ld vs %ld triplets)", nt, w->nt);
     memset(w->Ax, 0, sizeof(double) * (size_t)w->Ap[w->n]);
     for (long t = 0; t < nt; t++) w->Ax[w->Map[t]] += w->Tx[t];
   }
@@ -94,8 +105,7 @@ static int linear_solve(workspace *w, ibv_newton_report *rep, ibv_err *err) {
   return IBV_OK;
 }
 
-int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_report *rep_out,
-                     ibv_err *err) {
+int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_report *rep_out, ibv_err *err) {
   ibv_newton_report rep_local, *rep = rep_out ? rep_out : &rep_local;
   memset(rep, 0, sizeof *rep);
   double t_start = ibv_wall();
@@ -105,15 +115,21 @@ int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_repor
   if (w.n == 0) return ibv_fail(err, IBV_EINPUT, "newton: no unknowns");
   long nnz = ibv_equilibrium_nnz(lf);
   size_t n = (size_t)w.n;
-  w.Ti = malloc(sizeof(int) * (size_t)nnz); w.Tj = malloc(sizeof(int) * (size_t)nnz);
-  w.Map = malloc(sizeof(int) * (size_t)nnz); w.Ai = malloc(sizeof(int) * (size_t)nnz);
+  w.Ti = malloc(sizeof(int) * (size_t)nnz);
+  w.Tj = malloc(sizeof(int) * (size_t)nnz);
+  w.Map = malloc(sizeof(int) * (size_t)nnz);
+  w.Ai = malloc(sizeof(int) * (size_t)nnz);
   w.Ap = malloc(sizeof(int) * (n + 1));
-  w.Tx = malloc(sizeof(double) * (size_t)nnz); w.Ax = malloc(sizeof(double) * (size_t)nnz);
-  w.x = malloc(sizeof(double) * n); w.x_trial = malloc(sizeof(double) * n);
-  w.F = malloc(sizeof(double) * n); w.delta = malloc(sizeof(double) * n);
-  w.rhs = malloc(sizeof(double) * n); w.x_best = malloc(sizeof(double) * n);
-  if (!w.Ti || !w.Tj || !w.Map || !w.Ai || !w.Ap || !w.Tx || !w.Ax || !w.x || !w.x_trial ||
-      !w.F || !w.delta || !w.rhs || !w.x_best) {
+  w.Tx = malloc(sizeof(double) * (size_t)nnz);
+  w.Ax = malloc(sizeof(double) * (size_t)nnz);
+  w.x = malloc(sizeof(double) * n);
+  w.x_trial = malloc(sizeof(double) * n);
+  w.F = malloc(sizeof(double) * n);
+  w.delta = malloc(sizeof(double) * n);
+  w.rhs = malloc(sizeof(double) * n);
+  w.x_best = malloc(sizeof(double) * n);
+  if (!w.Ti || !w.Tj || !w.Map || !w.Ai || !w.Ap || !w.Tx || !w.Ax || !w.x || !w.x_trial || !w.F || !w.delta ||
+      !w.rhs || !w.x_best) {
     workspace_free(&w);
     return ibv_fail(err, IBV_ENOMEM, "newton: out of memory for %d unknowns", w.n);
   }
@@ -121,8 +137,14 @@ int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_repor
   ibv_leaflet_get_unknowns(lf, w.x);
   double r = residual_norm(lf, w.x, w.F, rep);
   rep->residual[0] = r;
-  if (!isfinite(r)) { rc = ibv_fail(err, IBV_ESOLVE, "newton: initial residual is not finite"); goto done; }
-  if (r < o->tol) { memcpy(w.x_best, w.x, sizeof(double) * n); have_best = 1; }
+  if (!isfinite(r)) {
+    rc = ibv_fail(err, IBV_ESOLVE, "newton: initial residual is not finite");
+    goto done;
+  }
+  if (r < o->tol) {
+    memcpy(w.x_best, w.x, sizeof(double) * n);
+    have_best = 1;
+  }
   while (!(have_best && extras >= o->extra_iterations)) {
     if (rep->iterations >= o->max_iterations || rep->iterations >= IBV_NEWTON_HISTORY - 1) {
       rc = ibv_fail(err, IBV_ESOLVE, "newton: no convergence in %d iterations (|F| = %.3e dyn)", rep->iterations, r);
@@ -139,12 +161,14 @@ int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_repor
     for (int halving = 0; halving <= o->max_halvings; halving++, s *= 0.5) {
       for (size_t i = 0; i < n; i++) w.x_trial[i] = w.x[i] + s * w.delta[i];
       r_trial = residual_norm(lf, w.x_trial, w.rhs, rep);
-      if (isfinite(r_trial) && r_trial < r) { accepted = 1; break; }
+      if (isfinite(r_trial) && r_trial < r) {
+        accepted = 1;
+        break;
+      }
     }
     if (!accepted) {
       if (have_best) break;
-      rc = ibv_fail(err, IBV_ESOLVE,
-                    "newton: line search failed at iteration %d (|F| = %.3e dyn after %d halvings)",
+      rc = ibv_fail(err, IBV_ESOLVE, "newton: line search failed at iteration %d (|F| = %.3e dyn after %d halvings)",
                     rep->iterations, r, o->max_halvings);
       goto done;
     }
@@ -156,7 +180,10 @@ int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_repor
     rep->residual[rep->iterations] = r;
     rep->step[rep->iterations - 1] = s;
     if (o->progress) o->progress(o->progress_ctx, rep->iterations, r, s);
-    if (r < o->tol) { memcpy(w.x_best, w.x, sizeof(double) * n); have_best = 1; }
+    if (r < o->tol) {
+      memcpy(w.x_best, w.x, sizeof(double) * n);
+      have_best = 1;
+    }
   }
   rep->converged = 1;
 done:

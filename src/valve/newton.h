@@ -37,7 +37,7 @@ typedef struct ibv_newton_opts {
 #define IBV_NEWTON_HISTORY 256
 
 typedef struct ibv_newton_report {
-  int iterations;       /* Newton steps computed (including the extra ones) */
+  int iterations; /* Newton steps computed (including the extra ones) */
   int converged;
   int n_unknowns;
   double residual[IBV_NEWTON_HISTORY]; /* |F|_2 before the first and after every step */
@@ -49,6 +49,5 @@ void ibv_newton_opts_default(ibv_newton_opts *o);
 
 /* Solve F(X) = 0 for the unknown points of lf, starting from lf->X; on
  * success lf->X holds the solution. rep (may be NULL) receives the history. */
-int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_report *rep,
-                     ibv_err *err);
+int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_report *rep, ibv_err *err);
 #endif

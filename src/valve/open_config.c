@@ -17,7 +17,10 @@ int ibv_open_layout(ibv_leaflet *open, const ibv_leaflet *ref, double stretch, i
       int j = j0 + i;
       const double *ring = ref->X + 3 * ibv_pt(ref, j, 0);
       double t[3], s = (double)i / Ne, len = 0;
-      for (int d = 0; d < 3; d++) { t[d] = (1 - s) * Cp[d] + s * Cn[d] - ring[d]; len += t[d] * t[d]; }
+      for (int d = 0; d < 3; d++) {
+        t[d] = (1 - s) * Cp[d] + s * Cn[d] - ring[d];
+        len += t[d] * t[d];
+      }
       len = sqrt(len);
       double arc = 0;
       for (int k = 1; k < K; k++) {
@@ -33,8 +36,8 @@ int ibv_open_layout(ibv_leaflet *open, const ibv_leaflet *ref, double stretch, i
   return IBV_OK;
 }
 
-int ibv_open_configuration(ibv_leaflet *open, const ibv_leaflet *ref, double stretch,
-                           const ibv_newton_opts *o, ibv_newton_report *rep, ibv_err *err) {
+int ibv_open_configuration(ibv_leaflet *open, const ibv_leaflet *ref, double stretch, const ibv_newton_opts *o,
+                           ibv_newton_report *rep, ibv_err *err) {
   int rc = ibv_open_layout(open, ref, stretch, err);
   if (rc) return rc;
   if ((rc = ibv_newton_solve(open, o, rep, err))) {
@@ -45,7 +48,6 @@ int ibv_open_configuration(ibv_leaflet *open, const ibv_leaflet *ref, double str
 }
 
 void ibv_open_release_free_edge(ibv_leaflet *open) {
-  for (int j = 0; j < open->N; j++)
-    open->dirichlet[ibv_pt(open, j, open->K - 1)] = (j % open->N_each) == 0;
+  for (int j = 0; j < open->N; j++) open->dirichlet[ibv_pt(open, j, open->K - 1)] = (j % open->N_each) == 0;
   ibv_leaflet_number_unknowns(open);
 }

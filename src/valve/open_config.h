@@ -30,8 +30,8 @@
 int ibv_open_layout(ibv_leaflet *open, const ibv_leaflet *ref, double stretch, ibv_err *err);
 
 /* Steps 1-3: layout, then Newton (opts o, history in rep). */
-int ibv_open_configuration(ibv_leaflet *open, const ibv_leaflet *ref, double stretch,
-                           const ibv_newton_opts *o, ibv_newton_report *rep, ibv_err *err);
+int ibv_open_configuration(ibv_leaflet *open, const ibv_leaflet *ref, double stretch, const ibv_newton_opts *o,
+                           ibv_newton_report *rep, ibv_err *err);
 
 /* Step 4: the free edge becomes free again except the commissure tips. */
 void ibv_open_release_free_edge(ibv_leaflet *open);

@@ -36,8 +36,8 @@ static double norm_inf(const double r[2]) { return fmax(fabs(r[0]), fabs(r[1]));
 static double norm_2(const double r[2]) { return hypot(r[0], r[1]); }
 
 /* Forward-difference Jacobian of (FE, H) at x, from the solution d. */
-static int fd_jacobian(const ibv_loaded_params *base, const double x[2], const ibv_loaded *d, double h,
-                       double J[2][2], ibv_tuning_report *rep, ibv_err *err) {
+static int fd_jacobian(const ibv_loaded_params *base, const double x[2], const ibv_loaded *d, double h, double J[2][2],
+                       ibv_tuning_report *rep, ibv_err *err) {
   for (int c = 0; c < 2; c++) {
     double xp[2] = {x[0], x[1]};
     xp[c] += h;
@@ -91,7 +91,10 @@ static int tune_level(ibv_loaded_params *p, const ibv_tuning_opts *o, ibv_loaded
     double dx[2] = {-(J[1][1] * r[0] - J[0][1] * r[1]) / det, -(-J[1][0] * r[0] + J[0][0] * r[1]) / det};
     /* cap the step at a factor e in either parameter */
     double big = fmax(fabs(dx[0]), fabs(dx[1]));
-    if (big > 1) { dx[0] /= big; dx[1] /= big; }
+    if (big > 1) {
+      dx[0] /= big;
+      dx[1] /= big;
+    }
     int accepted = 0;
     ibv_loaded dn;
     double xn[2], rn[2], mn = 0;
@@ -104,7 +107,10 @@ static int tune_level(ibv_loaded_params *p, const ibv_tuning_opts *o, ibv_loaded
         misfit(&dn, o, rn);
         mn = norm_inf(rn);
         /* the quasi-Newton step descends |r|_2 (not necessarily |r|_inf) */
-        if (norm_2(rn) < norm_2(r)) { accepted = 1; break; }
+        if (norm_2(rn) < norm_2(r)) {
+          accepted = 1;
+          break;
+        }
         ibv_loaded_free(&dn);
       }
     }
@@ -127,7 +133,11 @@ static int tune_level(ibv_loaded_params *p, const ibv_tuning_opts *o, ibv_loaded
     ibv_loaded_free(&d);
     if (o->broyden == 0) {
       d = dn;
-      x[0] = xn[0]; x[1] = xn[1]; r[0] = rn[0]; r[1] = rn[1]; m = mn;
+      x[0] = xn[0];
+      x[1] = xn[1];
+      r[0] = rn[0];
+      r[1] = rn[1];
+      m = mn;
       rep->iterations++;
       record(rep, x, &d, m);
       if (m >= o->tol && (rc = fd_jacobian(p, x, &d, o->fd_step, J, rep, err))) goto fail;
@@ -135,7 +145,11 @@ static int tune_level(ibv_loaded_params *p, const ibv_tuning_opts *o, ibv_loaded
       continue;
     }
     d = dn;
-    x[0] = xn[0]; x[1] = xn[1]; r[0] = rn[0]; r[1] = rn[1]; m = mn;
+    x[0] = xn[0];
+    x[1] = xn[1];
+    r[0] = rn[0];
+    r[1] = rn[1];
+    m = mn;
     rep->iterations++;
     record(rep, x, &d, m);
   }
@@ -143,8 +157,10 @@ static int tune_level(ibv_loaded_params *p, const ibv_tuning_opts *o, ibv_loaded
   p->a_free_edge = exp(x[0]);
   p->b = exp(x[1]);
   rep->t_total = ibv_wall() - t0;
-  if (d_out) *d_out = d;
-  else ibv_loaded_free(&d);
+  if (d_out)
+    *d_out = d;
+  else
+    ibv_loaded_free(&d);
   return IBV_OK;
 fail:
   ibv_loaded_free(&d);
@@ -152,8 +168,8 @@ fail:
   return rc;
 }
 
-int ibv_tune_loaded(ibv_loaded_params *p, int N_coarse, const ibv_tuning_opts *o, ibv_loaded *d,
-                    ibv_tuning_report *rep, ibv_tuning_report *level_rep, ibv_err *err) {
+int ibv_tune_loaded(ibv_loaded_params *p, int N_coarse, const ibv_tuning_opts *o, ibv_loaded *d, ibv_tuning_report *rep,
+                    ibv_tuning_report *level_rep, ibv_err *err) {
   memset(rep, 0, sizeof *rep);
   if (N_coarse <= 0 || N_coarse > p->N || p->N % N_coarse != 0 || ((p->N / N_coarse) & (p->N / N_coarse - 1)))
     return ibv_fail(err, IBV_EINPUT, "tuning: N_coarse = %d must be N = %d divided by a power of two", N_coarse, p->N);
@@ -173,7 +189,10 @@ int ibv_tune_loaded(ibv_loaded_params *p, int N_coarse, const ibv_tuning_opts *o
       rep->solves = solves;
       rep->newton_iterations = its;
     }
-    if (rc) { rep->t_total = ibv_wall() - t0; return rc; }
+    if (rc) {
+      rep->t_total = ibv_wall() - t0;
+      return rc;
+    }
   }
   p->a_free_edge = q.a_free_edge;
   p->b = q.b;

@@ -32,13 +32,13 @@ typedef struct ibv_tuning_opts {
 
 #define IBV_TUNING_HISTORY 64
 typedef struct ibv_tuning_report {
-  int iterations;          /* accepted outer steps */
-  int solves;              /* loaded Newton solves, difference solves included */
-  int newton_iterations;   /* summed over all solves */
+  int iterations;        /* accepted outer steps */
+  int solves;            /* loaded Newton solves, difference solves included */
+  int newton_iterations; /* summed over all solves */
   int converged;
   /* per accepted iterate (0 = start): a_free_edge, b, FE, H, misfit */
   double history[IBV_TUNING_HISTORY][5];
-  double t_total;          /* seconds */
+  double t_total; /* seconds */
 } ibv_tuning_report;
 
 void ibv_tuning_opts_default(ibv_tuning_opts *o, double target_free_edge, double target_height);
@@ -54,6 +54,6 @@ void ibv_tuning_opts_default(ibv_tuning_opts *o, double target_free_edge, double
  * d (may be NULL) receives the tuned loaded configuration at p->N (caller
  * frees). rep accumulates over the levels; level_rep (may be NULL, room for
  * log2(p->N / N_coarse) + 1 entries) gets each level's report. */
-int ibv_tune_loaded(ibv_loaded_params *p, int N_coarse, const ibv_tuning_opts *o, ibv_loaded *d,
-                    ibv_tuning_report *rep, ibv_tuning_report *level_rep, ibv_err *err);
+int ibv_tune_loaded(ibv_loaded_params *p, int N_coarse, const ibv_tuning_opts *o, ibv_loaded *d, ibv_tuning_report *rep,
+                    ibv_tuning_report *level_rep, ibv_err *err);
 #endif

@@ -153,14 +153,13 @@ void ibv_valve_report(const ibv_valve *v, FILE *out) {
   fprintf(out, "  morphology  loaded free edge %.4f cm, height %.4f cm; reference %.4f, %.4f cm\n", d->free_edge,
           d->height, v->ref_free_edge, v->ref_height);
   fprintf(out, "  tension     circ %.3g .. %.3g, mean %.3g dyn; radial %.3g .. %.3g, mean %.3g dyn\n",
-          d->circ_tension.min, d->circ_tension.max, d->circ_tension.mean, d->radial_tension.min,
-          d->radial_tension.max, d->radial_tension.mean);
+          d->circ_tension.min, d->circ_tension.max, d->circ_tension.mean, d->radial_tension.min, d->radial_tension.max,
+          d->radial_tension.mean);
   fprintf(out, "  law         %s, E_c %.4g, E_r %.4g", lp->linear ? "linear (no compression)" : "exponential",
           lp->strain_circ, lp->strain_radial);
   if (!lp->linear) fprintf(out, ", lambda_c %.5g, lambda_r %.5g", lp->lambda_circ, lp->lambda_radial);
-  fprintf(out, "\n  kappa       circ %.3g .. %.3g, mean %.3g; radial %.3g .. %.3g, mean %.3g dyn\n",
-          v->kappa_circ.min, v->kappa_circ.max, v->kappa_circ.mean, v->kappa_radial.min, v->kappa_radial.max,
-          v->kappa_radial.mean);
+  fprintf(out, "\n  kappa       circ %.3g .. %.3g, mean %.3g; radial %.3g .. %.3g, mean %.3g dyn\n", v->kappa_circ.min,
+          v->kappa_circ.max, v->kappa_circ.mean, v->kappa_radial.min, v->kappa_radial.max, v->kappa_radial.mean);
   fprintf(out, "  equilibrium new law at %.4g mmHg: |F| = %.2e dyn (loaded solve %.2e)\n", p->pressure_mmHg,
           v->residual_new_law, d->newton.residual[d->newton.iterations]);
   fprintf(out, "  moduli      tangent, h = %.3g cm: circ %.3g, radial %.3g dyn/cm^2, ratio %.1f\n", lp->thickness,
@@ -168,15 +167,16 @@ void ibv_valve_report(const ibv_valve *v, FILE *out) {
   const ibv_newton_report *r = &v->open_newton;
   fprintf(out, "  open        p = 0, free edge held: Newton %d its, |F| %.2e -> %.2e dyn, %.2f s\n", r->iterations,
           r->residual[0], r->residual[r->iterations], v->t_open);
-  fprintf(out, "              strain circ %.3f .. %.3f (mean %.3f), radial %.3f .. %.3f (mean %.3f); "
-               "min distance to axis %.3f cm\n",
+  fprintf(out,
+          "              strain circ %.3f .. %.3f (mean %.3f), radial %.3f .. %.3f (mean %.3f); "
+          "min distance to axis %.3f cm\n",
           v->open_strain_circ.min, v->open_strain_circ.max, v->open_strain_circ.mean, v->open_strain_radial.min,
           v->open_strain_radial.max, v->open_strain_radial.mean, v->open_min_axis_distance);
   if (v->with_structure) {
     const ibv_structure *s = &v->structure;
     const ibv_valve_parts *vp = &v->parts;
-    fprintf(out, "  structure   %zu vertices, %zu springs, %zu targets (layer spacing %.4g cm)\n", s->n, s->ns,
-            s->nt, vp->layer_spacing);
+    fprintf(out, "  structure   %zu vertices, %zu springs, %zu targets (layer spacing %.4g cm)\n", s->n, s->ns, s->nt,
+            vp->layer_spacing);
     fprintf(out, "              leaflet targets per layer %ld/%ld/%ld; split vertices %ld/%ld/%ld\n",
             vp->targets_per_layer[0], vp->targets_per_layer[1], vp->targets_per_layer[2], vp->split_per_layer[0],
             vp->split_per_layer[1], vp->split_per_layer[2]);
@@ -184,8 +184,9 @@ void ibv_valve_report(const ibv_valve *v, FILE *out) {
             vp->springs_per_kind[IBV_KIND_LEAFLET_CIRC], vp->springs_per_kind[IBV_KIND_LEAFLET_RADIAL],
             vp->springs_per_kind[IBV_KIND_CROSS_LAYER], vp->springs_per_kind[IBV_KIND_PARTITION],
             vp->springs_per_kind[IBV_KIND_CYLINDER]);
-    fprintf(out, "              partition polar %zu + Cartesian %zu per layer 1, cylinder %zu, tracers %zu, "
-                 "meter %zu\n",
+    fprintf(out,
+            "              partition polar %zu + Cartesian %zu per layer 1, cylinder %zu, tracers %zu, "
+            "meter %zu\n",
             ibv_valve_parts_count_group(vp, IBV_GROUP_POLAR), ibv_valve_parts_count_group(vp, IBV_GROUP_CARTESIAN),
             ibv_valve_parts_count_group(vp, IBV_GROUP_CYLINDER), ibv_valve_parts_count_group(vp, IBV_GROUP_TRACER),
             vp->nmeter);

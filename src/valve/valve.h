@@ -19,21 +19,21 @@
 #include "valve/valve_structure.h"
 
 typedef struct ibv_valve {
-  ibv_loaded loaded;               /* steps 1-2 (params, loaded leaflet, Newton, morphology, tensions) */
+  ibv_loaded loaded;                    /* steps 1-2 (params, loaded leaflet, Newton, morphology, tensions) */
   ibv_constitutive_params constitutive; /* the constitutive law and its variant */
-  ibv_leaflet reference;           /* loaded positions, collagen-law links */
-  double residual_new_law;         /* |F|_2 of the collagen law at the loaded configuration, dyn */
+  ibv_leaflet reference;                /* loaded positions, collagen-law links */
+  double residual_new_law;              /* |F|_2 of the collagen law at the loaded configuration, dyn */
   ibv_stats kappa_circ, kappa_radial;
-  double ref_free_edge, ref_height;/* sums of rest lengths, cm */
+  double ref_free_edge, ref_height; /* sums of rest lengths, cm */
   ibv_moduli moduli;
-  double *sigma_c, *sigma_r;       /* per-point tangent moduli (N K each), dyn/cm^2 */
-  ibv_leaflet open;                /* open configuration, free edge released */
+  double *sigma_c, *sigma_r; /* per-point tangent moduli (N K each), dyn/cm^2 */
+  ibv_leaflet open;          /* open configuration, free edge released */
   ibv_newton_report open_newton;
   ibv_stats open_strain_circ, open_strain_radial; /* strains of the used links in the open configuration */
-  double open_min_axis_distance;   /* cm */
+  double open_min_axis_distance;                  /* cm */
   ibv_valve_structure_params structure_params;
-  ibv_structure structure;         /* step 7: the immersed structure (what the FSI reads) ... */
-  ibv_valve_parts parts;           /* ... and which part of the valve each vertex and spring is */
+  ibv_structure structure; /* step 7: the immersed structure (what the FSI reads) ... */
+  ibv_valve_parts parts;   /* ... and which part of the valve each vertex and spring is */
   int with_structure;
   double t_loaded, t_law, t_open, t_structure, t_total; /* seconds */
 } ibv_valve;

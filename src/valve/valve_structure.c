@@ -11,7 +11,9 @@ void ibv_valve_structure_params_default(ibv_valve_structure_params *sp) {
   sp->thickness = 0.044;
   sp->box_half_width = 2.25;
   sp->cross_layer_factor = 1e4 / (256.0 * 256.0);
-  sp->tracers[0] = 8; sp->tracers[1] = 8; sp->tracers[2] = 16;
+  sp->tracers[0] = 8;
+  sp->tracers[1] = 8;
+  sp->tracers[2] = 16;
   sp->tracer_top = 3.0;
 }
 
@@ -124,21 +126,26 @@ int ibv_split_link(const double *a, const double *b, double R, double ds, double
 
 /* One leaflet link of layer c between grid vertices ia, ib (global indices),
  * split if long. */
-static void add_leaflet_link(builder *b, const ibv_link *link, long ia, long ib, double ds, int layers,
-                             int radial, int layer) {
+static void add_leaflet_link(builder *b, const ibv_link *link, long ia, long ib, double ds, int layers, int radial,
+                             int layer) {
   if (b->fail) return;
-  if (link->law != IBV_LINK_EXP && link->law != IBV_LINK_LINEAR) { b->fail = 2; return; }
+  if (link->law != IBV_LINK_EXP && link->law != IBV_LINK_LINEAR) {
+    b->fail = 2;
+    return;
+  }
   double a[3], bb[3];
   memcpy(a, b->s->X + 3 * ia, sizeof a);
   memcpy(bb, b->s->X + 3 * ib, sizeof bb);
   double L = dist3(a, bb), R = link->p2, R_sub;
   int nmax = (int)floor(L / ds) + 1;
   double *mid = malloc(sizeof(double) * 3 * (size_t)nmax);
-  if (!mid) { b->fail = 1; return; }
+  if (!mid) {
+    b->fail = 1;
+    return;
+  }
   int n = ibv_split_link(a, bb, R, ds, mid, &R_sub);
   int kind = radial ? IBV_KIND_LEAFLET_RADIAL : IBV_KIND_LEAFLET_CIRC;
-  int law = link->law == IBV_LINK_LINEAR ? IBV_SPRING_LINEAR : radial ? IBV_SPRING_EXP_RADIAL
-                                                                     : IBV_SPRING_EXP_CIRC;
+  int law = link->law == IBV_LINK_LINEAR ? IBV_SPRING_LINEAR : radial ? IBV_SPRING_EXP_RADIAL : IBV_SPRING_EXP_CIRC;
   /* collagen: kappa is a force and does not scale with length; linear:
      tension kappa E = kappa_w (L - R) needs kappa_w = kappa / R */
   double kappa = link->law == IBV_LINK_LINEAR ? link->p1 / R_sub / layers : link->p1 / layers;
@@ -172,7 +179,12 @@ static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals
   double k_target = tension_base * (8.0 / N) * (192.0 / N) / layers;
   unsigned char *held = malloc((size_t)N * K);
   double *px = malloc(sizeof(double) * N), *py = malloc(sizeof(double) * N);
-  if (!held || !px || !py) { free(held); free(px); free(py); return b->fail = 1; }
+  if (!held || !px || !py) {
+    free(held);
+    free(px);
+    free(py);
+    return b->fail = 1;
+  }
   for (int j = 0; j < N; j++) {
     double th = 2 * IBV_PI * j / N;
     px[j] = (r + 4 * ds) * cos(th);
@@ -197,14 +209,19 @@ static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals
     for (int k = 0; k < K; k++)
       for (int j = 0; j < N; j++) {
         int i = ibv_pt(lf, j, k), ie = ibv_pt(lf, j + 1, k);
-        if (!(held[i] && held[ie])) add_leaflet_link(b, &lf->circ[i], grid_base[c] + i, grid_base[c] + ie, ds, layers, 0, c);
+        if (!(held[i] && held[ie]))
+          add_leaflet_link(b, &lf->circ[i], grid_base[c] + i, grid_base[c] + ie, ds, layers, 0, c);
         if (k < K - 1) {
           int in = ibv_pt(lf, j, k + 1);
-          if (!(held[i] && held[in])) add_leaflet_link(b, &lf->radial[i], grid_base[c] + i, grid_base[c] + in, ds, layers, 1, c);
+          if (!(held[i] && held[in]))
+            add_leaflet_link(b, &lf->radial[i], grid_base[c] + i, grid_base[c] + in, ds, layers, 1, c);
         }
       }
     for (int i = 0; i < N * K; i++)
-      if (held[i]) { add_target(b, grid_base[c] + i, k_target); parts->targets_per_layer[c]++; }
+      if (held[i]) {
+        add_target(b, grid_base[c] + i, k_target);
+        parts->targets_per_layer[c]++;
+      }
     /* 3. polar partition */
     double z = -c * ds;
     int rings = (int)floor((Lb - r) / ds);
@@ -223,14 +240,20 @@ static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals
       }
     if (c == 0 && rings > 0 && !b->fail) {
       parts->meter = malloc(sizeof(int) * (size_t)N);
-      if (!parts->meter) { b->fail = 1; break; }
+      if (!parts->meter) {
+        b->fail = 1;
+        break;
+      }
       parts->nmeter = (size_t)N;
       for (int j = 0; j < N; j++) parts->meter[j] = (int)(pbase + j);
     }
     /* 4. Cartesian partition */
     int nx = (int)ceil(2 * Lb / ds);
     long *idx = malloc(sizeof(long) * (size_t)nx * nx);
-    if (!idx) { b->fail = 1; break; }
+    if (!idx) {
+      b->fail = 1;
+      break;
+    }
     for (int iy = 0; iy < nx; iy++)
       for (int ix = 0; ix < nx; ix++) {
         double x[3] = {-Lb + ds / 2 + ix * ds, -Lb + ds / 2 + iy * ds, z};
@@ -252,21 +275,23 @@ static int build_layers(builder *b, const ibv_leaflet *lf, const double *normals
       }
     free(idx);
   }
-  free(held); free(px); free(py);
+  free(held);
+  free(px);
+  free(py);
   return b->fail;
 }
 
-int ibv_valve_structure_build(ibv_structure *s, ibv_valve_parts *parts, const ibv_leaflet *open,
-                              double tension_base, const ibv_valve_structure_params *sp,
-                              ibv_err *err) {
+int ibv_valve_structure_build(ibv_structure *s, ibv_valve_parts *parts, const ibv_leaflet *open, double tension_base,
+                              const ibv_valve_structure_params *sp, ibv_err *err) {
   memset(s, 0, sizeof *s);
   memset(parts, 0, sizeof *parts);
   if (sp->layers < 2 || sp->layers > 3)
     return ibv_fail(err, IBV_EINPUT, "structure: layers = %d: expected 2 or 3", sp->layers);
   if (!(sp->thickness > 0) || !(sp->box_half_width > open->radius) || !(sp->cross_layer_factor > 0) ||
       !(tension_base > 0))
-    return ibv_fail(err, IBV_EINPUT, "structure: need thickness > 0, box_half_width > radius, "
-                                     "cross_layer_factor > 0 and tension_base > 0");
+    return ibv_fail(err, IBV_EINPUT,
+                    "structure: need thickness > 0, box_half_width > radius, "
+                    "cross_layer_factor > 0 and tension_base > 0");
   for (int d = 0; d < 3; d++)
     if (sp->tracers[d] < 0) return ibv_fail(err, IBV_EINPUT, "structure: tracer counts must be >= 0");
   int N = open->N, K = open->K, layers = sp->layers;
@@ -327,8 +352,9 @@ int ibv_valve_structure_build(ibv_structure *s, ibv_valve_parts *parts, const ib
     int law_missing = b.fail == 2;
     ibv_structure_free(s);
     ibv_valve_parts_free(parts);
-    return law_missing ? ibv_fail(err, IBV_EINPUT, "structure: a leaflet link has no collagen law "
-                                                   "(build from the open configuration of the reference)")
+    return law_missing ? ibv_fail(err, IBV_EINPUT,
+                                  "structure: a leaflet link has no collagen law "
+                                  "(build from the open configuration of the reference)")
                        : ibv_fail(err, IBV_ENOMEM, "structure: out of memory");
   }
   return IBV_OK;

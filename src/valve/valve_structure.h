@@ -67,16 +67,20 @@
 
 /* What a spring is (for counts and plots; the solver needs only its law). */
 enum {
-  IBV_KIND_LEAFLET_CIRC = 0, IBV_KIND_LEAFLET_RADIAL = 1, IBV_KIND_CROSS_LAYER = 2,
-  IBV_KIND_PARTITION = 3, IBV_KIND_CYLINDER = 4, IBV_KIND_COUNT = 5
+  IBV_KIND_LEAFLET_CIRC = 0,
+  IBV_KIND_LEAFLET_RADIAL = 1,
+  IBV_KIND_CROSS_LAYER = 2,
+  IBV_KIND_PARTITION = 3,
+  IBV_KIND_CYLINDER = 4,
+  IBV_KIND_COUNT = 5
 };
 
 /* Vertex group ids: layer c = 0, 1, 2 of each part adds c. */
 enum {
-  IBV_GROUP_LEAFLET = 1,     /* 1, 2, 3: leaflet grid points of layer 1, 2, 3 */
-  IBV_GROUP_SPLIT = 11,      /* 11, 12, 13: vertices made by spring splitting */
-  IBV_GROUP_POLAR = 21,      /* 21, 22, 23: polar partition */
-  IBV_GROUP_CARTESIAN = 31,  /* 31, 32, 33: Cartesian partition */
+  IBV_GROUP_LEAFLET = 1,    /* 1, 2, 3: leaflet grid points of layer 1, 2, 3 */
+  IBV_GROUP_SPLIT = 11,     /* 11, 12, 13: vertices made by spring splitting */
+  IBV_GROUP_POLAR = 21,     /* 21, 22, 23: polar partition */
+  IBV_GROUP_CARTESIAN = 31, /* 31, 32, 33: Cartesian partition */
   IBV_GROUP_CYLINDER = 40,
   IBV_GROUP_TRACER = 50
 };
@@ -94,13 +98,13 @@ void ibv_valve_structure_params_default(ibv_valve_structure_params *sp);
 
 /* The valve's labels of its immersed structure s, and the report counts. */
 typedef struct ibv_valve_parts {
-  size_t n;          /* vertices (= s.n) */
-  int *group;        /* n group ids (IBV_GROUP_*) */
-  size_t ns;         /* springs (= s.ns) */
-  int *kind;         /* ns spring kinds (IBV_KIND_*) */
-  size_t nmeter;     /* vertices of the flow-meter polygon */
-  int *meter;        /* nmeter vertex indices, in order around the ring */
-  double layer_spacing;  /* d, cm */
+  size_t n;             /* vertices (= s.n) */
+  int *group;           /* n group ids (IBV_GROUP_*) */
+  size_t ns;            /* springs (= s.ns) */
+  int *kind;            /* ns spring kinds (IBV_KIND_*) */
+  size_t nmeter;        /* vertices of the flow-meter polygon */
+  int *meter;           /* nmeter vertex indices, in order around the ring */
+  double layer_spacing; /* d, cm */
   /* counts for the report (not stored in the file) */
   long targets_per_layer[3], split_per_layer[3], leaflet_springs[3][2];
   long springs_per_kind[IBV_KIND_COUNT];
@@ -110,9 +114,8 @@ typedef struct ibv_valve_parts {
  * tension_base in dyn; the rates of the exponential springs are those of the
  * open configuration's links. Every spring has ends[2e] < ends[2e+1]. On
  * failure s and parts hold nothing that needs freeing. */
-int ibv_valve_structure_build(ibv_structure *s, ibv_valve_parts *parts, const ibv_leaflet *open,
-                              double tension_base, const ibv_valve_structure_params *sp,
-                              ibv_err *err);
+int ibv_valve_structure_build(ibv_structure *s, ibv_valve_parts *parts, const ibv_leaflet *open, double tension_base,
+                              const ibv_valve_structure_params *sp, ibv_err *err);
 
 /* Free the arrays of parts and zero the record. */
 void ibv_valve_parts_free(ibv_valve_parts *parts);

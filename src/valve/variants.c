@@ -12,8 +12,8 @@ const ibv_geometry_variant ibv_geometry_variants[] = {
     {NULL, 0, 0, 0, 0, 0},
 };
 
-int ibv_geometry_variant_apply(ibv_loaded_params *p, const char *name, double *tune_free_edge,
-                               double *tune_height, ibv_err *err) {
+int ibv_geometry_variant_apply(ibv_loaded_params *p, const char *name, double *tune_free_edge, double *tune_height,
+                               ibv_err *err) {
   for (const ibv_geometry_variant *g = ibv_geometry_variants; g->name; g++)
     if (!strcmp(g->name, name)) {
       p->a_annulus = g->a_annulus;
@@ -25,5 +25,6 @@ int ibv_geometry_variant_apply(ibv_loaded_params *p, const char *name, double *t
     }
   return ibv_fail(err, IBV_EINPUT,
                   "geometry variant '%s': expected one of standard, minus2mm_free_edge, plus2mm_free_edge, "
-                  "minus2mm_height, plus2mm_height", name);
+                  "minus2mm_height, plus2mm_height",
+                  name);
 }

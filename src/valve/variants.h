@@ -23,6 +23,6 @@ typedef struct ibv_geometry_variant {
 
 extern const ibv_geometry_variant ibv_geometry_variants[]; /* terminated by name = NULL */
 
-int ibv_geometry_variant_apply(ibv_loaded_params *p, const char *name, double *tune_free_edge,
-                               double *tune_height, ibv_err *err);
+int ibv_geometry_variant_apply(ibv_loaded_params *p, const char *name, double *tune_free_edge, double *tune_height,
+                               ibv_err *err);
 #endif
