@@ -257,3 +257,48 @@ int ibv_shape_sheet(ibv_structure *s, double x0, double y0, int nx, int ny, doub
       }
   return IBV_OK;
 }
+
+int ibv_shape_line(ibv_structure *s, const ibv_line_params *p, ibv_err *err) {
+  if (p->n < 2 || p->layers < 1)
+    return ibv_fail(err, IBV_EINPUT, "line: n = %d, layers = %d, expected n >= 2, layers >= 1", p->n, p->layers);
+  double tx = p->to[0] - p->from[0], ty = p->to[1] - p->from[1], len = hypot(tx, ty);
+  if (!(len > 0)) return ibv_fail(err, IBV_EINPUT, "line: 'from' and 'to' coincide");
+  if (!(p->modulus >= 0) || !(p->bend_modulus >= 0) || !(p->kt >= 0))
+    return ibv_fail(err, IBV_EINPUT, "line: moduli and kt must be >= 0");
+  tx /= len;
+  ty /= len;
+  const size_t n = (size_t)p->n, L = (size_t)p->layers;
+  size_t per = (n - 1) + (p->bend_modulus > 0 ? n - 2 : 0);
+  size_t nc = p->clamp < 0 || (size_t)p->clamp > n ? n : (size_t)p->clamp;
+  int st = ibv_structure_alloc(s, n * L, per * L, nc * L, err);
+  if (st) return st;
+  size_t q = 0, t = 0;
+  for (size_t l = 0; l < L; l++) {
+    for (size_t i = 0; i < n; i++) {
+      double f = (double)i / (double)(n - 1), *x = s->X + 3 * (l * n + i);
+      x[0] = p->from[0] + f * len * tx - (double)l * p->offset * ty;
+      x[1] = p->from[1] + f * len * ty + (double)l * p->offset * tx;
+      x[2] = p->from[2];
+    }
+    for (int hop = 1; hop <= 2; hop++) {
+      double mod = hop == 1 ? p->modulus : p->bend_modulus;
+      if (hop == 2 && !(p->bend_modulus > 0)) break;
+      for (size_t i = 0; i + (size_t)hop < n; i++, q++) {
+        size_t a = l * n + i, b = a + (size_t)hop;
+        double R = hypot(s->X[3 * b] - s->X[3 * a], s->X[3 * b + 1] - s->X[3 * a + 1]);
+        s->ends[2 * q] = (int)a;
+        s->ends[2 * q + 1] = (int)b;
+        s->law[q] = IBV_SPRING_LINEAR;
+        s->rest[q] = R;
+        s->kappa[q] = mod / R;
+      }
+    }
+    for (size_t i = 0; i < nc; i++, t++) {
+      size_t a = l * n + i;
+      s->tindex[t] = (int)a;
+      s->tkappa[t] = p->kt;
+      for (int c = 0; c < 3; c++) s->tX[3 * t + c] = s->X[3 * a + c];
+    }
+  }
+  return IBV_OK;
+}

@@ -61,6 +61,26 @@ typedef struct ibv_curve_params {
 
 int ibv_shape_curve(ibv_structure *s, const ibv_curve_params *p, ibv_err *err);
 
+/* An open filament (a 2-D line for a z-slab): n >= 2 markers per layer, evenly from `from` to
+ * `to` in the plane z = from[2], repeated in `layers` layers, layer l shifted by l * offset
+ * along the normal (-t_y, t_x) of the direction t; marker (l, i) = l n + i. Springs (law 0,
+ * rest length the initial length R, so the initial shape is stress-free) join (i, i + 1) with
+ * kappa = modulus / R and, when bend_modulus > 0, (i, i + 2) with bend_modulus / R (a chain's
+ * resistance to bending). Markers i < clamp (clamp < 0: all) are target points at their
+ * initial positions with stiffness kt. Moduli and kt are per marker and spring as given: the
+ * caller applies the slab depth and any division among layers. */
+typedef struct ibv_line_params {
+  double from[3], to[3]; /* end points, cm (z of `to` is ignored) */
+  int n, layers;         /* markers per layer (>= 2), layers (>= 1) */
+  double offset;         /* cm between layers */
+  double modulus;        /* dyn (kappa R), >= 0 */
+  double bend_modulus;   /* dyn, >= 0 */
+  int clamp;             /* markers tied from the start of each layer (-1: all) */
+  double kt;             /* target stiffness, dyn/cm */
+} ibv_line_params;
+
+int ibv_shape_line(ibv_structure *s, const ibv_line_params *p, ibv_err *err);
+
 /* Perimeter of the closed polygon of n markers X (n x 3) in their order. */
 double ibv_shape_perimeter(const double *X, int n);
 

@@ -4,6 +4,7 @@
  *   ibvalve design [SCENE] [options]   design the valve of a scene (default: the
  *                                      paper's standard valve at N = 192)
  *   ibvalve fsi [SCENE] [options]      run the valve in fluid
+ *   ibvalve run SCENE [options]        a general IB scene (scenes/, cardio/ibscene.h)
  *
  * Exit status: 0 success, 1 run-time failure (solver, I/O, plotting),
  * 2 bad input (nothing is written). */
@@ -24,6 +25,7 @@ static void usage_main(FILE *out) {
           "            the HDF5 design file, a PNG view and (optionally) figure data\n"
           "  fsi       run the valve in fluid: Navier-Stokes, immersed boundary, Windkessel and\n"
           "            ventricular pressure over cardiac cycles\n"
+          "  run       a general immersed-boundary scene (the teaching scenes of scenes/)\n"
           "  analyze   per-beat pressures, volumes and valve events of a run's _bc.dat\n"
           "  help      this text; `ibvalve COMMAND --help` describes a command's options\n"
           "\n"
@@ -40,6 +42,7 @@ int main(int argc, char **argv) {
   if (!strcmp(argv[1], "design")) return cmd_design(argc - 1, argv + 1);
   if (!strcmp(argv[1], "fsi")) return cmd_fsi(argc - 1, argv + 1);
   if (!strcmp(argv[1], "analyze")) return cmd_analyze(argc - 1, argv + 1);
-  fprintf(stderr, "ibvalve: unknown command '%s' (expected: design, fsi, analyze, help)\n", argv[1]);
+  if (!strcmp(argv[1], "run")) return cmd_run(argc - 1, argv + 1);
+  fprintf(stderr, "ibvalve: unknown command '%s' (expected: design, fsi, run, analyze, help)\n", argv[1]);
   return 2;
 }
