@@ -13,8 +13,8 @@
  * A line of `layers` layers puts layer l (0-based) at l * layer_spacing * h along the normal
  * n = (-t_y, t_x) of its direction t = (to - from)/|to - from|, every stiffness divided by
  * `layers`. Its springs have modulus K = stiffness: kappa_i = K D / (layers R_i), R_i the
- * initial length (the initial shape is stress-free); bend adds the same with the initial
- * lengths of the springs (i, i + 2); targets tie markers to their initial positions with
+ * initial length (the initial shape is stress-free); bend adds springs of modulus bend D /
+ * layers, (i, i + 2) for one layer or a truss between layers (shapes.h ibv_shape_line); targets tie markers to their initial positions with
  * kappa_t = target_stiffness D / layers.
  *
  * Drives. body_force goes to ibv_ib_step as its uniform body force. pressure_jump P on axis a

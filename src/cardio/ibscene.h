@@ -37,8 +37,10 @@
  *              (marker spacing in cells, default 0.5), tension (dyn/cm) or modulus (dyn/cm) with
  *              rest_fraction; 2-D only.
  *   "line"     open filament from `from` to `to`: n or spacing; stiffness (dyn/cm per unit
- *              depth in 2-D; linear springs i, i+1 at their initial length); bend (the same for
- *              springs i, i+2: a chain's resistance to bending); clamp = k ties the first k
+ *              depth in 2-D; linear springs i, i+1 at their initial length); bend (with one
+ *              layer, the same for springs i, i+2, a weak second-order resistance to bending;
+ *              with layers > 1, the modulus of a truss of rungs and diagonals between the
+ *              layers: a beam of thickness (layers-1) layer_spacing h); clamp = k ties the first k
  *              markers to their initial positions with target_stiffness; clamp = -1 ties every
  *              marker (a wall or a membrane held by targets); layers (1 or more copies offset
  *              along the line's normal by layer_spacing cells, each with 1/layers of every

@@ -258,6 +258,16 @@ int ibv_shape_sheet(ibv_structure *s, double x0, double y0, int nx, int ny, doub
   return IBV_OK;
 }
 
+/* Spring q of a line: law 0 from a to b at its initial length R, kappa = modulus / R. */
+static void line_spring(ibv_structure *s, size_t q, size_t a, size_t b, double modulus) {
+  double R = hypot(s->X[3 * b] - s->X[3 * a], s->X[3 * b + 1] - s->X[3 * a + 1]);
+  s->ends[2 * q] = (int)a;
+  s->ends[2 * q + 1] = (int)b;
+  s->law[q] = IBV_SPRING_LINEAR;
+  s->rest[q] = R;
+  s->kappa[q] = modulus / R;
+}
+
 int ibv_shape_line(ibv_structure *s, const ibv_line_params *p, ibv_err *err) {
   if (p->n < 2 || p->layers < 1)
     return ibv_fail(err, IBV_EINPUT, "line: n = %d, layers = %d, expected n >= 2, layers >= 1", p->n, p->layers);
@@ -268,9 +278,10 @@ int ibv_shape_line(ibv_structure *s, const ibv_line_params *p, ibv_err *err) {
   tx /= len;
   ty /= len;
   const size_t n = (size_t)p->n, L = (size_t)p->layers;
-  size_t per = (n - 1) + (p->bend_modulus > 0 ? n - 2 : 0);
+  int truss = p->bend_modulus > 0 && L > 1, chain = p->bend_modulus > 0 && L == 1;
+  size_t per = (n - 1) + (chain ? n - 2 : 0), cross = truss ? (L - 1) * (3 * n - 2) : 0;
   size_t nc = p->clamp < 0 || (size_t)p->clamp > n ? n : (size_t)p->clamp;
-  int st = ibv_structure_alloc(s, n * L, per * L, nc * L, err);
+  int st = ibv_structure_alloc(s, n * L, per * L + cross, nc * L, err);
   if (st) return st;
   size_t q = 0, t = 0;
   for (size_t l = 0; l < L; l++) {
@@ -282,16 +293,8 @@ int ibv_shape_line(ibv_structure *s, const ibv_line_params *p, ibv_err *err) {
     }
     for (int hop = 1; hop <= 2; hop++) {
       double mod = hop == 1 ? p->modulus : p->bend_modulus;
-      if (hop == 2 && !(p->bend_modulus > 0)) break;
-      for (size_t i = 0; i + (size_t)hop < n; i++, q++) {
-        size_t a = l * n + i, b = a + (size_t)hop;
-        double R = hypot(s->X[3 * b] - s->X[3 * a], s->X[3 * b + 1] - s->X[3 * a + 1]);
-        s->ends[2 * q] = (int)a;
-        s->ends[2 * q + 1] = (int)b;
-        s->law[q] = IBV_SPRING_LINEAR;
-        s->rest[q] = R;
-        s->kappa[q] = mod / R;
-      }
+      if (hop == 2 && !chain) break;
+      for (size_t i = 0; i + (size_t)hop < n; i++) line_spring(s, q++, l * n + i, l * n + i + (size_t)hop, mod);
     }
     for (size_t i = 0; i < nc; i++, t++) {
       size_t a = l * n + i;
@@ -300,5 +303,15 @@ int ibv_shape_line(ibv_structure *s, const ibv_line_params *p, ibv_err *err) {
       for (int c = 0; c < 3; c++) s->tX[3 * t + c] = s->X[3 * a + c];
     }
   }
+  if (truss) /* rungs and both diagonals of every cell between layers l and l + 1 */
+    for (size_t l = 0; l + 1 < L; l++)
+      for (size_t i = 0; i < n; i++) {
+        size_t a = l * n + i, b = a + n;
+        line_spring(s, q++, a, b, p->bend_modulus);
+        if (i + 1 < n) {
+          line_spring(s, q++, a, b + 1, p->bend_modulus);
+          line_spring(s, q++, a + 1, b, p->bend_modulus);
+        }
+      }
   return IBV_OK;
 }

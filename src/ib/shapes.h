@@ -65,8 +65,12 @@ int ibv_shape_curve(ibv_structure *s, const ibv_curve_params *p, ibv_err *err);
  * `to` in the plane z = from[2], repeated in `layers` layers, layer l shifted by l * offset
  * along the normal (-t_y, t_x) of the direction t; marker (l, i) = l n + i. Springs (law 0,
  * rest length the initial length R, so the initial shape is stress-free) join (i, i + 1) with
- * kappa = modulus / R and, when bend_modulus > 0, (i, i + 2) with bend_modulus / R (a chain's
- * resistance to bending). Markers i < clamp (clamp < 0: all) are target points at their
+ * kappa = modulus / R. When bend_modulus > 0: with one layer, springs (i, i + 2) with
+ * bend_modulus / R (a straight chain's i, i + 2 springs resist bending only at second order in
+ * the angle: a weak, nonlinear stiffness); with several layers, a truss between neighbouring
+ * layers, rungs (l, i)-(l + 1, i) and diagonals (l, i)-(l + 1, i + 1), (l, i + 1)-(l + 1, i),
+ * each with bend_modulus / R: a beam of thickness (layers - 1) offset that resists bending to
+ * first order. Markers i < clamp (clamp < 0: all) are target points at their
  * initial positions with stiffness kt. Moduli and kt are per marker and spring as given: the
  * caller applies the slab depth and any division among layers. */
 typedef struct ibv_line_params {
