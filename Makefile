@@ -7,6 +7,7 @@
 #   make bench      performance table verify/results/bench.tsv
 #   make asan       unit tests under AddressSanitizer + UBSan
 #   make paper      figures, tables and the PDF
+#   make movies     run the teaching scenes of scenes/ and render each as build/movies/NAME.mp4 (opt-in)
 #
 # Layout: every src/LAYER/*.c (base, fluid, ib, valve, cardio) is part of the
 # library; src/prog/*.c is the program; every tests/test_*.c is one Check
@@ -49,7 +50,7 @@ BENCH    = $(patsubst verify/%.c,$(BUILD)/verify/%,$(BENCH_SRC))
 DEPS_OK  = $(BUILD)/.deps-build
 TDEPS_OK = $(BUILD)/.deps-test
 
-.PHONY: all run test verify bench asan paper clean deps
+.PHONY: all run test verify bench asan paper movies clean deps
 all: $(BIN)/ibvalve
 
 deps: $(DEPS_OK)
@@ -107,6 +108,10 @@ asan:
 paper: $(BIN)/ibvalve
 	@sh tools/deps.sh paper
 	@sh paper/make_paper.sh
+
+movies: $(BIN)/ibvalve
+	@sh tools/deps.sh movies
+	@sh tools/movies.sh $(BIN)/ibvalve
 
 clean:
 	rm -rf build build-asan bin verify/results

@@ -72,5 +72,21 @@ st=$?
 if [ "$st" -ne 6 ] || ! grep -q "last good state" "$tmp/blow.txt" || [ ! -s "$tmp/blow_state.h5" ]; then
   echo "FAIL: blow-up: status $st (want 6), output: $(cat "$tmp/blow.txt")"; fails=$((fails+1))
 else echo "ok:   ibvalve fsi with dt far past the stable limit -> 6, state kept"; fi
+# ibvalve run: general IB scenes (cardio/ibscene.h)
+printf 'version = 1;\nbox = { cells = [8, 8]; size = [1.0, 1.0]; };\ntime = { dt = 1e-3; t_end = 0.002; };\nstructure = (\n  { shape = "ellipse"; radius = 0.2; centre = [0.5, 0.5]; tension = 1.0; colour = 2; }\n);\n' > "$tmp/run_key.cfg"
+printf 'version = 1;\nbox = {\n  cells = [8, 8]; size = [1.0, 1.0];\n  boundary = ["periodic", "open"];\n};\n' > "$tmp/run_bnd.cfg"
+printf 'version = 1;\nbox = { cells = [8, 8]; size = [1.0, 2.0]; };\n' > "$tmp/run_h.cfg"
+printf 'version = 1;\nbox = { cells = [16, 16]; size = [1.0, 1.0]; };\ntime = { dt = 1e-3; t_end = 0.003; };\nstructure = ( { shape = "ellipse"; radius = 0.25; centre = [0.5, 0.5]; tension = 1.0; } );\noutput = { prefix = "%s/ok"; trace = ["area", "umax"]; };\n' "$tmp" > "$tmp/run_ok.cfg"
+expect 0 "usage: ibvalve run" run --help
+expect 2 "run_key.cfg:5: unknown key 'colour'" run "$tmp/run_key.cfg"
+expect 2 "run_bnd.cfg:4: box: boundary\[1\]" run "$tmp/run_bnd.cfg"
+expect 2 "run_h.cfg:2: box: size/cells" run "$tmp/run_h.cfg"
+expect 2 "cannot open scene file" run "$tmp/none.cfg"
+expect 2 "stiffness factor -1" run "$tmp/run_ok.cfg" --stiffness -1
+expect 2 "no scene file" run
+expect 0 "done at t = 0.003" run "$tmp/run_ok.cfg"
+if [ "$(grep -vc '^#' "$tmp/ok_trace.tsv")" -ne 4 ]; then
+  echo "FAIL: run: ok_trace.tsv should have 4 rows (t = 0 and 3 steps)"; fails=$((fails+1))
+else echo "ok:   ibvalve run writes one trace row a step"; fi
 [ "$fails" -eq 0 ] || { echo "cli: $fails failures"; exit 1; }
 echo "cli: all passed"

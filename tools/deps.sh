@@ -5,6 +5,7 @@
 #   test   the Check unit-test framework
 #   plot   gnuplot (every figure is drawn with it)
 #   paper  a LaTeX set for `make paper`
+#   movies gnuplot and ffmpeg for `make movies` (opt-in)
 #
 # A package that is missing is installed non-interactively when we run as root
 # (one `apt-get update`, then one `apt-get install`). Otherwise the script stops
@@ -17,7 +18,8 @@ for group in "$@"; do
     test)  pkgs="$pkgs check" ;;
     plot)  pkgs="$pkgs gnuplot-nox" ;;
     paper) pkgs="$pkgs texlive-latex-base texlive-latex-recommended texlive-fonts-recommended gnuplot-nox" ;;
-    *) echo "deps.sh: unknown group '$group' (expected build, test, plot or paper)" >&2; exit 2 ;;
+    movies) pkgs="$pkgs gnuplot-nox ffmpeg" ;;
+    *) echo "deps.sh: unknown group '$group' (expected build, test, plot, paper or movies)" >&2; exit 2 ;;
   esac
 done
 missing=""
