@@ -19,8 +19,9 @@
  *   flap       the clamped flap bends downstream (tip x - x0 >= 2h) and the flux stays between 0
  *              and the unobstructed Poiseuille flux G W^3 / (12 mu) (CI: t_end 1 s);
  *   duct       three layers leak less than one: Q_leak(3) / Q_leak(1) < 1, and both leaks are
- *              below 1e-2 of the Poiseuille flux of the open duct (the flux at t_end; the
- *              membrane has come to rest by then, its displacement rate is reported);
+ *              below 1e-2 of the Poiseuille flux of the open duct (the flux Q at t_end, not
+ *              Q - A dZ/dt: the membrane's slow creep is not subtracted here, as
+ *              grid_artifact_layers.c does);
  *   drive      the body force P/H and the pressure jump P give the same flux at every step to
  *              1e-10 relative (model.md §S5; fluid-bodyforce checks the fields themselves);
  *   valve      scenes/valve.cfg parses as the N = 48, nx = 24 valve of the page; its run at that
