@@ -186,3 +186,7 @@ static int fill_snapshot(hid_t file, const void *ctx, ibv_err *err) {
 int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err) {
   return ibv_h5_write_file(path, fill_snapshot, f, "snapshot", err);
 }
+
+const ibv_fluid *ibv_fsi_fluid(const ibv_fsi *f) { return f->fluid; }
+const ibv_fsi_params *ibv_fsi_params_of(const ibv_fsi *f) { return &f->p; }
+size_t ibv_fsi_markers(const ibv_fsi *f) { return f->s ? f->s->n : 0; }

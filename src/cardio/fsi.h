@@ -20,6 +20,7 @@
 #ifndef IBV_FSI_H
 #define IBV_FSI_H
 #include "cardio/circulation.h"
+#include "fluid/fluid.h"
 #include "ib/structure.h"
 
 typedef struct ibv_fsi_params {
@@ -74,6 +75,11 @@ const double *ibv_fsi_positions(const ibv_fsi *f);
 /* Write /fsi/X (n, 3) and the attributes step, t_s, P_ao_dyn_cm2,
  * P_wk_dyn_cm2, Q_ml_s into path (temporary name, then renamed). */
 int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err);
+
+/* For writers of output (frames.h): the run's fluid, its parameters and marker count. */
+const ibv_fluid *ibv_fsi_fluid(const ibv_fsi *f);
+const ibv_fsi_params *ibv_fsi_params_of(const ibv_fsi *f);
+size_t ibv_fsi_markers(const ibv_fsi *f);
 
 void ibv_fsi_free(ibv_fsi *f);
 #endif

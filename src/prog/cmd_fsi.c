@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "cardio/frames.h"
 #include "cardio/fsi.h"
 #include "cardio/scene.h"
 #include "commands.h"
@@ -42,6 +43,11 @@ static void usage_fsi(FILE *out) {
           "  --threads N        OpenMP and FFTW threads\n"
           "  --out PREFIX       output prefix (default fsi): PREFIX_bc.dat, PREFIX_state.h5\n"
           "  --output-interval T  seconds between snapshots (default 0.01)\n"
+          "  --frame-interval T   write a frame every T s (default: none): PREFIX_frames.h5 and\n"
+          "                     PREFIX.xdmf (ParaView, VisIt): leaflet mesh, slices x = 0 and z = 0\n"
+          "  --field-interval T   also the whole 3-D velocity and pressure every T s (a multiple of\n"
+          "                     the frame interval; default: none)\n"
+          "  --frame-scaffold   also the partition and scaffold vertices as points in each frame\n"
           "  -q, --quiet        no progress lines\n"
           "  -h, --help         this text\n"
           "\n"
@@ -54,15 +60,22 @@ int cmd_fsi(int argc, char **argv) {
   const char *opt_structure = NULL, *opt_out = NULL, *opt_load = NULL, *opt_kernel = NULL;
   double v, opt_nx = 0, opt_dt = 0, opt_t_end = -1, opt_threads = 0, opt_interval = 0;
   int quiet = 0;
+  ibv_frames_params frp; /* frames.h: off unless --frame-interval or --field-interval */
+  ibv_frames_params_default(&frp);
+  frp.frame_interval = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
     int takes = !strcmp(a, "--structure") || !strcmp(a, "--nx") || !strcmp(a, "--dt") || !strcmp(a, "--t-end") ||
                 !strcmp(a, "--load") || !strcmp(a, "--kernel") || !strcmp(a, "--threads") || !strcmp(a, "--out") ||
-                !strcmp(a, "--output-interval");
+                !strcmp(a, "--output-interval") || !strcmp(a, "--frame-interval") || !strcmp(a, "--field-interval");
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
       usage_fsi(stdout);
       return 0;
+    }
+    if (!strcmp(a, "--frame-scaffold")) {
+      frp.scaffold = 1;
+      continue;
     }
     if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
       quiet = 1;
@@ -93,6 +106,13 @@ int cmd_fsi(int argc, char **argv) {
       if (arg_number("fsi", a, val, &opt_t_end)) return 2;
     } else if (!strcmp(a, "--output-interval")) {
       if (arg_number("fsi", a, val, &opt_interval)) return 2;
+    } else if (!strcmp(a, "--frame-interval") || !strcmp(a, "--field-interval")) {
+      if (arg_number("fsi", a, val, &v)) return 2;
+      if (!(v > 0)) {
+        fprintf(stderr, "ibvalve fsi: command line: %s '%s': expected a time > 0 (s)\n", a, val);
+        return 2;
+      }
+      *(!strcmp(a, "--frame-interval") ? &frp.frame_interval : &frp.field_interval) = v;
     } else if (a[0] == '-') {
       fprintf(stderr, "ibvalve fsi: command line: unknown option '%s' (see ibvalve fsi --help)\n", a);
       return 2;
@@ -142,12 +162,24 @@ int cmd_fsi(int argc, char **argv) {
     ibv_structure_free(&s);
     return rc == IBV_EINPUT ? 2 : 1;
   }
+  ibv_frames *frames = NULL;
+  if (frp.frame_interval == 0 && frp.field_interval > 0) frp.frame_interval = frp.field_interval;
+  if (frp.frame_interval > 0) {
+    frp.design_path = have_structure ? sc.fsi_structure : NULL;
+    if ((rc = ibv_frames_create(&frames, sc.fsi_output, &frp, f, &err))) {
+      fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
+      ibv_fsi_free(f);
+      ibv_structure_free(&s);
+      return rc == IBV_EINPUT ? 2 : 1;
+    }
+  }
   char bc_path[600], state_path[600];
   snprintf(bc_path, sizeof bc_path, "%s_bc.dat", sc.fsi_output);
   snprintf(state_path, sizeof state_path, "%s_state.h5", sc.fsi_output);
   FILE *bc = fopen(bc_path, "w");
   if (!bc) {
     fprintf(stderr, "ibvalve fsi: %s: %s\n", bc_path, strerror(errno));
+    ibv_frames_free(frames);
     ibv_fsi_free(f);
     ibv_structure_free(&s);
     return 1;
@@ -163,12 +195,14 @@ int cmd_fsi(int argc, char **argv) {
   double t0 = ibv_wall();
   int status = 0;
   rc = ibv_fsi_write_snapshot(f, state_path, &err);
+  if (!rc && frames) rc = ibv_frames_write(frames, f, &err);
   for (long n = 0; !rc && n < steps; n++) {
     rc = ibv_fsi_step(f, &err);
     if (rc) break;
     ibv_fsi_state st;
     ibv_fsi_state_get(f, &st);
     fprintf(bc, "%.8f %.6f %.6f %.6f %.6f\n", st.t, st.P_ao / IBV_MMHG, st.Q, st.P_wk / IBV_MMHG, st.P_lv / IBV_MMHG);
+    if (frames && (rc = ibv_frames_write(frames, f, &err))) break;
     if ((n + 1) % per_output == 0 || n + 1 == steps) {
       fflush(bc);
       rc = ibv_fsi_write_snapshot(f, state_path, &err);
@@ -189,6 +223,7 @@ int cmd_fsi(int argc, char **argv) {
   } else if (!quiet) {
     fprintf(stderr, "ibvalve fsi: done in %.1f s; wrote %s and %s\n", ibv_wall() - t0, bc_path, state_path);
   }
+  ibv_frames_free(frames);
   ibv_fsi_free(f);
   ibv_structure_free(&s);
   return status;

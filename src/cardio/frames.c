@@ -1,0 +1,652 @@
+/* frames.c -- the frames file and its XDMF description (frames.h). */
+#include "cardio/frames.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/h5util.h"
+#include "ib/forces.h"
+#include "valve/valve_structure.h"
+
+typedef struct frame_rec {
+  long step;
+  double t;
+  int field;
+} frame_rec;
+
+struct ibv_frames {
+  ibv_frames_params p;
+  char h5_path[600], xdmf_path[600], h5_name[600]; /* h5_name: as the XDMF names it */
+  hid_t file;
+  ibv_grid g;
+  long per_frame, per_field; /* steps; per_field 0: no fields */
+  /* leaflet mesh (nv = 0: no structure) */
+  int N, K;
+  size_t nv, nq, nscaf;
+  int *vertex;     /* nv structure vertices */
+  int *mesh_of;    /* n structure vertices -> mesh vertex or -1 */
+  int *scaf;       /* nscaf structure vertices */
+  ibv_structure s; /* springs and initial positions, from the design file */
+  int *kind;       /* s.ns spring kinds */
+  double *buf;     /* work: the largest frame array */
+  float *fbuf;     /* work: the 3-D field */
+  frame_rec *rec;
+  long nrec, caprec;
+};
+
+void ibv_frames_params_default(ibv_frames_params *p) {
+  memset(p, 0, sizeof *p);
+  p->frame_interval = 0.01;
+}
+
+long ibv_frames_count(const ibv_frames *fr) { return fr->nrec; }
+
+void ibv_frames_free(ibv_frames *fr) {
+  if (!fr) return;
+  if (fr->file >= 0) {
+    ibv_h5_quiet q;
+    ibv_h5_quiet_begin(&q);
+    H5Fclose(fr->file);
+    ibv_h5_quiet_end(&q);
+  }
+  free(fr->vertex);
+  free(fr->mesh_of);
+  free(fr->scaf);
+  free(fr->kind);
+  free(fr->buf);
+  free(fr->fbuf);
+  free(fr->rec);
+  ibv_structure_free(&fr->s);
+  free(fr);
+}
+
+/* ---- sampling the staggered fields ------------------------------------------------- */
+
+static double at(const ibv_fluid *fl, int c, int i, int j, int k) {
+  const ibv_grid *g = ibv_fluid_grid(fl);
+  int idx[3] = {i, j, k};
+  for (int a = 0; a < 3; a++) {
+    int m = ibv_grid_count(g, c, a);
+    if (g->periodic[a])
+      idx[a] = ((idx[a] % m) + m) % m;
+    else if (idx[a] < 0)
+      idx[a] = 0;
+    else if (idx[a] >= m)
+      idx[a] = m - 1;
+  }
+  const double *u = c == IBV_CELL ? ibv_fluid_pressure((ibv_fluid *)fl) : ibv_fluid_velocity((ibv_fluid *)fl, c);
+  return u[ibv_grid_index(g, c, idx[0], idx[1], idx[2])];
+}
+
+/* The value at the cell centre idx of the axes b != a, before interpolation along a: a
+ * face-centred component is the mean of the cell's two faces. */
+static double centred(const ibv_fluid *fl, int c, int a, const int idx[3]) {
+  int b = c != IBV_CELL && c != a ? c : -1;
+  if (b < 0) return at(fl, c, idx[0], idx[1], idx[2]);
+  int up[3] = {idx[0], idx[1], idx[2]};
+  up[b]++;
+  return 0.5 * (at(fl, c, idx[0], idx[1], idx[2]) + at(fl, c, up[0], up[1], up[2]));
+}
+
+double ibv_frames_sample(const ibv_fluid *fl, int c, int a, double s, const int idx[3]) {
+  const ibv_grid *g = ibv_fluid_grid(fl);
+  int m = ibv_grid_count(g, c, a);
+  double f = (s - g->lo[a]) / g->h; /* the meter's arithmetic for w along z (fluid.c) */
+  if (c != a) f -= 0.5;
+  int i0 = (int)floor(f);
+  if (!g->periodic[a]) { /* clamp to the stored points (the planes we use lie inside) */
+    if (i0 < 0) i0 = 0;
+    if (i0 > m - 2) i0 = m - 2;
+  }
+  double th = f - i0;
+  if (!g->periodic[a]) th = th < 0 ? 0 : th > 1 ? 1 : th;
+  int p0[3] = {idx[0], idx[1], idx[2]}, p1[3] = {idx[0], idx[1], idx[2]};
+  p0[a] = i0;
+  p1[a] = i0 + 1;
+  return (1 - th) * centred(fl, c, a, p0) + th * centred(fl, c, a, p1);
+}
+
+/* ---- the design file: leaflet mesh and scaffold ------------------------------------- */
+
+static int read_int_attr(hid_t loc, const char *obj, const char *name, int *v) {
+  hid_t a = H5Aopen_by_name(loc, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) return -1;
+  herr_t st = H5Aread(a, H5T_NATIVE_INT, v);
+  H5Aclose(a);
+  return st < 0 ? -1 : 0;
+}
+
+static int read_design(ibv_frames *fr, size_t n_run, ibv_err *err) {
+  const char *path = fr->p.design_path;
+  int rc = ibv_structure_read(path, &fr->s, err);
+  if (rc) return rc;
+  if (fr->s.n != n_run)
+    return ibv_fail(err, IBV_EINPUT, "frames: %s: /structure has %zu vertices, the run has %zu", path, fr->s.n, n_run);
+  ibv_h5_quiet q;
+  ibv_h5_quiet_begin(&q);
+  hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  int *group = NULL;
+  hsize_t dims[1] = {0}, kd[1] = {0};
+  int bad = file < 0;
+  if (!bad) bad = read_int_attr(file, "loaded", "N", &fr->N) || read_int_attr(file, "loaded", "K", &fr->K);
+  if (!bad) group = ibv_h5_read_dataset(file, "structure/group", H5T_NATIVE_INT, sizeof(int), 1, dims);
+  if (!bad && group) fr->kind = ibv_h5_read_dataset(file, "structure/springs/kind", H5T_NATIVE_INT, sizeof(int), 1, kd);
+  if (file >= 0) H5Fclose(file);
+  ibv_h5_quiet_end(&q);
+  if (bad || !group || !fr->kind || dims[0] != fr->s.n || kd[0] != fr->s.ns) {
+    free(group);
+    return ibv_fail(err, IBV_EINPUT,
+                    "frames: %s: expected a valve design file (/loaded attributes N, K; /structure/group (%zu) and "
+                    "/structure/springs/kind (%zu), h5io.h)",
+                    path, fr->s.n, fr->s.ns);
+  }
+  size_t nk = (size_t)fr->N * (size_t)fr->K;
+  fr->nv = 3 * nk;
+  fr->nq = 3 * (size_t)fr->N * (size_t)(fr->K - 1);
+  fr->vertex = malloc(fr->nv * sizeof *fr->vertex);
+  fr->mesh_of = malloc(fr->s.n * sizeof *fr->mesh_of);
+  fr->scaf = malloc((fr->s.n ? fr->s.n : 1) * sizeof *fr->scaf);
+  if (!fr->vertex || !fr->mesh_of || !fr->scaf) {
+    free(group);
+    return ibv_fail(err, IBV_ENOMEM, "frames: out of memory");
+  }
+  size_t cnt[3] = {0, 0, 0};
+  for (size_t v = 0; v < fr->s.n; v++) {
+    fr->mesh_of[v] = -1;
+    int gid = group[v];
+    if (gid >= IBV_GROUP_LEAFLET && gid < IBV_GROUP_LEAFLET + 3) {
+      int c = gid - IBV_GROUP_LEAFLET;
+      if (cnt[c] < nk) {
+        size_t m = (size_t)c * nk + cnt[c];
+        fr->vertex[m] = (int)v;
+        fr->mesh_of[v] = (int)m;
+      }
+      cnt[c]++;
+    }
+    if ((gid >= IBV_GROUP_POLAR && gid < IBV_GROUP_POLAR + 3) ||
+        (gid >= IBV_GROUP_CARTESIAN && gid < IBV_GROUP_CARTESIAN + 3) || gid == IBV_GROUP_CYLINDER)
+      fr->scaf[fr->nscaf++] = (int)v;
+  }
+  free(group);
+  for (int c = 0; c < 3; c++)
+    if (cnt[c] != nk)
+      return ibv_fail(err, IBV_EINPUT, "frames: %s: layer %d has %zu leaflet grid points, expected N K = %zu", path, c,
+                      cnt[c], nk);
+  if (!fr->p.scaffold) fr->nscaf = 0;
+  return IBV_OK;
+}
+
+/* ---- /mesh -------------------------------------------------------------------------- */
+
+static int write_ints(hid_t g, const char *name, int rank, hsize_t d0, hsize_t d1, const int *v) {
+  hsize_t dims[2] = {d0, d1};
+  return ibv_h5_write_dataset(g, name, H5T_NATIVE_INT, rank, dims, v);
+}
+
+/* The cell corners and quadrilaterals of the plane slicing axis a at 0: the two other
+ * axes b0 < b1, n1 outer. */
+static int write_slice_mesh(hid_t m, const char *name, const ibv_grid *g, int a) {
+  int b0 = a == 0 ? 1 : 0, b1 = a == 2 ? 1 : 2;
+  int n0 = g->n[b0], n1 = g->n[b1];
+  size_t np = (size_t)(n0 + 1) * (size_t)(n1 + 1), nc = (size_t)n0 * (size_t)n1;
+  double *xyz = malloc(np * 3 * sizeof *xyz);
+  int *quad = malloc(nc * 4 * sizeof *quad);
+  int fail = !xyz || !quad;
+  if (!fail) {
+    for (int q = 0; q <= n1; q++)
+      for (int p = 0; p <= n0; p++) {
+        double *x = xyz + 3 * ((size_t)q * (size_t)(n0 + 1) + (size_t)p);
+        x[a] = 0;
+        x[b0] = g->lo[b0] + p * g->h;
+        x[b1] = g->lo[b1] + q * g->h;
+      }
+    for (int q = 0; q < n1; q++)
+      for (int p = 0; p < n0; p++) {
+        int *c = quad + 4 * ((size_t)q * (size_t)n0 + (size_t)p), w = n0 + 1;
+        c[0] = q * w + p;
+        c[1] = q * w + p + 1;
+        c[2] = (q + 1) * w + p + 1;
+        c[3] = (q + 1) * w + p;
+      }
+    hid_t s = H5Gcreate2(m, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    fail = s < 0;
+    if (!fail) {
+      hsize_t d[2] = {np, 3};
+      fail |= ibv_h5_write_dataset(s, "XYZ", H5T_NATIVE_DOUBLE, 2, d, xyz);
+      fail |= write_ints(s, "quads", 2, nc, 4, quad);
+      H5Gclose(s);
+    }
+  }
+  free(xyz);
+  free(quad);
+  return fail ? -1 : 0;
+}
+
+static int write_mesh(ibv_frames *fr) {
+  hid_t m = H5Gcreate2(fr->file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (m < 0) return -1;
+  int fail = write_slice_mesh(m, "slice_x0", &fr->g, 0) || write_slice_mesh(m, "slice_z0", &fr->g, 2);
+  if (!fail && fr->nv) {
+    hid_t l = H5Gcreate2(m, "leaflet", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    int *iv = malloc(4 * fr->nq * sizeof *iv + fr->nv * sizeof *iv);
+    fail = l < 0 || !iv;
+    if (!fail) {
+      size_t nk = (size_t)fr->N * (size_t)fr->K;
+      for (size_t v = 0; v < fr->nv; v++) iv[v] = (int)(v / nk);
+      fail |= write_ints(l, "vertex", 1, fr->nv, 0, fr->vertex);
+      fail |= write_ints(l, "layer", 1, fr->nv, 0, iv);
+      int N = fr->N, K = fr->K, *c = iv;
+      for (int layer = 0; layer < 3; layer++)
+        for (int k = 0; k + 1 < K; k++)
+          for (int j = 0; j < N; j++, c += 4) {
+            int base = layer * N * K, j1 = (j + 1) % N;
+            c[0] = base + k * N + j;
+            c[1] = base + k * N + j1;
+            c[2] = base + (k + 1) * N + j1;
+            c[3] = base + (k + 1) * N + j;
+          }
+      fail |= write_ints(l, "quads", 2, fr->nq, 4, iv);
+      for (size_t v = 0; v < fr->nv; v++)
+        for (int d = 0; d < 3; d++) fr->buf[3 * v + d] = fr->s.X[3 * (size_t)fr->vertex[v] + (size_t)d];
+      hsize_t d[2] = {fr->nv, 3};
+      fail |= ibv_h5_write_dataset(l, "X0", H5T_NATIVE_DOUBLE, 2, d, fr->buf);
+    }
+    free(iv);
+    if (l >= 0) H5Gclose(l);
+  }
+  if (!fail && fr->nscaf) {
+    hid_t sc = H5Gcreate2(m, "scaffold", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    int *pts = malloc(fr->nscaf * sizeof *pts);
+    fail = sc < 0 || !pts;
+    if (!fail) {
+      for (size_t v = 0; v < fr->nscaf; v++) pts[v] = (int)v;
+      fail |= write_ints(sc, "vertex", 1, fr->nscaf, 0, fr->scaf);
+      fail |= write_ints(sc, "points", 1, fr->nscaf, 0, pts);
+    }
+    free(pts);
+    if (sc >= 0) H5Gclose(sc);
+  }
+  H5Gclose(m);
+  return fail ? -1 : 0;
+}
+
+/* ---- the XDMF ------------------------------------------------------------------------ */
+
+static void item(FILE *o, const char *h5, const char *dims, const char *type, int prec, const char *path) {
+  fprintf(o,
+          "          <DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">%s:%s</DataItem>\n",
+          dims, type, prec, h5, path);
+}
+
+static void attr(FILE *o, const char *h5, const char *name, const char *kind, const char *centre, const char *dims,
+                 int prec, const char *path) {
+  fprintf(o, "        <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"%s\">\n", name, kind, centre);
+  item(o, h5, dims, "Float", prec, path);
+  fprintf(o, "        </Attribute>\n");
+}
+
+/* One temporal collection per part: part 0 leaflets, 1 slice_x0, 2 slice_z0, 3 scaffold,
+ * 4 field (field frames only). */
+static void xdmf_part(FILE *o, const ibv_frames *fr, int part) {
+  static const char *names[5] = {"leaflets", "slice_x0", "slice_z0", "scaffold", "field"};
+  const char *h5 = fr->h5_name;
+  const ibv_grid *g = &fr->g;
+  int nx = g->n[0], ny = g->n[1], nz = g->n[2];
+  char d[128], path[200];
+  fprintf(o, "    <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", names[part]);
+  for (long r = 0; r < fr->nrec; r++) {
+    const frame_rec *fm = &fr->rec[r];
+    if (part == 4 && !fm->field) continue;
+    char fg[64];
+    snprintf(fg, sizeof fg, "/frames/%06ld", r);
+    fprintf(o, "      <Grid Name=\"%s_%06ld\" GridType=\"Uniform\">\n", names[part], r);
+    fprintf(o, "        <Time Value=\"%.9g\"/>\n", fm->t);
+    if (part == 0) {
+      fprintf(o, "        <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%zu\">\n", fr->nq);
+      snprintf(d, sizeof d, "%zu 4", fr->nq);
+      item(o, h5, d, "Int", 4, "/mesh/leaflet/quads");
+      fprintf(o, "        </Topology>\n        <Geometry GeometryType=\"XYZ\">\n");
+      snprintf(d, sizeof d, "%zu 3", fr->nv);
+      snprintf(path, sizeof path, "%s/leaflet/X", fg);
+      item(o, h5, d, "Float", 8, path);
+      fprintf(o, "        </Geometry>\n");
+      snprintf(path, sizeof path, "%s/leaflet/displacement", fg);
+      attr(o, h5, "displacement", "Vector", "Node", d, 8, path);
+      snprintf(d, sizeof d, "%zu", fr->nv);
+      static const char *sc[4] = {"strain_circ", "strain_radial", "tension_circ", "tension_radial"};
+      for (int q = 0; q < 4; q++) {
+        snprintf(path, sizeof path, "%s/leaflet/%s", fg, sc[q]);
+        attr(o, h5, sc[q], "Scalar", "Node", d, 8, path);
+      }
+      fprintf(o, "        <Attribute Name=\"layer\" AttributeType=\"Scalar\" Center=\"Node\">\n");
+      item(o, h5, d, "Int", 4, "/mesh/leaflet/layer");
+      fprintf(o, "        </Attribute>\n");
+    } else if (part == 1 || part == 2) {
+      const char *sl = part == 1 ? "slice_x0" : "slice_z0";
+      int n0 = part == 1 ? ny : nx, n1 = part == 1 ? nz : ny;
+      size_t nc = (size_t)n0 * (size_t)n1, np = (size_t)(n0 + 1) * (size_t)(n1 + 1);
+      fprintf(o, "        <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%zu\">\n", nc);
+      snprintf(d, sizeof d, "%zu 4", nc);
+      snprintf(path, sizeof path, "/mesh/%s/quads", sl);
+      item(o, h5, d, "Int", 4, path);
+      fprintf(o, "        </Topology>\n        <Geometry GeometryType=\"XYZ\">\n");
+      snprintf(d, sizeof d, "%zu 3", np);
+      snprintf(path, sizeof path, "/mesh/%s/XYZ", sl);
+      item(o, h5, d, "Float", 8, path);
+      fprintf(o, "        </Geometry>\n");
+      snprintf(d, sizeof d, "%d %d 3", n1, n0);
+      snprintf(path, sizeof path, "%s/%s/velocity", fg, sl);
+      attr(o, h5, "velocity", "Vector", "Cell", d, 8, path);
+      snprintf(d, sizeof d, "%d %d", n1, n0);
+      snprintf(path, sizeof path, "%s/%s/pressure", fg, sl);
+      attr(o, h5, "pressure", "Scalar", "Cell", d, 8, path);
+    } else if (part == 3) {
+      fprintf(o, "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\" NodesPerElement=\"1\">\n",
+              fr->nscaf);
+      snprintf(d, sizeof d, "%zu", fr->nscaf);
+      item(o, h5, d, "Int", 4, "/mesh/scaffold/points");
+      fprintf(o, "        </Topology>\n        <Geometry GeometryType=\"XYZ\">\n");
+      snprintf(d, sizeof d, "%zu 3", fr->nscaf);
+      snprintf(path, sizeof path, "%s/scaffold/X", fg);
+      item(o, h5, d, "Float", 8, path);
+      fprintf(o, "        </Geometry>\n");
+    } else {
+      /* nodes at the cell corners, data on the cells; XDMF orders z, y, x */
+      fprintf(o, "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"%d %d %d\"/>\n", nz + 1, ny + 1, nx + 1);
+      fprintf(o, "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n");
+      fprintf(o,
+              "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">%.17g %.17g "
+              "%.17g</DataItem>\n",
+              g->lo[2], g->lo[1], g->lo[0]);
+      fprintf(o,
+              "          <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">%.17g %.17g "
+              "%.17g</DataItem>\n",
+              g->h, g->h, g->h);
+      fprintf(o, "        </Geometry>\n");
+      snprintf(d, sizeof d, "%d %d %d 3", nz, ny, nx);
+      snprintf(path, sizeof path, "%s/field/velocity", fg);
+      attr(o, h5, "velocity", "Vector", "Cell", d, 4, path);
+      snprintf(d, sizeof d, "%d %d %d", nz, ny, nx);
+      snprintf(path, sizeof path, "%s/field/pressure", fg);
+      attr(o, h5, "pressure", "Scalar", "Cell", d, 4, path);
+    }
+    fprintf(o, "      </Grid>\n");
+  }
+  fprintf(o, "    </Grid>\n");
+}
+
+static int write_xdmf(const ibv_frames *fr, ibv_err *err) {
+  char tmp[640];
+  snprintf(tmp, sizeof tmp, "%s.tmp", fr->xdmf_path);
+  FILE *o = fopen(tmp, "w");
+  if (!o) return ibv_fail(err, IBV_EIO, "frames: cannot write %s: %s", tmp, strerror(errno));
+  fprintf(o, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n");
+  fprintf(o, "<!-- ibvalve fsi frames: the data are in %s (layout: src/cardio/frames.h, README) -->\n", fr->h5_name);
+  fprintf(o, "<Xdmf Version=\"2.0\">\n  <Domain>\n");
+  if (fr->nv) xdmf_part(o, fr, 0);
+  xdmf_part(o, fr, 1);
+  xdmf_part(o, fr, 2);
+  if (fr->nscaf) xdmf_part(o, fr, 3);
+  if (fr->per_field) xdmf_part(o, fr, 4);
+  fprintf(o, "  </Domain>\n</Xdmf>\n");
+  int bad = ferror(o);
+  bad |= fclose(o) != 0;
+  if (bad || rename(tmp, fr->xdmf_path) != 0) {
+    remove(tmp);
+    return ibv_fail(err, IBV_EIO, "frames: cannot write %s", fr->xdmf_path);
+  }
+  return IBV_OK;
+}
+
+/* ---- create ------------------------------------------------------------------------- */
+
+int ibv_frames_create(ibv_frames **out, const char *prefix, const ibv_frames_params *p, const ibv_fsi *f,
+                      ibv_err *err) {
+  *out = NULL;
+  const ibv_fsi_params *fp = ibv_fsi_params_of(f);
+  if (!(p->frame_interval > 0) || !isfinite(p->frame_interval))
+    return ibv_fail(err, IBV_EINPUT, "frames: frame_interval = %g, expected > 0 (s)", p->frame_interval);
+  if (!(p->field_interval >= 0) || !isfinite(p->field_interval))
+    return ibv_fail(err, IBV_EINPUT, "frames: field_interval = %g, expected >= 0 (s; 0: none)", p->field_interval);
+  long per_frame = (long)fmax(1, floor(p->frame_interval / fp->dt + 0.5));
+  long per_field = p->field_interval > 0 ? (long)fmax(1, floor(p->field_interval / fp->dt + 0.5)) : 0;
+  if (per_field % per_frame)
+    return ibv_fail(err, IBV_EINPUT,
+                    "frames: field_interval = %g s (%ld steps) is not a multiple of frame_interval = %g s (%ld steps)",
+                    p->field_interval, per_field, p->frame_interval, per_frame);
+  if (!p->design_path && ibv_fsi_markers(f))
+    return ibv_fail(err, IBV_EINPUT, "frames: the run has a structure: give its design file");
+  ibv_frames *fr = calloc(1, sizeof *fr);
+  if (!fr) return ibv_fail(err, IBV_ENOMEM, "frames: out of memory");
+  fr->file = -1;
+  fr->p = *p;
+  fr->per_frame = per_frame;
+  fr->per_field = per_field;
+  fr->g = *ibv_fluid_grid(ibv_fsi_fluid(f));
+  snprintf(fr->h5_path, sizeof fr->h5_path, "%s_frames.h5", prefix);
+  snprintf(fr->xdmf_path, sizeof fr->xdmf_path, "%s.xdmf", prefix);
+  const char *slash = strrchr(fr->h5_path, '/'); /* the XDMF sits beside the HDF5 file */
+  snprintf(fr->h5_name, sizeof fr->h5_name, "%s", slash ? slash + 1 : fr->h5_path);
+  int rc = p->design_path ? read_design(fr, ibv_fsi_markers(f), err) : IBV_OK;
+  if (rc) {
+    ibv_frames_free(fr);
+    return rc;
+  }
+  size_t nx = (size_t)fr->g.n[0], ny = (size_t)fr->g.n[1], nz = (size_t)fr->g.n[2];
+  size_t big = 3 * nz * ny;
+  if (3 * ny * nx > big) big = 3 * ny * nx;
+  if (3 * fr->nv > big) big = 3 * fr->nv;
+  if (3 * fr->nscaf > big) big = 3 * fr->nscaf;
+  fr->buf = malloc(big * sizeof *fr->buf);
+  fr->fbuf = per_field ? malloc(3 * nx * ny * nz * sizeof *fr->fbuf) : NULL;
+  if (!fr->buf || (per_field && !fr->fbuf)) {
+    ibv_frames_free(fr);
+    return ibv_fail(err, IBV_ENOMEM, "frames: out of memory");
+  }
+  ibv_h5_quiet q;
+  ibv_h5_quiet_begin(&q);
+  fr->file = H5Fcreate(fr->h5_path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  int fail = fr->file < 0;
+  if (!fail) {
+    int version = 1, n[3] = {fr->g.n[0], fr->g.n[1], fr->g.n[2]}, spf = (int)per_frame;
+    fail |= ibv_h5_write_attr(fr->file, "layout_version", H5T_NATIVE_INT, 1, &version);
+    fail |= ibv_h5_write_attr(fr->file, "n_cells", H5T_NATIVE_INT, 3, n);
+    fail |= ibv_h5_write_attr(fr->file, "h_cm", H5T_NATIVE_DOUBLE, 1, &fr->g.h);
+    fail |= ibv_h5_write_attr(fr->file, "lo_cm", H5T_NATIVE_DOUBLE, 3, fr->g.lo);
+    fail |= ibv_h5_write_attr(fr->file, "dt_s", H5T_NATIVE_DOUBLE, 1, &fp->dt);
+    fail |= ibv_h5_write_attr(fr->file, "frame_interval_s", H5T_NATIVE_DOUBLE, 1, &p->frame_interval);
+    fail |= ibv_h5_write_attr(fr->file, "field_interval_s", H5T_NATIVE_DOUBLE, 1, &p->field_interval);
+    fail |= ibv_h5_write_attr(fr->file, "steps_per_frame", H5T_NATIVE_INT, 1, &spf);
+    fail |= write_mesh(fr);
+    if (!fail) {
+      hid_t g = H5Gcreate2(fr->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      fail = g < 0;
+      if (g >= 0) H5Gclose(g);
+    }
+    fail |= H5Fflush(fr->file, H5F_SCOPE_GLOBAL) < 0;
+  }
+  ibv_h5_quiet_end(&q);
+  if (fail) {
+    rc = ibv_fail(err, IBV_EIO, "frames: cannot write %s", fr->h5_path);
+    ibv_frames_free(fr);
+    return rc;
+  }
+  rc = write_xdmf(fr, err);
+  if (rc) {
+    ibv_frames_free(fr);
+    return rc;
+  }
+  *out = fr;
+  return IBV_OK;
+}
+
+/* ---- one frame ---------------------------------------------------------------------- */
+
+static int write_leaflet(ibv_frames *fr, hid_t fg, const double *X) {
+  hid_t l = H5Gcreate2(fg, "leaflet", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (l < 0) return -1;
+  size_t nv = fr->nv;
+  double *b = fr->buf;
+  hsize_t d2[2] = {nv, 3}, d1[1] = {nv};
+  int fail = 0;
+  for (size_t v = 0; v < nv; v++)
+    for (int d = 0; d < 3; d++) b[3 * v + d] = X[3 * (size_t)fr->vertex[v] + (size_t)d];
+  fail |= ibv_h5_write_dataset(l, "X", H5T_NATIVE_DOUBLE, 2, d2, b);
+  for (size_t v = 0; v < nv; v++)
+    for (int d = 0; d < 3; d++) b[3 * v + d] -= fr->s.X[3 * (size_t)fr->vertex[v] + (size_t)d];
+  fail |= ibv_h5_write_dataset(l, "displacement", H5T_NATIVE_DOUBLE, 2, d2, b);
+  /* b[4 q + 0/1] sums of strain, tension; the counts in b[4 q + 2/3] per direction q, written
+   * as nv arrays: strain_circ, strain_radial, tension_circ, tension_radial */
+  double *acc = calloc(8 * nv, sizeof *acc);
+  if (!acc) {
+    H5Gclose(l);
+    return -1;
+  }
+  const ibv_structure *s = &fr->s;
+  for (size_t e = 0; e < s->ns; e++) {
+    int q = fr->kind[e];
+    if (q != IBV_KIND_LEAFLET_CIRC && q != IBV_KIND_LEAFLET_RADIAL) continue;
+    int a = s->ends[2 * e], c = s->ends[2 * e + 1];
+    if (fr->mesh_of[a] < 0 && fr->mesh_of[c] < 0) continue;
+    double D[3], L2 = 0;
+    for (int d = 0; d < 3; d++) {
+      D[d] = X[3 * (size_t)c + (size_t)d] - X[3 * (size_t)a + (size_t)d];
+      L2 += D[d] * D[d];
+    }
+    double L = sqrt(L2);
+    double lambda = s->law[e] == IBV_SPRING_EXP_CIRC ? s->lambda_circ : s->lambda_radial;
+    double strain = L / s->rest[e] - 1, T = ibv_spring_tension_rate(s->law[e], s->kappa[e], s->rest[e], lambda, L);
+    int ends[2] = {fr->mesh_of[a], fr->mesh_of[c]};
+    for (int w = 0; w < 2; w++) {
+      if (ends[w] < 0) continue;
+      double *r = acc + 8 * (size_t)ends[w] + 4 * (size_t)q;
+      r[0] += strain;
+      r[1] += T;
+      r[2] += 1;
+    }
+  }
+  static const char *names[4] = {"strain_circ", "strain_radial", "tension_circ", "tension_radial"};
+  for (int o = 0; o < 4; o++) {
+    int q = o % 2, which = o / 2;
+    for (size_t v = 0; v < nv; v++) {
+      const double *r = acc + 8 * v + 4 * (size_t)q;
+      b[v] = r[2] > 0 ? r[which] / r[2] : NAN;
+    }
+    fail |= ibv_h5_write_dataset(l, names[o], H5T_NATIVE_DOUBLE, 1, d1, b);
+  }
+  free(acc);
+  H5Gclose(l);
+  return fail ? -1 : 0;
+}
+
+/* The slice on the plane normal to axis a at 0: n1 outer, n0 inner (the other axes). */
+static int write_slice(ibv_frames *fr, hid_t fg, const char *name, const ibv_fluid *fl, int a) {
+  int b0 = a == 0 ? 1 : 0, b1 = a == 2 ? 1 : 2;
+  int n0 = fr->g.n[b0], n1 = fr->g.n[b1];
+  hid_t s = H5Gcreate2(fg, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (s < 0) return -1;
+  double *b = fr->buf;
+  int fail = 0;
+  for (int q = 0; q < n1; q++)
+    for (int p = 0; p < n0; p++) {
+      int idx[3] = {0, 0, 0};
+      idx[b0] = p;
+      idx[b1] = q;
+      for (int c = 0; c < 3; c++)
+        b[3 * ((size_t)q * (size_t)n0 + (size_t)p) + (size_t)c] = ibv_frames_sample(fl, c, a, 0, idx);
+    }
+  hsize_t d3[3] = {(hsize_t)n1, (hsize_t)n0, 3};
+  fail |= ibv_h5_write_dataset(s, "velocity", H5T_NATIVE_DOUBLE, 3, d3, b);
+  for (int q = 0; q < n1; q++)
+    for (int p = 0; p < n0; p++) {
+      int idx[3] = {0, 0, 0};
+      idx[b0] = p;
+      idx[b1] = q;
+      b[(size_t)q * (size_t)n0 + (size_t)p] = ibv_frames_sample(fl, IBV_CELL, a, 0, idx);
+    }
+  fail |= ibv_h5_write_dataset(s, "pressure", H5T_NATIVE_DOUBLE, 2, d3, b);
+  H5Gclose(s);
+  return fail ? -1 : 0;
+}
+
+static int write_field(ibv_frames *fr, hid_t fg, const ibv_fluid *fl) {
+  hid_t s = H5Gcreate2(fg, "field", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (s < 0) return -1;
+  int nx = fr->g.n[0], ny = fr->g.n[1], nz = fr->g.n[2];
+  float *b = fr->fbuf;
+  for (int k = 0; k < nz; k++)
+    for (int j = 0; j < ny; j++)
+      for (int i = 0; i < nx; i++) {
+        size_t cell = (size_t)i + (size_t)nx * ((size_t)j + (size_t)ny * (size_t)k);
+        int idx[3] = {i, j, k};
+        for (int c = 0; c < 3; c++) b[3 * cell + (size_t)c] = (float)centred(fl, c, -1, idx);
+      }
+  hsize_t d4[4] = {(hsize_t)nz, (hsize_t)ny, (hsize_t)nx, 3};
+  int fail = ibv_h5_write_dataset(s, "velocity", H5T_NATIVE_FLOAT, 4, d4, b);
+  for (int k = 0; k < nz; k++)
+    for (int j = 0; j < ny; j++)
+      for (int i = 0; i < nx; i++)
+        b[(size_t)i + (size_t)nx * ((size_t)j + (size_t)ny * (size_t)k)] = (float)at(fl, IBV_CELL, i, j, k);
+  fail |= ibv_h5_write_dataset(s, "pressure", H5T_NATIVE_FLOAT, 3, d4, b);
+  H5Gclose(s);
+  return fail ? -1 : 0;
+}
+
+int ibv_frames_write(ibv_frames *fr, const ibv_fsi *f, ibv_err *err) {
+  ibv_fsi_state st;
+  ibv_fsi_state_get(f, &st);
+  if (st.step % fr->per_frame) return IBV_OK;
+  if (fr->nrec && fr->rec[fr->nrec - 1].step >= st.step) return IBV_OK; /* written already */
+  if (fr->nrec == fr->caprec) {
+    long cap = fr->caprec ? 2 * fr->caprec : 64;
+    frame_rec *r = realloc(fr->rec, (size_t)cap * sizeof *r);
+    if (!r) return ibv_fail(err, IBV_ENOMEM, "frames: out of memory");
+    fr->rec = r;
+    fr->caprec = cap;
+  }
+  int field = fr->per_field && st.step % fr->per_field == 0;
+  const ibv_fluid *fl = ibv_fsi_fluid(f);
+  char name[64];
+  snprintf(name, sizeof name, "frames/%06ld", fr->nrec);
+  ibv_h5_quiet q;
+  ibv_h5_quiet_begin(&q);
+  hid_t g = H5Gcreate2(fr->file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  int fail = g < 0;
+  if (!fail) {
+    double stepd = (double)st.step, v[5] = {st.t, st.P_lv / IBV_MMHG, st.P_ao / IBV_MMHG, st.P_wk / IBV_MMHG, st.Q};
+    static const char *an[5] = {"t_s", "P_lv_mmHg", "P_ao_mmHg", "P_wk_mmHg", "Q_ml_s"};
+    fail |= ibv_h5_write_attr(g, "step", H5T_NATIVE_DOUBLE, 1, &stepd);
+    for (int a = 0; a < 5; a++) fail |= ibv_h5_write_attr(g, an[a], H5T_NATIVE_DOUBLE, 1, &v[a]);
+    fail |= ibv_h5_write_attr(g, "field", H5T_NATIVE_INT, 1, &field);
+    const double *X = ibv_fsi_positions(f);
+    if (fr->nv && X) fail |= write_leaflet(fr, g, X);
+    if (fr->nscaf && X) {
+      hid_t sc = H5Gcreate2(g, "scaffold", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      fail |= sc < 0;
+      if (sc >= 0) {
+        for (size_t p = 0; p < fr->nscaf; p++)
+          for (int d = 0; d < 3; d++) fr->buf[3 * p + d] = X[3 * (size_t)fr->scaf[p] + (size_t)d];
+        hsize_t d2[2] = {fr->nscaf, 3};
+        fail |= ibv_h5_write_dataset(sc, "X", H5T_NATIVE_DOUBLE, 2, d2, fr->buf);
+        H5Gclose(sc);
+      }
+    }
+    fail |= write_slice(fr, g, "slice_x0", fl, 0);
+    fail |= write_slice(fr, g, "slice_z0", fl, 2);
+    if (field) fail |= write_field(fr, g, fl);
+    H5Gclose(g);
+    fail |= H5Fflush(fr->file, H5F_SCOPE_GLOBAL) < 0;
+  }
+  ibv_h5_quiet_end(&q);
+  if (fail)
+    return ibv_fail(err, IBV_EIO, "frames: %s: cannot write frame %ld (step %ld)", fr->h5_path, fr->nrec, st.step);
+  fr->rec[fr->nrec].step = st.step;
+  fr->rec[fr->nrec].t = st.t;
+  fr->rec[fr->nrec].field = field;
+  fr->nrec++;
+  return write_xdmf(fr, err);
+}
