@@ -5,6 +5,8 @@
 #   test   the Check unit-test framework
 #   plot   gnuplot (every figure is drawn with it)
 #   paper  a LaTeX set for `make paper`
+#   paraview  ParaView's pvbatch and a virtual X server (`make check-paraview`, opt-in: ~440 MB)
+#   movie  ffmpeg (`make movie`, opt-in)
 #
 # A package that is missing is installed non-interactively when we run as root
 # (one `apt-get update`, then one `apt-get install`). Otherwise the script stops
@@ -17,7 +19,9 @@ for group in "$@"; do
     test)  pkgs="$pkgs check" ;;
     plot)  pkgs="$pkgs gnuplot-nox" ;;
     paper) pkgs="$pkgs texlive-latex-base texlive-latex-recommended texlive-fonts-recommended gnuplot-nox" ;;
-    *) echo "deps.sh: unknown group '$group' (expected build, test, plot or paper)" >&2; exit 2 ;;
+    paraview) pkgs="$pkgs paraview xvfb xauth" ;;
+    movie) pkgs="$pkgs ffmpeg gnuplot-nox" ;;
+    *) echo "deps.sh: unknown group '$group' (expected build, test, plot, paper, paraview or movie)" >&2; exit 2 ;;
   esac
 done
 missing=""
