@@ -286,15 +286,15 @@ START_TEST(test_frames_run) {
   ibv_frames_params fp;
   ibv_frames_params_default(&fp);
   fp.frame_interval = PER_FRAME * p.dt;
-  fp.field_interval = 3 * p.dt; /* not a multiple of 2 steps: refused */
+  fp.field_interval = 1 * p.dt; /* below the frame interval: refused */
   fp.design_path = design;
   ibv_frames *fr = NULL;
   ck_assert_int_eq(ibv_frames_create(&fr, prefix, &fp, f, &e), IBV_EINPUT);
-  ck_assert_msg(strstr(e.msg, "not a multiple") != NULL, "%s", e.msg);
+  ck_assert_msg(strstr(e.msg, "expected >= frame_interval") != NULL, "%s", e.msg);
   fp.frame_interval = -1;
   ck_assert_int_eq(ibv_frames_create(&fr, prefix, &fp, f, &e), IBV_EINPUT);
   fp.frame_interval = PER_FRAME * p.dt;
-  fp.field_interval = PER_FIELD * p.dt;
+  fp.field_interval = (PER_FIELD + 0.9) * p.dt; /* rounded to 2 frames */
   fp.scaffold = 1;
   ck_assert_msg(ibv_frames_create(&fr, prefix, &fp, f, &e) == IBV_OK, "%s", e.msg);
 

@@ -237,6 +237,8 @@ static int write_mesh(ibv_frames *fr) {
     if (!fail) {
       size_t nk = (size_t)fr->N * (size_t)fr->K;
       for (size_t v = 0; v < fr->nv; v++) iv[v] = (int)(v / nk);
+      fail |= ibv_h5_write_attr(l, "N", H5T_NATIVE_INT, 1, &fr->N);
+      fail |= ibv_h5_write_attr(l, "K", H5T_NATIVE_INT, 1, &fr->K);
       fail |= write_ints(l, "vertex", 1, fr->nv, 0, fr->vertex);
       fail |= write_ints(l, "layer", 1, fr->nv, 0, iv);
       int N = fr->N, K = fr->K, *c = iv;
@@ -413,11 +415,12 @@ int ibv_frames_create(ibv_frames **out, const char *prefix, const ibv_frames_par
   if (!(p->field_interval >= 0) || !isfinite(p->field_interval))
     return ibv_fail(err, IBV_EINPUT, "frames: field_interval = %g, expected >= 0 (s; 0: none)", p->field_interval);
   long per_frame = (long)fmax(1, floor(p->frame_interval / fp->dt + 0.5));
-  long per_field = p->field_interval > 0 ? (long)fmax(1, floor(p->field_interval / fp->dt + 0.5)) : 0;
-  if (per_field % per_frame)
-    return ibv_fail(err, IBV_EINPUT,
-                    "frames: field_interval = %g s (%ld steps) is not a multiple of frame_interval = %g s (%ld steps)",
-                    p->field_interval, per_field, p->frame_interval, per_frame);
+  /* a field every r frames, r = round(field_interval / frame_interval) */
+  double ratio = p->field_interval / p->frame_interval;
+  if (p->field_interval > 0 && ratio < 1 - 1e-9)
+    return ibv_fail(err, IBV_EINPUT, "frames: field_interval = %g s, expected >= frame_interval = %g s (or 0: none)",
+                    p->field_interval, p->frame_interval);
+  long per_field = p->field_interval > 0 ? per_frame * (long)floor(ratio + 0.5) : 0;
   if (!p->design_path && ibv_fsi_markers(f))
     return ibv_fail(err, IBV_EINPUT, "frames: the run has a structure: give its design file");
   ibv_frames *fr = calloc(1, sizeof *fr);

@@ -12,6 +12,7 @@
  * quadrilaterals; nx, ny, nz: cells; units CGS):
  *   /  attributes layout_version = 1 (int), n_cells (int 3: nx ny nz), h_cm, lo_cm (3),
  *      dt_s, frame_interval_s, field_interval_s (0: none), steps_per_frame (int)
+ *   /mesh/leaflet          attributes N, K (int)
  *   /mesh/leaflet/vertex   int32 (nv)      structure vertex of each mesh vertex
  *   /mesh/leaflet/layer    int32 (nv)      0 outer (the design surface), 1 middle, 2 inner
  *   /mesh/leaflet/quads    int32 (nq, 4)   mesh vertices (j,k) (j+1,k) (j+1,k+1) (j,k+1),
@@ -54,7 +55,8 @@
 
 typedef struct ibv_frames_params {
   double frame_interval;   /* s between frames (> 0) */
-  double field_interval;   /* s between 3-D fields; 0: none; a multiple of frame_interval */
+  double field_interval;   /* s between 3-D fields; 0: none; >= frame_interval, rounded to a
+                            * whole number of frames */
   int scaffold;            /* 1: the partition and scaffold vertices as points (0) */
   const char *design_path; /* the design file of the run's structure (its /structure with the
                             * valve's vertex groups, h5io.h); NULL: no structure (channel) */
@@ -67,8 +69,8 @@ typedef struct ibv_frames ibv_frames;
 
 /* Create PREFIX_frames.h5 (replacing a file of that name) and PREFIX.xdmf for the run f,
  * writing /mesh; the first frame is written by the first ibv_frames_write call. IBV_EINPUT
- * for an interval that is not positive or a field interval that is not a multiple of the
- * frame interval (in steps), a design file whose structure has another vertex count than
+ * for a frame interval that is not positive, a field interval that is negative or below
+ * the frame interval, a design file whose structure has another vertex count than
  * the run's, or lacks the valve's vertex groups; IBV_EIO if a file cannot be written. */
 int ibv_frames_create(ibv_frames **out, const char *prefix, const ibv_frames_params *p, const ibv_fsi *f, ibv_err *err);
 

@@ -5,4 +5,5 @@
 int cmd_design(int argc, char **argv);  /* cmd_design.c */
 int cmd_fsi(int argc, char **argv);     /* cmd_fsi.c */
 int cmd_analyze(int argc, char **argv); /* cmd_analyze.c */
+int cmd_frames(int argc, char **argv);  /* cmd_frames.c */
 #endif

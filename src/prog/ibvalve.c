@@ -25,6 +25,7 @@ static void usage_main(FILE *out) {
           "  fsi       run the valve in fluid: Navier-Stokes, immersed boundary, Windkessel and\n"
           "            ventricular pressure over cardiac cycles\n"
           "  analyze   per-beat pressures, volumes and valve events of a run's _bc.dat\n"
+          "  frames    the slice views of a run's frames file as plain data for gnuplot\n"
           "  help      this text; `ibvalve COMMAND --help` describes a command's options\n"
           "\n"
           "Exit status: 0 success, 1 run-time failure, 2 bad input (nothing written),\n"
@@ -40,6 +41,7 @@ int main(int argc, char **argv) {
   if (!strcmp(argv[1], "design")) return cmd_design(argc - 1, argv + 1);
   if (!strcmp(argv[1], "fsi")) return cmd_fsi(argc - 1, argv + 1);
   if (!strcmp(argv[1], "analyze")) return cmd_analyze(argc - 1, argv + 1);
-  fprintf(stderr, "ibvalve: unknown command '%s' (expected: design, fsi, analyze, help)\n", argv[1]);
+  if (!strcmp(argv[1], "frames")) return cmd_frames(argc - 1, argv + 1);
+  fprintf(stderr, "ibvalve: unknown command '%s' (expected: design, fsi, analyze, frames, help)\n", argv[1]);
   return 2;
 }

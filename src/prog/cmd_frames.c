@@ -1,0 +1,371 @@
+/* cmd_frames.c -- `ibvalve frames`: plain data for gnuplot from a run's frames file.
+ *
+ * Reads PREFIX_frames.h5 (layout: cardio/frames.h) and writes into a folder
+ *   frames.tsv      the frames used: panel, label, frame, step, t_s, Q_ml_s
+ *   side_P.dat      x = 0 slice of panel P: y z w (cm, cm, cm/s), a blank line between rows of z
+ *   top_P.dat       z = 0 slice: x y w
+ *   side_cut_P.dat  the middle leaflet layer cut by x = 0: segments "y z", blank-line separated
+ *   top_cut_P.dat   the same cut by z = 0: "x y"
+ *   top_edge_P.dat  the free edge (middle layer, row K-1) seen from above: "x y" per column
+ *   slices.gp       gnuplot variables: panels, wmax (the largest |w| of all panels: one colour
+ *                   scale), half_width, z_lo, z_hi, label_P, time_P, q_P
+ * The panels are eight times of one beat picked from the frames' Q (model of the choice in
+ * usage_frames), or the frames named with --frames, or every frame (--all, for a movie). */
+#include <hdf5.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "args.h"
+#include "base/h5util.h"
+#include "commands.h"
+
+static void usage_frames(FILE *out) {
+  fprintf(out,
+          "usage: ibvalve frames PREFIX_frames.h5 --out DIR [options]\n"
+          "\n"
+          "Write the slice views of a run's frames (ibvalve fsi --frame-interval) as plain data\n"
+          "for gnuplot (figures/fsi-slices.gp): z-velocity on x = 0 and on z = 0 with the leaflets'\n"
+          "cut, for eight times of one beat picked from the flow Q of the frames:\n"
+          "  closed        (t0 + t_open) / 2          unloading   t_open - (t_open - t0) / 8\n"
+          "  opening       t_open                     just open   (t_open + t_peak) / 2\n"
+          "  peak flow     t_peak (largest Q)         decelerating (t_peak + t_close) / 2\n"
+          "  closing       t_close                    just closed first |Q| < threshold after the\n"
+          "                                                       closing back-flow's minimum\n"
+          "with t_open / t_close the first / last frame of the run of Q > 5%% of the peak around\n"
+          "t_peak, t0 the beat's start; each time takes the nearest frame. If Q never opens the\n"
+          "valve, eight evenly spaced frames are used (and said so).\n"
+          "\n"
+          "  --out DIR      folder for the data (created)\n"
+          "  --beat K       beat K: [K T, (K+1) T) (default 0)\n"
+          "  --cycle T      cycle length, s (default 0.8)\n"
+          "  --frames LIST  the frames to use instead, comma separated (e.g. 0,5,9)\n"
+          "  --all          every frame (for `make movie`)\n"
+          "  --list         print the frames (frame step t Q field) and exit\n"
+          "  -h, --help     this text\n"
+          "\n"
+          "Exit status: 0 done, 1 a file could not be written, 2 bad input.\n");
+}
+
+typedef struct frame_info {
+  double t, Q;
+  long step;
+  int field;
+} frame_info;
+
+static double attr_d(hid_t g, const char *name) {
+  double v = NAN;
+  hid_t a = H5Aopen(g, name, H5P_DEFAULT);
+  if (a >= 0) {
+    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a);
+  }
+  return v;
+}
+
+static int nearest(const frame_info *fi, long n, double t) {
+  long best = 0;
+  for (long i = 1; i < n; i++)
+    if (fabs(fi[i].t - t) < fabs(fi[best].t - t)) best = i;
+  return (int)best;
+}
+
+/* The eight frames of beat [t0, t1) (see usage); returns 1 if the fallback was used. */
+static int pick_eight(const frame_info *fi, long n, double t0, double t1, int *pick) {
+  long i0 = -1, i1 = -1, ip = -1;
+  for (long i = 0; i < n; i++)
+    if (fi[i].t >= t0 - 1e-9 && fi[i].t < t1 - 1e-9) {
+      if (i0 < 0) i0 = i;
+      i1 = i;
+      if (ip < 0 || fi[i].Q > fi[ip].Q) ip = i;
+    }
+  if (i0 < 0) return -1;
+  double thr = ip >= 0 ? 0.05 * fi[ip].Q : 0;
+  if (ip < 0 || !(fi[ip].Q > 0) || ip == i0 || ip == i1) {
+    for (int p = 0; p < 8; p++) pick[p] = (int)(i0 + (i1 - i0) * p / 7);
+    return 1;
+  }
+  long io = ip, ic = ip;
+  while (io > i0 && fi[io - 1].Q > thr) io--;
+  while (ic < i1 && fi[ic].Q > thr) ic++;
+  long imin = ic;
+  for (long i = ic; i <= i1 && fi[i].t <= fi[ic].t + 0.15; i++)
+    if (fi[i].Q < fi[imin].Q) imin = i;
+  long ij = imin;
+  while (ij < i1 && fabs(fi[ij].Q) >= thr) ij++;
+  double to = fi[io].t, tp = fi[ip].t, tc = fi[ic].t, t0b = fi[i0].t;
+  double when[8] = {0.5 * (t0b + to), to - (to - t0b) / 8, to, 0.5 * (to + tp), tp, 0.5 * (tp + tc), tc, fi[ij].t};
+  for (int p = 0; p < 8; p++) {
+    pick[p] = nearest(fi, n, when[p]);
+    if (p && pick[p] <= pick[p - 1] && pick[p - 1] + 1 < n) pick[p] = pick[p - 1] + 1;
+  }
+  return 0;
+}
+
+static double *read_d(hid_t loc, const char *name, int rank, hsize_t *d) {
+  return ibv_h5_read_dataset(loc, name, H5T_NATIVE_DOUBLE, sizeof(double), rank, d);
+}
+
+/* Segments of the quads' cut by the plane x[a] = 0, written as the two other coordinates. */
+static void write_cut(FILE *o, const double *X, const int *quad, size_t nq, size_t first, size_t last, int a) {
+  int b0 = a == 0 ? 1 : 0, b1 = a == 2 ? 1 : 2;
+  for (size_t q = 0; q < nq; q++) {
+    const int *c = quad + 4 * q;
+    if ((size_t)c[0] < first || (size_t)c[0] >= last) continue;
+    double pts[4][2];
+    int np = 0;
+    for (int e = 0; e < 4 && np < 4; e++) {
+      const double *A = X + 3 * c[e], *B = X + 3 * c[(e + 1) % 4];
+      double sa = A[a], sb = B[a];
+      if ((sa < 0) == (sb < 0) || sa == sb) continue;
+      double s = sa / (sa - sb);
+      pts[np][0] = A[b0] + s * (B[b0] - A[b0]);
+      pts[np][1] = A[b1] + s * (B[b1] - A[b1]);
+      np++;
+    }
+    for (int p = 0; p + 1 < np; p += 2)
+      fprintf(o, "%.6f %.6f\n%.6f %.6f\n\n", pts[p][0], pts[p][1], pts[p + 1][0], pts[p + 1][1]);
+  }
+}
+
+int cmd_frames(int argc, char **argv) {
+  const char *path = NULL, *dir = NULL, *list_frames = NULL;
+  double cycle = 0.8;
+  int beat = 0, all = 0, list = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+      usage_frames(stdout);
+      return 0;
+    }
+    int takes = !strcmp(a, "--out") || !strcmp(a, "--beat") || !strcmp(a, "--cycle") || !strcmp(a, "--frames");
+    if (takes && !val) {
+      fprintf(stderr, "ibvalve frames: command line: %s needs a value (see ibvalve frames --help)\n", a);
+      return 2;
+    }
+    if (takes) i++;
+    if (!strcmp(a, "--out"))
+      dir = val;
+    else if (!strcmp(a, "--frames"))
+      list_frames = val;
+    else if (!strcmp(a, "--beat")) {
+      if (arg_int("frames", a, val, &beat)) return 2;
+    } else if (!strcmp(a, "--cycle")) {
+      if (arg_number("frames", a, val, &cycle)) return 2;
+      if (!(cycle > 0)) {
+        fprintf(stderr, "ibvalve frames: command line: --cycle '%s': expected a time > 0 (s)\n", val);
+        return 2;
+      }
+    } else if (!strcmp(a, "--all"))
+      all = 1;
+    else if (!strcmp(a, "--list"))
+      list = 1;
+    else if (a[0] == '-') {
+      fprintf(stderr, "ibvalve frames: command line: unknown option '%s' (see ibvalve frames --help)\n", a);
+      return 2;
+    } else if (!path)
+      path = a;
+    else {
+      fprintf(stderr, "ibvalve frames: command line: more than one frames file ('%s', '%s')\n", path, a);
+      return 2;
+    }
+  }
+  if (!path || (!dir && !list)) {
+    fprintf(stderr, "ibvalve frames: command line: expected PREFIX_frames.h5 and --out DIR (see --help)\n");
+    return 2;
+  }
+  ibv_h5_quiet qt;
+  ibv_h5_quiet_begin(&qt);
+  hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t fg = file >= 0 ? H5Gopen2(file, "frames", H5P_DEFAULT) : -1;
+  hsize_t nf = 0;
+  if (fg >= 0) H5Gget_num_objs(fg, &nf);
+  if (fg < 0 || nf == 0) {
+    fprintf(stderr,
+            "ibvalve frames: %s: expected a frames file with /frames/000000 ... (ibvalve fsi "
+            "--frame-interval)\n",
+            path);
+    if (fg >= 0) H5Gclose(fg);
+    if (file >= 0) H5Fclose(file);
+    ibv_h5_quiet_end(&qt);
+    return 2;
+  }
+  long n = (long)nf;
+  frame_info *fi = calloc((size_t)n, sizeof *fi);
+  int *pick = calloc((size_t)n + 8, sizeof *pick);
+  int status = 0, npick = 0;
+  for (long i = 0; i < n; i++) {
+    char name[32];
+    snprintf(name, sizeof name, "%06ld", i);
+    hid_t g = H5Gopen2(fg, name, H5P_DEFAULT);
+    if (g < 0) {
+      fprintf(stderr, "ibvalve frames: %s: frame %s missing\n", path, name);
+      status = 2;
+      break;
+    }
+    fi[i].t = attr_d(g, "t_s");
+    fi[i].Q = attr_d(g, "Q_ml_s");
+    fi[i].step = (long)attr_d(g, "step");
+    fi[i].field = H5Lexists(g, "field", H5P_DEFAULT) > 0;
+    H5Gclose(g);
+  }
+  if (!status && list) {
+    printf("# frame step t_s Q_ml_s field\n");
+    for (long i = 0; i < n; i++) printf("%ld %ld %.6f %.4f %d\n", i, fi[i].step, fi[i].t, fi[i].Q, fi[i].field);
+  }
+  static const char *labels[8] = {"closed",    "unloading",    "opening", "just open",
+                                  "peak flow", "decelerating", "closing", "just closed"};
+  int named = 0;
+  if (!status && dir) {
+    if (all) {
+      for (long i = 0; i < n; i++) pick[npick++] = (int)i;
+    } else if (list_frames) {
+      const char *s = list_frames;
+      char *end;
+      while (*s && npick < n + 8) {
+        long v = strtol(s, &end, 10);
+        if (end == s || v < 0 || v >= n) {
+          fprintf(stderr, "ibvalve frames: command line: --frames '%s': expected frame numbers 0 .. %ld\n", list_frames,
+                  n - 1);
+          status = 2;
+          break;
+        }
+        pick[npick++] = (int)v;
+        s = *end == ',' ? end + 1 : end;
+      }
+    } else {
+      int r = pick_eight(fi, n, beat * cycle, (beat + 1) * cycle, pick);
+      if (r < 0) {
+        fprintf(stderr, "ibvalve frames: %s: no frames in beat %d [%g, %g) s\n", path, beat, beat * cycle,
+                (beat + 1) * cycle);
+        status = 2;
+      } else {
+        npick = 8;
+        named = r == 0;
+        if (r == 1)
+          fprintf(stderr, "ibvalve frames: the valve does not open in beat %d of %s: eight evenly spaced frames\n",
+                  beat, path);
+      }
+    }
+  }
+  if (!status && dir && npick) {
+    mkdir(dir, 0777);
+    int nc[3] = {0, 0, 0};
+    double h = 0, lo[3] = {0, 0, 0};
+    hid_t at = H5Aopen(file, "n_cells", H5P_DEFAULT);
+    if (at >= 0) H5Aread(at, H5T_NATIVE_INT, nc), H5Aclose(at);
+    at = H5Aopen(file, "lo_cm", H5P_DEFAULT);
+    if (at >= 0) H5Aread(at, H5T_NATIVE_DOUBLE, lo), H5Aclose(at);
+    h = attr_d(file, "h_cm");
+    hsize_t d[3];
+    int *quad = ibv_h5_read_dataset(file, "mesh/leaflet/quads", H5T_NATIVE_INT, sizeof(int), 2, d);
+    size_t nq = quad ? d[0] : 0, nv = 0;
+    int *layer = ibv_h5_read_dataset(file, "mesh/leaflet/layer", H5T_NATIVE_INT, sizeof(int), 1, d);
+    size_t first = 0, last = 0; /* the middle layer's mesh vertices */
+    if (layer) {
+      nv = d[0];
+      while (first < nv && layer[first] < 1) first++;
+      last = first;
+      while (last < nv && layer[last] == 1) last++;
+    }
+    size_t per_layer = last - first;
+    int N = 0; /* columns of the leaflet grid (attribute N of /mesh/leaflet) */
+    hid_t ml =
+        H5Oexists_by_name(file, "mesh/leaflet", H5P_DEFAULT) > 0 ? H5Gopen2(file, "mesh/leaflet", H5P_DEFAULT) : -1;
+    if (ml >= 0) {
+      at = H5Aopen(ml, "N", H5P_DEFAULT);
+      if (at >= 0) H5Aread(at, H5T_NATIVE_INT, &N), H5Aclose(at);
+      H5Gclose(ml);
+    }
+    char fn[1200];
+    snprintf(fn, sizeof fn, "%s/frames.tsv", dir);
+    FILE *tsv = fopen(fn, "w");
+    snprintf(fn, sizeof fn, "%s/slices.gp", dir);
+    FILE *gp = fopen(fn, "w");
+    if (!tsv || !gp) {
+      fprintf(stderr, "ibvalve frames: cannot write into %s\n", dir);
+      status = 1;
+    } else
+      fprintf(tsv, "panel\tlabel\tframe\tstep\tt_s\tQ_ml_s\n");
+    double wmax = 0;
+    for (int p = 0; p < npick && !status; p++) {
+      char name[64];
+      snprintf(name, sizeof name, "%06d", pick[p]);
+      hid_t g = H5Gopen2(fg, name, H5P_DEFAULT);
+      double *sx = g >= 0 ? read_d(g, "slice_x0/velocity", 3, d) : NULL;
+      double *sz = g >= 0 ? read_d(g, "slice_z0/velocity", 3, d) : NULL;
+      double *X = g >= 0 ? read_d(g, "leaflet/X", 2, d) : NULL;
+      if (!sx || !sz) {
+        fprintf(stderr, "ibvalve frames: %s: frame %s has no slices\n", path, name);
+        status = 2;
+      }
+      const char *names[5] = {"side", "top", "side_cut", "top_cut", "top_edge"};
+      FILE *o[5] = {NULL};
+      for (int k = 0; k < 5 && !status; k++) {
+        snprintf(fn, sizeof fn, "%s/%s_%d.dat", dir, names[k], p);
+        o[k] = fopen(fn, "w");
+        if (!o[k]) {
+          fprintf(stderr, "ibvalve frames: cannot write %s\n", fn);
+          status = 1;
+        }
+      }
+      if (!status) {
+        int nx = nc[0], ny = nc[1], nz = nc[2];
+        for (int k = 0; k < nz; k++) {
+          for (int j = 0; j < ny; j++) {
+            double w = sx[3 * ((size_t)k * ny + j) + 2];
+            wmax = fmax(wmax, fabs(w));
+            fprintf(o[0], "%.5f %.5f %.6g\n", lo[1] + (j + 0.5) * h, lo[2] + (k + 0.5) * h, w);
+          }
+          fprintf(o[0], "\n");
+        }
+        for (int j = 0; j < ny; j++) {
+          for (int i = 0; i < nx; i++) {
+            double w = sz[3 * ((size_t)j * nx + i) + 2];
+            wmax = fmax(wmax, fabs(w));
+            fprintf(o[1], "%.5f %.5f %.6g\n", lo[0] + (i + 0.5) * h, lo[1] + (j + 0.5) * h, w);
+          }
+          fprintf(o[1], "\n");
+        }
+        if (X && quad) {
+          write_cut(o[2], X, quad, nq, first, last, 0);
+          write_cut(o[3], X, quad, nq, first, last, 2);
+          if (N > 0 && per_layer % (size_t)N == 0) { /* the free edge: the last row of the middle layer */
+            size_t row = first + per_layer - (size_t)N;
+            for (int j = 0; j <= N; j++) {
+              const double *x = X + 3 * (row + (size_t)(j % N));
+              fprintf(o[4], "%.6f %.6f\n", x[0], x[1]);
+            }
+          }
+        }
+        const char *lab = named ? labels[p] : "frame";
+        fprintf(tsv, "%d\t%s\t%d\t%ld\t%.6f\t%.4f\n", p, lab, pick[p], fi[pick[p]].step, fi[pick[p]].t, fi[pick[p]].Q);
+        fprintf(gp, "label_%d = \"%s\"; time_%d = %.6f; q_%d = %.3f\n", p, lab, p, fi[pick[p]].t, p, fi[pick[p]].Q);
+      }
+      for (int k = 0; k < 5; k++)
+        if (o[k]) fclose(o[k]);
+      free(sx);
+      free(sz);
+      free(X);
+      if (g >= 0) H5Gclose(g);
+    }
+    if (!status) {
+      double zlo = lo[2], zhi = lo[2] + nc[2] * h;
+      fprintf(gp, "panels = %d; wmax = %.6g; half_width = %.6g; z_lo = %.6g; z_hi = %.6g\n", npick, wmax, -lo[0], zlo,
+              zhi);
+      printf("ibvalve frames: %d panels into %s (|w| <= %.4g cm/s)\n", npick, dir, wmax);
+    }
+    if (tsv) fclose(tsv);
+    if (gp) fclose(gp);
+    free(quad);
+    free(layer);
+  }
+  free(fi);
+  free(pick);
+  H5Gclose(fg);
+  H5Fclose(file);
+  ibv_h5_quiet_end(&qt);
+  return status;
+}
