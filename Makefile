@@ -7,6 +7,8 @@
 #   make bench      performance table verify/results/bench.tsv
 #   make asan       unit tests under AddressSanitizer + UBSan
 #   make paper      figures, tables and the PDF
+#   make check-paraview  (opt-in) a short run with frames opened by ParaView's pvbatch
+#   make movie RUN=PREFIX  (opt-in) a movie of a run's frames (gnuplot + ffmpeg)
 #
 # Layout: every src/LAYER/*.c (base, fluid, ib, valve, cardio) is part of the
 # library; src/prog/*.c is the program; every tests/test_*.c is one Check
@@ -49,7 +51,7 @@ BENCH    = $(patsubst verify/%.c,$(BUILD)/verify/%,$(BENCH_SRC))
 DEPS_OK  = $(BUILD)/.deps-build
 TDEPS_OK = $(BUILD)/.deps-test
 
-.PHONY: all run test verify bench asan paper clean deps
+.PHONY: all run test verify bench asan paper clean deps check-paraview movie
 all: $(BIN)/ibvalve
 
 deps: $(DEPS_OK)
@@ -107,6 +109,33 @@ asan:
 paper: $(BIN)/ibvalve
 	@sh tools/deps.sh paper
 	@sh paper/make_paper.sh
+
+# Opt-in, never part of verify: installs Debian's paraview (~440 MB, tools/deps.sh) and
+# checks a 12-frame run (N = 48 valve, 16 x 16 x 32 cells) the way a user opens it.
+PV_DIR = $(BUILD)/check-paraview
+check-paraview: $(BIN)/ibvalve
+	@sh tools/deps.sh paraview
+	@rm -rf $(PV_DIR) && mkdir -p $(PV_DIR)
+	$(BIN)/ibvalve design --N 48 --no-png -q --out $(PV_DIR)/valve.h5
+	$(BIN)/ibvalve fsi --structure $(PV_DIR)/valve.h5 --nx 16 --t-end 0.00264 --frame-interval 0.00024 \
+	  --field-interval 0.00048 --threads 1 -q --out $(PV_DIR)/pv
+	$(BIN)/ibvalve frames $(PV_DIR)/pv_frames.h5 --list > $(PV_DIR)/frames.tsv
+	xvfb-run -a pvbatch tools/check_paraview.py $(PV_DIR)/pv.xdmf $(PV_DIR)/frames.tsv $(PV_DIR)/pv_bc.dat \
+	  $(PV_DIR)/paraview.png
+	@echo "check-paraview: passed; rendered $(PV_DIR)/paraview.png"
+
+# Opt-in: every frame of RUN_frames.h5 drawn by figures/fsi-slices.gp (side over top), joined
+# by ffmpeg into RUN_movie.mp4 (10 frames per second).
+movie: $(BIN)/ibvalve
+	@test -n "$(RUN)" || { echo "usage: make movie RUN=PREFIX (the prefix of PREFIX_frames.h5)"; exit 2; }
+	@sh tools/deps.sh movie
+	@rm -rf $(RUN)_movie && $(BIN)/ibvalve frames $(RUN)_frames.h5 --all --out $(RUN)_movie
+	@n=$$(awk 'NR>1' $(RUN)_movie/frames.tsv | wc -l); p=0; while [ $$p -lt $$n ]; do \
+	  gnuplot -e "data='$(RUN)_movie'; out='$(RUN)_movie'; term='png'; panel=$$p; name=sprintf('frame_%04d', $$p)" \
+	    figures/fsi-slices.gp || exit 1; p=$$((p+1)); done
+	ffmpeg -loglevel error -y -framerate 10 -i $(RUN)_movie/frame_%04d.png -vf "scale=trunc(iw/2)*2:trunc(ih/2)*2" \
+	  -pix_fmt yuv420p $(RUN)_movie.mp4
+	@echo "movie: wrote $(RUN)_movie.mp4"
 
 clean:
 	rm -rf build build-asan bin verify/results

@@ -39,6 +39,9 @@ expect 2 "lawtype.scene:2: key 'law' expects a string" design "$tmp/lawtype.scen
 expect 2 "lawname.scene:2: design: law variant 'soft'" design "$tmp/lawname.scene" --out "$tmp/l.h5" --no-png
 expect 2 "tune_free_edge and tune_height" design "$tmp/tune.scene" --out "$tmp/m.h5" --no-png
 expect 2 "unknown command" frobnicate
+expect 0 "usage: ibvalve frames" frames --help
+expect 2 "expected a time > 0" fsi --frame-interval -1
+expect 2 "expected a frames file" frames "$tmp/missing_frames.h5" --out "$tmp/slices"
 if ls "$tmp"/*.h5 "$tmp"/*.tmp >/dev/null 2>&1; then echo "FAIL: bad input wrote files: $(ls "$tmp")"; fails=$((fails+1)); fi
 expect 0 "free edge" design "$tmp/good.scene" --out "$tmp/good.h5" --no-png
 [ -f "$tmp/good.h5" ] || { echo "FAIL: good.h5 not written"; fails=$((fails+1)); }
