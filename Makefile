@@ -120,7 +120,7 @@ check-paraview: $(BIN)/ibvalve
 	$(BIN)/ibvalve fsi --structure $(PV_DIR)/valve.h5 --nx 16 --t-end 0.00264 --frame-interval 0.00024 \
 	  --field-interval 0.00048 --threads 1 -q --out $(PV_DIR)/pv
 	$(BIN)/ibvalve frames $(PV_DIR)/pv_frames.h5 --list > $(PV_DIR)/frames.tsv
-	xvfb-run -a pvbatch tools/check_paraview.py $(PV_DIR)/pv.xdmf $(PV_DIR)/frames.tsv $(PV_DIR)/pv_bc.dat \
+	xvfb-run -a -s "-screen 0 1280x1024x24 +extension GLX" pvbatch tools/check_paraview.py $(PV_DIR)/pv.xdmf $(PV_DIR)/frames.tsv $(PV_DIR)/pv_bc.dat \
 	  $(PV_DIR)/paraview.png
 	@echo "check-paraview: passed; rendered $(PV_DIR)/paraview.png"
 

@@ -9,7 +9,7 @@
 # ParaView read it) with the exact area of each cell inside the disk r < 1.25 cm equals the
 # _bc.dat Q of that step to the file's six decimals plus 1e-9 relative (the slice holds the
 # meter's own interpolation, frames.h). Renders the last frame's leaflets and slice as a PNG.
-import math, sys
+import math, os, sys
 from paraview.simple import XDMFReader, UpdatePipeline, MergeBlocks, Show, Render, SaveScreenshot, GetActiveViewOrCreate, ColorBy
 from paraview import servermanager as sm
 from vtk.numpy_interface import dataset_adapter as dsa
@@ -96,9 +96,12 @@ check(nchecked >= len(times) - 1, 'fluxes checked on %d of %d frames' % (nchecke
 view = GetActiveViewOrCreate('RenderView')
 view.ViewSize = [900, 900]
 view.ViewTime = times[-1]
-disp = Show(MergeBlocks(Input=r), view)
+disp = Show(r, view)
 ColorBy(disp, ('CELLS', 'velocity', 'Z'))
+disp.RescaleTransferFunctionToDataRange(True, False)
+disp.SetScalarBarVisibility(view, True)
 view.CameraPosition = [12, -6, 4]; view.CameraFocalPoint = [0, 0, 0.5]; view.CameraViewUp = [0, 0, 1]
 Render(view)
 SaveScreenshot(png, view)
-sys.exit(1 if fails else 0)
+sys.stdout.flush()
+os._exit(1 if fails else 0)  # skip the teardown: Xvfb's GLX aborts it after the PNG is written

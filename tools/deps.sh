@@ -19,7 +19,7 @@ for group in "$@"; do
     test)  pkgs="$pkgs check" ;;
     plot)  pkgs="$pkgs gnuplot-nox" ;;
     paper) pkgs="$pkgs texlive-latex-base texlive-latex-recommended texlive-fonts-recommended gnuplot-nox" ;;
-    paraview) pkgs="$pkgs paraview xvfb xauth" ;;
+    paraview) pkgs="$pkgs paraview python3-paraview python3-numpy xvfb xauth libgl1-mesa-dri" ;;
     movie) pkgs="$pkgs ffmpeg gnuplot-nox" ;;
     *) echo "deps.sh: unknown group '$group' (expected build, test, plot, paper, paraview or movie)" >&2; exit 2 ;;
   esac
