@@ -42,7 +42,7 @@ last = single ? panel : panels - 1
 n = last - first + 1
 set multiplot
 # column width and the two rows (side: 4L x 2L aspect 2; top: square)
-lm = 0.04; rm = single ? 0.80 : 0.93
+lm = single ? 0.13 : 0.04; rm = single ? 0.76 : 0.93
 cw = (rm - lm) / n
 do for [p = first:last] {
   c = p - first

@@ -340,7 +340,11 @@ int cmd_frames(int argc, char **argv) {
             }
           }
         }
-        const char *lab = named ? labels[p] : "frame";
+        char lab[64];
+        if (named)
+          snprintf(lab, sizeof lab, "%s", labels[p]);
+        else
+          snprintf(lab, sizeof lab, "frame %d", pick[p]);
         fprintf(tsv, "%d\t%s\t%d\t%ld\t%.6f\t%.4f\n", p, lab, pick[p], fi[pick[p]].step, fi[pick[p]].t, fi[pick[p]].Q);
         fprintf(gp, "label_%d = \"%s\"; time_%d = %.6f; q_%d = %.3f\n", p, lab, p, fi[pick[p]].t, p, fi[pick[p]].Q);
       }
