@@ -5,7 +5,8 @@
 #   test   the Check unit-test framework
 #   plot   gnuplot (every figure is drawn with it)
 #   paper  a LaTeX set for `make paper`
-#   movies gnuplot and ffmpeg for `make movies` (opt-in)
+#   paraview  ParaView's pvbatch and a virtual X server (`make check-paraview`, opt-in: ~440 MB)
+#   movie  ffmpeg and gnuplot (`make movie` and `make movies`, opt-in)
 #
 # A package that is missing is installed non-interactively when we run as root
 # (one `apt-get update`, then one `apt-get install`). Otherwise the script stops
@@ -18,8 +19,9 @@ for group in "$@"; do
     test)  pkgs="$pkgs check" ;;
     plot)  pkgs="$pkgs gnuplot-nox" ;;
     paper) pkgs="$pkgs texlive-latex-base texlive-latex-recommended texlive-fonts-recommended gnuplot-nox" ;;
-    movies) pkgs="$pkgs gnuplot-nox ffmpeg" ;;
-    *) echo "deps.sh: unknown group '$group' (expected build, test, plot, paper or movies)" >&2; exit 2 ;;
+    paraview) pkgs="$pkgs paraview python3-paraview python3-numpy xvfb xauth libgl1-mesa-dri" ;;
+    movie) pkgs="$pkgs ffmpeg gnuplot-nox" ;;
+    *) echo "deps.sh: unknown group '$group' (expected build, test, plot, paper, paraview or movie)" >&2; exit 2 ;;
   esac
 done
 missing=""

@@ -1,7 +1,7 @@
 #!/bin/sh
 # movies.sh IBVALVE : `make movies` -- run every teaching scene of scenes/ (not the valve) in
 # build/movies/ and render its markers as NAME.mp4 (gnuplot PNG frames, scenes/movie.gp, then
-# ffmpeg; tools/deps.sh movies installs both). Opt-in: about a minute of CPU in all.
+# ffmpeg; tools/deps.sh movie installs both). Opt-in: about a minute of CPU in all.
 set -eu
 ib=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 root=$(pwd)
