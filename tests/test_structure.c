@@ -98,11 +98,63 @@ START_TEST(test_refuse) {
 }
 END_TEST
 
+/* The linear-law valve has no exponential springs and writes the rates 0, 0: the reader takes
+ * them; a rate of 0 that a spring uses, or a negative rate, is refused. */
+START_TEST(test_zero_rates) {
+  char path[512];
+  path_in_tmp(path, sizeof path, "structure_linear.h5");
+  ibv_structure a, b;
+  ibv_err err;
+  make_small(&a);
+  a.law[1] = a.law[2] = IBV_SPRING_LINEAR;
+  a.lambda_circ = a.lambda_radial = 0;
+  ck_assert_int_eq(ibv_structure_write(path, &a, 0, &err), IBV_OK);
+  ck_assert_int_eq(ibv_structure_read(path, &b, &err), IBV_OK);
+  ck_assert(b.lambda_circ == 0 && b.lambda_radial == 0);
+  ibv_structure_free(&b);
+  a.law[2] = IBV_SPRING_EXP_RADIAL; /* a radial spring with lambda_radial = 0 */
+  ck_assert_int_eq(ibv_structure_check(&a, &err), IBV_EINPUT);
+  ck_assert_msg(strstr(err.msg, "spring 2") && strstr(err.msg, "lambda_radial = 0"), "%s", err.msg);
+  a.lambda_radial = IBV_LAMBDA_RADIAL;
+  ck_assert_int_eq(ibv_structure_check(&a, &err), IBV_OK);
+  a.lambda_circ = -1; /* unused but negative */
+  ck_assert_int_eq(ibv_structure_check(&a, &err), IBV_EINPUT);
+  ibv_structure_free(&a);
+}
+END_TEST
+
+/* The hash sees every array and the rates: any one changed bit changes it. */
+START_TEST(test_hash) {
+  ibv_structure a;
+  make_small(&a);
+  uint64_t h0 = ibv_structure_hash(&a);
+  ck_assert(h0 == ibv_structure_hash(&a));
+  double *d[6] = {&a.X[14], &a.kappa[3], &a.rest[0], &a.tkappa[1], &a.tX[5], &a.lambda_radial};
+  for (int q = 0; q < 6; q++) {
+    double keep = *d[q];
+    *d[q] = nextafter(keep, 1e300);
+    ck_assert_msg(ibv_structure_hash(&a) != h0, "double %d", q);
+    *d[q] = keep;
+  }
+  int *i[3] = {&a.ends[7], &a.law[3], &a.tindex[1]};
+  for (int q = 0; q < 3; q++) {
+    int keep = *i[q];
+    *i[q] = keep == 0 ? 2 : 0;
+    ck_assert_msg(ibv_structure_hash(&a) != h0, "int %d", q);
+    *i[q] = keep;
+  }
+  ck_assert(ibv_structure_hash(&a) == h0);
+  ibv_structure_free(&a);
+}
+END_TEST
+
 static Suite *structure_suite(void) {
   Suite *s = suite_create("structure");
   TCase *tc = tcase_create("structure");
   tcase_add_test(tc, test_round_trip);
   tcase_add_test(tc, test_refuse);
+  tcase_add_test(tc, test_zero_rates);
+  tcase_add_test(tc, test_hash);
   suite_add_tcase(s, tc);
   return s;
 }

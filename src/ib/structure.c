@@ -6,6 +6,7 @@
 #include "ib/structure.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -61,7 +62,15 @@ int ibv_structure_check(const ibv_structure *s, ibv_err *err) {
                       s->rest[e]);
     if (law != IBV_SPRING_LINEAR && !(s->rest[e] > 0))
       return ibv_fail(err, IBV_EINPUT, "structure: exponential spring %zu needs a positive rest length", e);
+    /* a rate of 0 is allowed while no spring uses it (the linear-law valve writes 0, 0) */
+    double rate = law == IBV_SPRING_EXP_CIRC ? s->lambda_circ : s->lambda_radial;
+    if (law != IBV_SPRING_LINEAR && (!(rate > 0) || !isfinite(rate)))
+      return ibv_fail(err, IBV_EINPUT, "structure: spring %zu has law %d but %s = %g, expected > 0", e, law,
+                      law == IBV_SPRING_EXP_CIRC ? "lambda_circ" : "lambda_radial", rate);
   }
+  if (!(s->lambda_circ >= 0) || !(s->lambda_radial >= 0) || !isfinite(s->lambda_circ) || !isfinite(s->lambda_radial))
+    return ibv_fail(err, IBV_EINPUT, "structure: rates lambda_circ = %g, lambda_radial = %g, expected finite and >= 0",
+                    s->lambda_circ, s->lambda_radial);
   for (size_t t = 0; t < s->nt; t++) {
     int a = s->tindex[t];
     if (a < 0 || (size_t)a >= s->n)
@@ -173,8 +182,8 @@ static int read_open(hid_t f, ibv_structure *s, ibv_err *err) {
   for (int q = 0; q < 2 && !st; q++)
     if (H5Aexists(g, rate_name[q]) > 0) {
       hid_t ra = H5Aopen(g, rate_name[q], H5P_DEFAULT);
-      if (ra < 0 || H5Aread(ra, H5T_NATIVE_DOUBLE, rate[q]) < 0 || !(*rate[q] > 0))
-        st = ibv_fail(err, IBV_EINPUT, "structure file: attribute %s must be a number > 0", rate_name[q]);
+      if (ra < 0 || H5Aread(ra, H5T_NATIVE_DOUBLE, rate[q]) < 0 || !(*rate[q] >= 0) || !isfinite(*rate[q]))
+        st = ibv_fail(err, IBV_EINPUT, "structure file: attribute %s must be a finite number >= 0", rate_name[q]);
       if (ra >= 0) H5Aclose(ra);
     }
   if (!st && has_s) {
@@ -275,4 +284,51 @@ int ibv_structure_write(const char *path, const ibv_structure *s, int append, ib
   }
   ibv_h5_quiet_end(&q);
   return st;
+}
+
+/* FNV-1a, 64 bits, over little-endian bytes. */
+static uint64_t fnv_bytes(uint64_t h, const unsigned char *b, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    h ^= b[i];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+static uint64_t fnv_u64(uint64_t h, uint64_t v) {
+  unsigned char b[8];
+  for (int i = 0; i < 8; i++) b[i] = (unsigned char)(v >> (8 * i));
+  return fnv_bytes(h, b, 8);
+}
+
+static uint64_t fnv_doubles(uint64_t h, const double *x, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    uint64_t v;
+    memcpy(&v, &x[i], sizeof v);
+    h = fnv_u64(h, v);
+  }
+  return h;
+}
+
+static uint64_t fnv_ints(uint64_t h, const int *x, size_t n) {
+  for (size_t i = 0; i < n; i++) h = fnv_u64(h, (uint64_t)(int64_t)x[i]);
+  return h;
+}
+
+uint64_t ibv_structure_hash(const ibv_structure *s) {
+  uint64_t h = 14695981039346656037ULL;
+  h = fnv_u64(h, IBV_STRUCTURE_LAYOUT_VERSION);
+  h = fnv_u64(h, s->n);
+  h = fnv_u64(h, s->ns);
+  h = fnv_u64(h, s->nt);
+  h = fnv_doubles(h, s->X, 3 * s->n);
+  h = fnv_ints(h, s->ends, 2 * s->ns);
+  h = fnv_doubles(h, s->kappa, s->ns);
+  h = fnv_doubles(h, s->rest, s->ns);
+  h = fnv_ints(h, s->law, s->ns);
+  h = fnv_ints(h, s->tindex, s->nt);
+  h = fnv_doubles(h, s->tkappa, s->nt);
+  h = fnv_doubles(h, s->tX, 3 * s->nt);
+  double rates[2] = {s->lambda_circ, s->lambda_radial};
+  return fnv_doubles(h, rates, 2);
 }

@@ -30,7 +30,10 @@
  *   attributes of /structure: lambda_circ, lambda_radial  float64, optional:
  *                                 the rates of laws 2 and 3 (the half- and
  *                                 double-rate valve variants change them);
- *                                 absent means IBV_LAMBDA_CIRC / _RADIAL
+ *                                 absent means IBV_LAMBDA_CIRC / _RADIAL;
+ *                                 finite and >= 0, and > 0 when a spring
+ *                                 uses the law (the linear-law variant has
+ *                                 no exponential springs and writes 0, 0)
  * The writer stores integers as int32 and both rate attributes; the reader
  * accepts any HDF5 integer type (int32 or int64). The springs or targets group
  * may be absent (none of them). Other objects under /structure (the valve's
@@ -39,6 +42,7 @@
 #ifndef IBV_STRUCTURE_H
 #define IBV_STRUCTURE_H
 #include <stddef.h>
+#include <stdint.h>
 
 #include "base/h5util.h"
 #include "base/ibv.h"
@@ -74,7 +78,7 @@ int ibv_structure_alloc(ibv_structure *s, size_t n, size_t ns, size_t nt, ibv_er
 void ibv_structure_free(ibv_structure *s);
 
 /* Check indices, spring law ids, finiteness, positive rest lengths of the exponential
- * laws and non-negative stiffnesses. */
+ * laws, non-negative stiffnesses, and rates >= 0 that are > 0 where a spring uses them. */
 int ibv_structure_check(const ibv_structure *s, ibv_err *err);
 
 /* Read /structure from an HDF5 file (layout above) and check it. */
@@ -88,4 +92,11 @@ int ibv_structure_write(const char *path, const ibv_structure *s, int append, ib
 /* The same into an open file (no /structure in it yet), for writers of files
  * that carry more than the structure (the valve design file, h5io.h). */
 int ibv_structure_write_h5(hid_t file, const ibv_structure *s, ibv_err *err);
+/* The identity of a structure: FNV-1a (64 bits) over the layout version, the counts
+ * n, ns, nt and every array of the record in the order of the HDF5 layout above
+ * (X, springs ends, kappa, rest, law, targets index, kappa, X; integers as 64-bit,
+ * doubles as their IEEE bits, little-endian), then lambda_circ, lambda_radial. Two
+ * structures with the same hash drive the same simulation; a checkpoint
+ * (cardio/checkpoint.h) stores it to refuse a restart with another structure. */
+uint64_t ibv_structure_hash(const ibv_structure *s);
 #endif
