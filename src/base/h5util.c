@@ -2,8 +2,10 @@
  * helpers of h5util.h. */
 #include "base/h5util.h"
 
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 void ibv_h5_quiet_begin(ibv_h5_quiet *q) {
   H5Eget_auto2(H5E_DEFAULT, &q->fn, &q->data);
@@ -31,6 +33,12 @@ int ibv_h5_write_file(const char *path, ibv_h5_fill fill, const void *ctx, const
   if (rc) {
     remove(tmp);
     return rc > 0 ? rc : ibv_fail(err, IBV_EIO, "%s: cannot write the %s", tmp, what);
+  }
+  /* the data on disk before the name: a crash after the rename finds a complete file */
+  int fd = open(tmp, O_RDONLY);
+  if (fd >= 0) {
+    fsync(fd);
+    close(fd);
   }
   if (rename(tmp, path) != 0) {
     remove(tmp);

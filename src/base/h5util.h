@@ -5,8 +5,10 @@
  *   file runs between ibv_h5_quiet_begin and ibv_h5_quiet_end, which switch
  *   that printing off and restore what the caller had.
  * - Complete files only: ibv_h5_write_file creates <path>.tmp, lets a fill
- *   function write into it, closes it and renames it to path, so an
- *   interrupted or failed run never leaves a truncated file under path.
+ *   function write into it, closes it, flushes it to disk (fsync) and
+ *   renames it to path, so an interrupted or failed run never leaves a
+ *   truncated file under path, and path keeps its previous content until the
+ *   new one is complete.
  * - Datasets and attributes from memory in one call, stored little-endian
  *   (H5T_NATIVE_INT is stored as a 32-bit integer, H5T_NATIVE_DOUBLE as
  *   IEEE float64 on the machines we build for).

@@ -163,6 +163,14 @@ void ibv_fsi_state_get(const ibv_fsi *f, ibv_fsi_state *st) { *st = f->st; }
 
 const double *ibv_fsi_positions(const ibv_fsi *f) { return f->ib ? ibv_ib_positions(f->ib) : NULL; }
 
+const ibv_fsi_params *ibv_fsi_params_get(const ibv_fsi *f) { return &f->p; }
+const ibv_structure *ibv_fsi_structure(const ibv_fsi *f) { return f->ib ? f->s : NULL; }
+ibv_fluid *ibv_fsi_fluid(ibv_fsi *f) { return f->fluid; }
+ibv_ib *ibv_fsi_ib(ibv_fsi *f) { return f->ib; }
+ibv_box *ibv_fsi_box(ibv_fsi *f) { return &f->box; }
+ibv_rcr *ibv_fsi_rcr(ibv_fsi *f) { return &f->rcr; }
+void ibv_fsi_state_set(ibv_fsi *f, const ibv_fsi_state *st) { f->st = *st; }
+
 /* /fsi: the marker positions and the state attributes. */
 static int fill_snapshot(hid_t file, const void *ctx, ibv_err *err) {
   (void)err;

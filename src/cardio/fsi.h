@@ -19,7 +19,9 @@
  * pressures in dyn/cm^2 inside, mmHg in the reports. */
 #ifndef IBV_FSI_H
 #define IBV_FSI_H
+#include "cardio/boxforce.h"
 #include "cardio/circulation.h"
+#include "ib/ibstep.h"
 #include "ib/structure.h"
 
 typedef struct ibv_fsi_params {
@@ -76,4 +78,19 @@ const double *ibv_fsi_positions(const ibv_fsi *f);
 int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err);
 
 void ibv_fsi_free(ibv_fsi *f);
+
+/* ---- the parts of a simulation, for checkpoints (cardio/checkpoint.h) ----
+ * Between steps, the state a step reads is: the fluid's u, p, time and Adams-Bashforth
+ * history (fluid.h), the marker positions and step counter (ibstep.h), the box's metered
+ * flux (the straightener's goal, boxforce.h), the Windkessel's P_wk and P_ao and the
+ * report state below (st.t is the time the next step starts from). Everything else is
+ * fixed by the parameters and the structure. A checkpoint writes these and a restart
+ * sets them on a simulation created with the same parameters and structure. */
+const ibv_fsi_params *ibv_fsi_params_get(const ibv_fsi *f);
+const ibv_structure *ibv_fsi_structure(const ibv_fsi *f); /* NULL without one */
+ibv_fluid *ibv_fsi_fluid(ibv_fsi *f);
+ibv_ib *ibv_fsi_ib(ibv_fsi *f); /* NULL without a structure */
+ibv_box *ibv_fsi_box(ibv_fsi *f);
+ibv_rcr *ibv_fsi_rcr(ibv_fsi *f);
+void ibv_fsi_state_set(ibv_fsi *f, const ibv_fsi_state *st);
 #endif

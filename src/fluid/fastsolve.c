@@ -11,6 +11,7 @@
 #include <fftw3.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 struct ibv_fastsolve {
   ibv_grid g;
@@ -227,4 +228,20 @@ void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, co
       }
       ibv_lap_row(kind[0], cnt[0], row, &ny, &nz, alpha, bh2, out);
     }
+}
+
+char *ibv_fastsolve_wisdom_export(void) {
+  char *w = fftw_export_wisdom_to_string(); /* fftw's allocator: copy into malloc's */
+  if (!w) return NULL;
+  size_t n = strlen(w) + 1;
+  char *out = malloc(n);
+  if (out) memcpy(out, w, n);
+  fftw_free(w);
+  return out;
+}
+
+int ibv_fastsolve_wisdom_import(const char *wisdom, ibv_err *err) {
+  if (!wisdom || !fftw_import_wisdom_from_string(wisdom))
+    return ibv_fail(err, IBV_EINPUT, "fastsolve: FFTW cannot read the stored wisdom");
+  return IBV_OK;
 }

@@ -80,4 +80,17 @@ int ibv_fastsolve_singular(const ibv_grid *g, int c);
 void ibv_fastsolve_transforms_only(ibv_fastsolve *fs);
 
 void ibv_fastsolve_free(ibv_fastsolve *fs);
+
+/* FFTW's accumulated wisdom (the plans every solver so far chose) as a malloc'ed string
+ * (the caller frees it with free()), NULL if FFTW cannot export it. FFTW_MEASURE picks
+ * plans by timing them, so two runs of one problem may pick different plans and differ in
+ * the last bits; a restarted run imports the first run's wisdom before its solvers are
+ * created and so plans, and computes, exactly as the first run did (cardio/checkpoint.h).
+ * The wisdom is FFTW's process-wide state: call these from one thread at a time, like
+ * ibv_fastsolve_create. */
+char *ibv_fastsolve_wisdom_export(void);
+
+/* Add wisdom (a string from ibv_fastsolve_wisdom_export) to FFTW's; IBV_EINPUT if FFTW
+ * cannot parse it. */
+int ibv_fastsolve_wisdom_import(const char *wisdom, ibv_err *err);
 #endif

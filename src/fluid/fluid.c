@@ -177,6 +177,17 @@ void ibv_fluid_set_state_force(ibv_fluid *fl, ibv_fluid_state_force *fn, void *c
   fl->sforce_ctx = fn ? ctx : NULL;
 }
 size_t ibv_fluid_bytes(const ibv_fluid *fl) { return fl->bytes; }
+/* after a step Nold holds N^n (the swap at the end of ibv_fluid_step); the next step's
+ * convection() overwrites N entirely, so Nold, have_old and dt_old are the whole history */
+double *ibv_fluid_history(ibv_fluid *fl, int c) { return (c >= 0 && c < 3) ? fl->Nold[c] : NULL; }
+void ibv_fluid_history_get(const ibv_fluid *fl, int *have_old, double *dt_old) {
+  *have_old = fl->have_old;
+  *dt_old = fl->dt_old;
+}
+void ibv_fluid_history_set(ibv_fluid *fl, int have_old, double dt_old) {
+  fl->have_old = have_old && fl->par.convection != IBV_CONV_NONE;
+  fl->dt_old = dt_old;
+}
 
 /* ---- discrete operators ------------------------------------------------------------------ */
 

@@ -100,6 +100,17 @@ void ibv_fluid_set_time(ibv_fluid *fl, double t);
 /* Forget N^{n-1}: the next step starts like the first one. */
 void ibv_fluid_restart(ibv_fluid *fl);
 
+/* The state a step reads beyond u and p (for checkpoints): the Adams-Bashforth history.
+ * After a step, history(c) holds N^n_c of the step just taken (which the next step reads
+ * as N^{n-1}), *have_old says whether it is there (0 before the first step and after
+ * ibv_fluid_restart) and *dt_old is the step that produced it. With the stored u, p, the
+ * time and these, a fluid created with the same grid and parameters steps exactly (bit for
+ * bit) as the one they were taken from. history(c) is NULL for Stokes flow (no convection).
+ * set_history copies nothing: write the arrays through ibv_fluid_history, then call it. */
+double *ibv_fluid_history(ibv_fluid *fl, int c);
+void ibv_fluid_history_get(const ibv_fluid *fl, int *have_old, double *dt_old);
+void ibv_fluid_history_set(ibv_fluid *fl, int have_old, double dt_old);
+
 /* Flux of the stored w through the disk of radius R centred at (x_c, y_c) in the plane
  * z = z_m, centre = (x_c, y_c, z_m), computed now (cm^3/s, +z positive): the integral of w
  * over the disk, w linearly interpolated between the two w-face layers around z_m, each

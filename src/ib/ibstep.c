@@ -94,6 +94,10 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
 double *ibv_ib_positions(ibv_ib *ib) { return ib->X; }
 long ibv_ib_steps(const ibv_ib *ib) { return ib->step; }
 double ibv_ib_last_cfl(const ibv_ib *ib) { return ib->cfl; }
+void ibv_ib_set_counters(ibv_ib *ib, long steps, double cfl) {
+  ib->step = steps;
+  ib->cfl = cfl;
+}
 
 double ibv_ib_energy(const ibv_ib *ib) {
   double E = 0.0;

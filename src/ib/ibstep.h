@@ -57,6 +57,9 @@ double *ibv_ib_positions(ibv_ib *ib);
 /* Steps taken, and the CFL number max|u| dt/h of the last step. */
 long ibv_ib_steps(const ibv_ib *ib);
 double ibv_ib_last_cfl(const ibv_ib *ib);
+/* Set both (a restart from a checkpoint): they name the step in blow-up messages and
+ * reports; the step itself reads only the positions and the fluid. */
+void ibv_ib_set_counters(ibv_ib *ib, long steps, double cfl);
 
 /* Elastic energy of the structure at the current positions (erg). */
 double ibv_ib_energy(const ibv_ib *ib);
