@@ -47,9 +47,13 @@ VERIFY   = $(patsubst verify/%.c,$(BUILD)/verify/%,$(VER_SRC))
 BENCH_SRC= $(wildcard verify/bench_*.c)
 BENCH    = $(patsubst verify/%.c,$(BUILD)/verify/%,$(BENCH_SRC))
 DEPS_OK  = $(BUILD)/.deps-build
+# The program's version, `git describe` at build time (PREFIX_run.txt of ibvalve fsi); the
+# stamp file changes only when the version does, so the program is rebuilt only then.
+IBV_VERSION := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+VERSION_STAMP = $(BUILD)/gen/version.txt
 TDEPS_OK = $(BUILD)/.deps-test
 
-.PHONY: all run test verify bench asan paper clean deps
+.PHONY: all run test verify bench asan paper clean deps FORCE
 all: $(BIN)/ibvalve
 
 deps: $(DEPS_OK)
@@ -72,9 +76,13 @@ $(PROG_GEN): $(PROG_GP) tools/embed.sh
 	@mkdir -p $(dir $@)
 	sh tools/embed.sh $(PROG_GP) > $@
 
-$(BIN)/ibvalve: $(PROG_SRC) $(wildcard src/prog/*.h) $(PROG_GEN) $(LIB) | $(DEPS_OK)
+$(VERSION_STAMP): FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(IBV_VERSION)' | cmp -s - $@ || echo '$(IBV_VERSION)' > $@
+
+$(BIN)/ibvalve: $(PROG_SRC) $(wildcard src/prog/*.h) $(PROG_GEN) $(LIB) $(VERSION_STAMP) | $(DEPS_OK)
 	@mkdir -p $(BIN)
-	$(CC) $(CFLAGS) $(PROG_SRC) $(PROG_GEN) $(LIB) -o $@ $(LDFLAGS) $(LDLIBS)
+	$(CC) $(CFLAGS) -DIBV_VERSION='"$(IBV_VERSION)"' $(PROG_SRC) $(PROG_GEN) $(LIB) -o $@ $(LDFLAGS) $(LDLIBS)
 
 $(BUILD)/tests/%: tests/%.c $(wildcard tests/*.h) $(LIB) | $(TDEPS_OK)
 	@mkdir -p $(dir $@)
@@ -94,6 +102,7 @@ test: $(TESTS) $(BIN)/ibvalve
 	@sh tests/run_tests.sh $(TESTS)
 	@sh tests/cli.sh $(BIN)/ibvalve
 	@sh tests/cli_analyze.sh $(BIN)/ibvalve
+	@sh tests/cli_restart.sh $(BIN)/ibvalve
 
 verify: test $(VERIFY) $(BIN)/ibvalve
 	@SCALE=$(SCALE) sh verify/run_verify.sh $(VERIFY)

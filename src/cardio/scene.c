@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <libconfig.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -145,6 +146,7 @@ static int read_fsi(ibv_scene *sc, config_setting_t *g, const char *src, ibv_err
       {"threads", 1, &p->threads},
       {"output", 3, sc->fsi_output},
       {"output_interval", 0, &sc->fsi_output_interval},
+      {"checkpoint_interval", 0, &sc->fsi_checkpoint_interval},
   };
   int rc = read_group(g, keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
@@ -163,6 +165,9 @@ int ibv_scene_fsi_check(const ibv_scene *sc, ibv_err *err) {
   if (!(sc->fsi_t_end >= 0)) return ibv_fail(err, IBV_EINPUT, "t_end = %g, expected t_end >= 0 (s)", sc->fsi_t_end);
   if (!(sc->fsi_output_interval > 0))
     return ibv_fail(err, IBV_EINPUT, "output_interval = %g, expected output_interval > 0 (s)", sc->fsi_output_interval);
+  if (!(sc->fsi_checkpoint_interval > 0) || !isfinite(sc->fsi_checkpoint_interval))
+    return ibv_fail(err, IBV_EINPUT, "checkpoint_interval = %g, expected checkpoint_interval > 0 (s)",
+                    sc->fsi_checkpoint_interval);
   return IBV_OK;
 }
 
@@ -211,6 +216,7 @@ static void scene_defaults(ibv_scene *sc, const char *name) {
   strcpy(sc->fsi_output, "fsi");
   sc->fsi_t_end = 0.8;
   sc->fsi_output_interval = 0.01;
+  sc->fsi_checkpoint_interval = 0.01;
   snprintf(sc->source, sizeof sc->source, "%s", name);
 }
 

@@ -46,6 +46,8 @@
  *     threads = 2;
  *     output = "fsi";          # <output>_bc.dat, <output>_state.h5
  *     output_interval = 0.01;  # s between snapshots of the structure
+ *     checkpoint_interval = 0.01;  # s between checkpoints (<output>_checkpoint.h5,
+ *                              #   cardio/checkpoint.h)
  *   };
  *
  * Every key is optional (its default is the paper's standard valve); an
@@ -69,11 +71,12 @@ typedef struct ibv_scene {
   /* group fsi (ibvalve fsi) */
   int has_fsi;
   ibv_fsi_params fsi;
-  char fsi_structure[512];    /* design file holding /structure; "" = no structure */
-  char fsi_load[32];          /* normal, hypotensive, hypertensive */
-  char fsi_output[512];       /* prefix of the output files */
-  double fsi_t_end;           /* s */
-  double fsi_output_interval; /* s between snapshots */
+  char fsi_structure[512];        /* design file holding /structure; "" = no structure */
+  char fsi_load[32];              /* normal, hypotensive, hypertensive */
+  char fsi_output[512];           /* prefix of the output files */
+  double fsi_t_end;               /* s */
+  double fsi_output_interval;     /* s between snapshots */
+  double fsi_checkpoint_interval; /* s between checkpoints */
 } ibv_scene;
 
 /* The embedded default scene: the paper's standard valve at N = 192. */
@@ -81,8 +84,8 @@ const char *ibv_scene_default_text(void);
 
 int ibv_scene_read_file(ibv_scene *s, const char *path, ibv_err *err);
 
-/* The fsi group as a run: ibv_fsi_params_check of s->fsi, then fsi_t_end >= 0 and
- * fsi_output_interval > 0. IBV_EINPUT with a message naming the parameter and what was
+/* The fsi group as a run: ibv_fsi_params_check of s->fsi, then fsi_t_end >= 0,
+ * fsi_output_interval > 0 and fsi_checkpoint_interval > 0. IBV_EINPUT with a message naming the parameter and what was
  * expected (no file or line: the readers add them; a program calls it again after its
  * command-line overrides). */
 int ibv_scene_fsi_check(const ibv_scene *s, ibv_err *err);

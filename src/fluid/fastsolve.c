@@ -241,6 +241,8 @@ char *ibv_fastsolve_wisdom_export(void) {
 }
 
 int ibv_fastsolve_wisdom_import(const char *wisdom, ibv_err *err) {
+  /* the threaded planner must be registered first: wisdom may name its solvers */
+  if (!fftw_init_threads()) return ibv_fail(err, IBV_ESOLVE, "fastsolve: fftw_init_threads failed");
   if (!wisdom || !fftw_import_wisdom_from_string(wisdom))
     return ibv_fail(err, IBV_EINPUT, "fastsolve: FFTW cannot read the stored wisdom");
   return IBV_OK;

@@ -5,25 +5,51 @@
  *   <output>_bc.dat    one line per step: t (s), P_ao, Q (ml/s), P_wk, P_lv (mmHg),
  *                      the columns of the authors' bc_data files;
  *   <output>_state.h5  the marker positions and circulation state, rewritten
- *                      every output_interval (temporary name, then renamed).
+ *                      every output_interval (temporary name, then renamed);
+ *   <output>_checkpoint.h5  everything the next step reads (cardio/checkpoint.h),
+ *                      every checkpoint_interval, at the end, and on SIGINT or
+ *                      SIGTERM (the step in progress is finished first, then the
+ *                      checkpoint written, and the program exits with status 75);
+ *   <output>_run.txt   how the files were made (runlog.h).
+ * `ibvalve fsi --restart <output>_checkpoint.h5` continues a run bit for bit
+ * (same _bc.dat rows, positions and fields as an uninterrupted run): it takes
+ * the scene from the checkpoint, refuses (status 2, nothing written) a
+ * checkpoint whose grid, dt, kernel, load or structure differs from what the
+ * command line asks for, imports the checkpoint's FFTW wisdom before planning,
+ * and keeps the first `step` rows of _bc.dat before appending.
  * A run that stops being finite or stable (IBV_EBLOWUP) stops in that step,
  * names the step, time, velocity and marker, leaves the last good
- * <output>_state.h5 in place and exits with status 6. */
+ * <output>_state.h5 and the last checkpoint in place and exits with status 6. */
 #include <errno.h>
+#include <inttypes.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "args.h"
+#include "cardio/checkpoint.h"
 #include "cardio/fsi.h"
 #include "cardio/scene.h"
 #include "commands.h"
 #include "ib/structure.h"
+#include "runlog.h"
+
+/* Exit status of a run stopped by SIGINT or SIGTERM after writing its checkpoint
+ * (EX_TEMPFAIL of sysexits.h: try again, i.e. --restart). */
+#define FSI_EXIT_STOPPED 75
+#define FSI_CYCLE        0.8 /* s, the beat length of the summaries (the paper's 75 per minute) */
+
+/* The one piece of mutable global state of the program: set by the signal handler. */
+static volatile sig_atomic_t stop_signal = 0;
+static void on_signal(int sig) { stop_signal = sig; }
 
 static void usage_fsi(FILE *out) {
   fprintf(out,
           "usage: ibvalve fsi [SCENE] [options]\n"
+          "       ibvalve fsi --restart PREFIX_checkpoint.h5 [--t-end T] [options]\n"
           "\n"
           "Run the valve in fluid: staggered-grid Navier-Stokes (no-slip x, y walls, periodic z),\n"
           "the explicit midpoint IB step, the periodic body-force drive (P_lv - P_ao)/H, the flow\n"
@@ -36,30 +62,82 @@ static void usage_fsi(FILE *out) {
           "                     one the drive runs an empty channel\n"
           "  --nx N             cells across x and y (the box has N x N x 2N)\n"
           "  --dt DT            time step, s\n"
-          "  --t-end T          end time, s\n"
+          "  --t-end T          end time, s (>= 0)\n"
           "  --load NAME        normal, hypotensive, hypertensive\n"
           "  --kernel NAME      IB_3, IB_4, IB_5, IB_6, BSPLINE_3 ... BSPLINE_6\n"
-          "  --threads N        OpenMP and FFTW threads\n"
-          "  --out PREFIX       output prefix (default fsi): PREFIX_bc.dat, PREFIX_state.h5\n"
+          "  --threads N        OpenMP and FFTW threads (>= 1)\n"
+          "  --out PREFIX       output prefix (default fsi): PREFIX_bc.dat, PREFIX_state.h5,\n"
+          "                     PREFIX_checkpoint.h5, PREFIX_run.txt\n"
           "  --output-interval T  seconds between snapshots (default 0.01)\n"
+          "  --checkpoint-interval T  simulated seconds between checkpoints (default 0.01)\n"
+          "  --restart FILE     continue the run of checkpoint FILE (no SCENE): its scene, with\n"
+          "                     --t-end, --threads, --out and the intervals changeable; --nx,\n"
+          "                     --dt, --kernel, --load, --structure must match the checkpoint\n"
+          "  --fftw-wisdom FILE read FFTW plans from FILE before planning and store them there\n"
+          "                     (two runs with one wisdom file plan, and so compute, alike)\n"
           "  -q, --quiet        no progress lines\n"
           "  -h, --help         this text\n"
           "\n"
-          "Exit status: 0 done, 1 run-time failure, 2 bad input, 6 the run blew up (the last good\n"
-          "state is kept in PREFIX_state.h5).\n");
+          "Progress: a line per percent (step, t, P_lv, P_ao, Q, CFL, steps per second, time left)\n"
+          "and at the end of each 0.8 s beat its summary (the columns of `ibvalve analyze`).\n"
+          "\n"
+          "Checkpoint PREFIX_checkpoint.h5 (HDF5, layout in src/cardio/checkpoint.h): /run (the\n"
+          "scene), /identity (structure hash, markers, grid, dt, kernel), /state (step, t,\n"
+          "pressures, flux, Windkessel, fluid time, AB2 step), /fluid/{u,v,w,p,N_u,N_v,N_w}\n"
+          "(velocity, pressure, convection history), /ib/X (markers), /fftw_wisdom. Written as\n"
+          "PREFIX_checkpoint.h5.tmp and renamed: the previous one stays until the new one is\n"
+          "complete. A restart continues PREFIX_bc.dat from the checkpoint's step and is bitwise\n"
+          "identical to an uninterrupted run with the same thread count.\n"
+          "\n"
+          "Exit status: 0 done, 1 run-time failure, 2 bad input or a checkpoint that does not\n"
+          "match (nothing written), 6 the run blew up (the last good state is kept in\n"
+          "PREFIX_state.h5, the last checkpoint in PREFIX_checkpoint.h5), 75 stopped by SIGINT\n"
+          "or SIGTERM after finishing the step and writing PREFIX_checkpoint.h5 (continue with\n"
+          "--restart).\n");
+}
+
+/* A copy of PREFIX_run.txt's description of this segment. */
+static void describe(char *buf, size_t n, const ibv_scene *sc, const ibv_structure *s, int have_structure,
+                     const char *restart, const ibv_checkpoint *ck, long steps) {
+  const ibv_fsi_params *p = &sc->fsi;
+  double h = 2 * p->half_width / p->nx;
+  char hash[64] = "";
+  if (have_structure) snprintf(hash, sizeof hash, " (hash %016" PRIx64 ", %zu markers)", ibv_structure_hash(s), s->n);
+  int k = snprintf(buf, n,
+                   "grid:      %dx%dx%d cells, h = %.6g cm, box [%g, %g]^2 x [%g, %g] cm\n"
+                   "dt:        %.10g s, t_end %.10g s, %ld steps in all\n"
+                   "kernel:    %s\nload:      %s\nstructure: %s%s\nthreads:   %d\n",
+                   p->nx, p->nx, 2 * p->nx, h, -p->half_width, p->half_width, p->z_lo, p->z_lo + 4 * p->half_width,
+                   p->dt, sc->fsi_t_end, steps, p->kernel, sc->fsi_load,
+                   have_structure ? sc->fsi_structure : "none (empty channel)", hash, p->threads);
+  if (k > 0 && (size_t)k < n) {
+    if (restart)
+      snprintf(buf + k, n - (size_t)k, "from:      %s, step %ld, t = %.8f s\n", restart, ck->st.step, ck->st.t);
+    else
+      snprintf(buf + k, n - (size_t)k, "from:      rest at t = 0 (a new run)\n");
+  }
+}
+
+static const char *load_name(ibv_load l) {
+  return l == IBV_LOAD_HYPO ? "hypotensive" : l == IBV_LOAD_HYPER ? "hypertensive" : "normal";
 }
 
 int cmd_fsi(int argc, char **argv) {
   const char *scene_path = NULL;
   const char *opt_structure = NULL, *opt_out = NULL, *opt_load = NULL, *opt_kernel = NULL;
-  double v, opt_nx = 0, opt_dt = 0, opt_t_end = -1, opt_threads = 0, opt_interval = 0;
+  const char *opt_restart = NULL, *opt_wisdom = NULL;
+  int opt_nx = 0, opt_threads = 0, have_nx = 0, have_threads = 0, have_dt = 0, have_t_end = 0, have_interval = 0,
+      have_ckpt_interval = 0;
+  double opt_dt = 0, opt_t_end = 0, opt_interval = 0, opt_ckpt_interval = 0;
   int quiet = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
     int takes = !strcmp(a, "--structure") || !strcmp(a, "--nx") || !strcmp(a, "--dt") || !strcmp(a, "--t-end") ||
                 !strcmp(a, "--load") || !strcmp(a, "--kernel") || !strcmp(a, "--threads") || !strcmp(a, "--out") ||
-                !strcmp(a, "--output-interval");
+                !strcmp(a, "--output-interval") ||
+                /* checkpoint and restart (issue 10) */
+                !strcmp(a, "--checkpoint-interval") || !strcmp(a, "--restart") || !strcmp(a, "--fftw-wisdom");
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
       usage_fsi(stdout);
       return 0;
@@ -82,17 +160,27 @@ int cmd_fsi(int argc, char **argv) {
     else if (!strcmp(a, "--kernel"))
       opt_kernel = val;
     else if (!strcmp(a, "--nx")) {
-      if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2;
-      opt_nx = v;
+      if (arg_int("fsi", a, val, &opt_nx)) return 2;
+      have_nx = 1;
     } else if (!strcmp(a, "--threads")) {
-      if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2;
-      opt_threads = v;
+      if (arg_int("fsi", a, val, &opt_threads)) return 2;
+      have_threads = 1;
     } else if (!strcmp(a, "--dt")) {
       if (arg_number("fsi", a, val, &opt_dt)) return 2;
+      have_dt = 1;
     } else if (!strcmp(a, "--t-end")) {
       if (arg_number("fsi", a, val, &opt_t_end)) return 2;
+      have_t_end = 1;
     } else if (!strcmp(a, "--output-interval")) {
       if (arg_number("fsi", a, val, &opt_interval)) return 2;
+      have_interval = 1;
+    } else if (!strcmp(a, "--checkpoint-interval")) { /* checkpoint and restart (issue 10) */
+      if (arg_number("fsi", a, val, &opt_ckpt_interval)) return 2;
+      have_ckpt_interval = 1;
+    } else if (!strcmp(a, "--restart")) {
+      opt_restart = val;
+    } else if (!strcmp(a, "--fftw-wisdom")) {
+      opt_wisdom = val;
     } else if (a[0] == '-') {
       fprintf(stderr, "ibvalve fsi: command line: unknown option '%s' (see ibvalve fsi --help)\n", a);
       return 2;
@@ -105,27 +193,59 @@ int cmd_fsi(int argc, char **argv) {
   }
   ibv_scene sc;
   ibv_err err;
-  int rc = scene_path ? ibv_scene_read_file(&sc, scene_path, &err)
-                      : ibv_scene_read_string(&sc, "version = 1;\n", "<command line>", &err);
+  int rc;
+  /* ---- checkpoint and restart (issue 10): the scene of a restart is the checkpoint's ---- */
+  ibv_checkpoint ck;
+  memset(&ck, 0, sizeof ck);
+  if (opt_restart) {
+    if (scene_path) {
+      fprintf(stderr, "ibvalve fsi: command line: --restart takes the scene from the checkpoint; no SCENE ('%s')\n",
+              scene_path);
+      return 2;
+    }
+    if (ibv_checkpoint_read(opt_restart, &ck, &err)) {
+      fprintf(stderr, "ibvalve fsi: --restart: %s\n", err.msg);
+      return 2;
+    }
+  }
+  rc = scene_path ? ibv_scene_read_file(&sc, scene_path, &err)
+                  : ibv_scene_read_string(&sc, "version = 1;\n", "<command line>", &err);
   if (rc) {
     fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
     return 2;
   }
   ibv_fsi_params *p = &sc.fsi;
+  if (opt_restart) {
+    *p = ck.p;
+    snprintf(sc.fsi_load, sizeof sc.fsi_load, "%s", load_name(ck.p.load));
+    snprintf(sc.fsi_structure, sizeof sc.fsi_structure, "%s", ck.run.structure);
+    snprintf(sc.fsi_output, sizeof sc.fsi_output, "%s", ck.run.output);
+    sc.fsi_t_end = ck.run.t_end;
+    sc.fsi_output_interval = ck.run.output_interval;
+    sc.fsi_checkpoint_interval = ck.run.checkpoint_interval;
+  }
+  /* ---- end of the restart's scene ---- */
   if (opt_structure) snprintf(sc.fsi_structure, sizeof sc.fsi_structure, "%s", opt_structure);
   if (opt_out) snprintf(sc.fsi_output, sizeof sc.fsi_output, "%s", opt_out);
   if (opt_kernel) snprintf(p->kernel, sizeof p->kernel, "%s", opt_kernel);
-  if (opt_load && ibv_load_from_name(opt_load, &p->load, &err)) {
-    fprintf(stderr, "ibvalve fsi: command line: --load: %s\n", err.msg);
-    return 2;
+  if (opt_load) {
+    if (ibv_load_from_name(opt_load, &p->load, &err)) {
+      fprintf(stderr, "ibvalve fsi: command line: --load: %s\n", err.msg);
+      ibv_checkpoint_free(&ck);
+      return 2;
+    }
+    snprintf(sc.fsi_load, sizeof sc.fsi_load, "%s", opt_load);
   }
-  if (opt_nx) p->nx = (int)opt_nx;
-  if (opt_threads) p->threads = (int)opt_threads;
-  if (opt_dt) p->dt = opt_dt;
-  if (opt_t_end >= 0) sc.fsi_t_end = opt_t_end;
-  if (opt_interval) sc.fsi_output_interval = opt_interval;
-  if (ibv_scene_fsi_check(&sc, &err)) { /* the scene's own values passed when it was read */
+  if (have_nx) p->nx = opt_nx;
+  if (have_threads) p->threads = opt_threads;
+  if (have_dt) p->dt = opt_dt;
+  if (have_t_end) sc.fsi_t_end = opt_t_end;
+  if (have_interval) sc.fsi_output_interval = opt_interval;
+  if (have_ckpt_interval) sc.fsi_checkpoint_interval = opt_ckpt_interval;
+  p->wisdom_path = opt_restart ? NULL : opt_wisdom; /* a restart plans with the checkpoint's wisdom */
+  if (ibv_scene_fsi_check(&sc, &err)) {             /* the scene's own values passed when it was read */
     fprintf(stderr, "ibvalve fsi: command line: %s\n", err.msg);
+    ibv_checkpoint_free(&ck);
     return 2;
   }
   /* everything that can be checked is checked before anything is written */
@@ -134,62 +254,145 @@ int cmd_fsi(int argc, char **argv) {
   int have_structure = sc.fsi_structure[0] != 0;
   if (have_structure && ibv_structure_read(sc.fsi_structure, &s, &err)) {
     fprintf(stderr, "ibvalve fsi: %s: %s\n", sc.fsi_structure, err.msg);
+    ibv_checkpoint_free(&ck);
     return 2;
+  }
+  long steps = (long)ceil(sc.fsi_t_end / p->dt - 1e-9); /* the run's last step, counted from t = 0 */
+  /* ---- checkpoint and restart (issue 10): refuse a checkpoint that is not this run's ---- */
+  if (opt_restart) {
+    rc = ibv_checkpoint_check(&ck, p, have_structure ? &s : NULL, &err);
+    if (!rc && steps < ck.st.step)
+      rc = ibv_fail(&err, IBV_EINPUT, "t_end = %g s ends before the checkpoint's t = %.8g s (step %ld)", sc.fsi_t_end,
+                    ck.st.t, ck.st.step);
+    if (!rc) rc = ibv_checkpoint_import_wisdom(&ck, &err);
+    if (rc) {
+      fprintf(stderr, "ibvalve fsi: --restart %s: %s\n", opt_restart, err.msg);
+      ibv_checkpoint_free(&ck);
+      ibv_structure_free(&s);
+      return 2;
+    }
   }
   ibv_fsi *f;
   if ((rc = ibv_fsi_create(&f, p, have_structure ? &s : NULL, &err))) {
     fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
+    ibv_checkpoint_free(&ck);
     ibv_structure_free(&s);
     return rc == IBV_EINPUT ? 2 : 1;
   }
-  char bc_path[600], state_path[600];
+  char bc_path[600], state_path[600], ckpt_path[600], src_path[600];
   snprintf(bc_path, sizeof bc_path, "%s_bc.dat", sc.fsi_output);
   snprintf(state_path, sizeof state_path, "%s_state.h5", sc.fsi_output);
-  FILE *bc = fopen(bc_path, "w");
+  snprintf(ckpt_path, sizeof ckpt_path, "%s_checkpoint.h5", sc.fsi_output);
+  FILE *bc = NULL;
+  if (opt_restart) { /* restore, then continue the trace from the checkpoint's row */
+    snprintf(src_path, sizeof src_path, "%s_bc.dat", ck.run.output);
+    rc = ibv_checkpoint_restore(opt_restart, &ck, f, &err);
+    if (!rc) rc = runlog_bc_continue(src_path, bc_path, ck.st.step, ck.st.t, &err);
+    if (rc) {
+      fprintf(stderr, "ibvalve fsi: --restart %s: %s\n", opt_restart, err.msg);
+      ibv_fsi_free(f);
+      ibv_checkpoint_free(&ck);
+      ibv_structure_free(&s);
+      return rc == IBV_EINPUT ? 2 : 1;
+    }
+    bc = fopen(bc_path, "a");
+  } else if ((bc = fopen(bc_path, "w")))
+    fprintf(bc, "# ibvalve fsi: t_s P_ao_mmHg Q_ml_s P_wk_mmHg P_lv_mmHg  (grid %dx%dx%d, dt %g, %s, %zu markers)\n",
+            p->nx, p->nx, 2 * p->nx, p->dt, sc.fsi_structure[0] ? sc.fsi_structure : "no structure", s.n);
   if (!bc) {
     fprintf(stderr, "ibvalve fsi: %s: %s\n", bc_path, strerror(errno));
     ibv_fsi_free(f);
+    ibv_checkpoint_free(&ck);
     ibv_structure_free(&s);
     return 1;
   }
-  fprintf(bc, "# ibvalve fsi: t_s P_ao_mmHg Q_ml_s P_wk_mmHg P_lv_mmHg  (grid %dx%dx%d, dt %g, %s, %zu markers)\n",
-          p->nx, p->nx, 2 * p->nx, p->dt, sc.fsi_structure[0] ? sc.fsi_structure : "no structure", s.n);
-  long steps = (long)ceil(sc.fsi_t_end / p->dt - 1e-9);
   long per_output = (long)fmax(1, floor(sc.fsi_output_interval / p->dt + 0.5));
-  long per_report = steps / 50 > 0 ? steps / 50 : 1;
+  long per_ckpt = (long)fmax(1, floor(sc.fsi_checkpoint_interval / p->dt + 0.5));
+  long per_report = steps / 100 > 0 ? steps / 100 : 1;
+  ibv_checkpoint_run run;
+  memset(&run, 0, sizeof run);
+  snprintf(run.structure, sizeof run.structure, "%s", sc.fsi_structure);
+  snprintf(run.output, sizeof run.output, "%s", sc.fsi_output);
+  snprintf(run.program, sizeof run.program, "%s", runlog_version());
+  run.t_end = sc.fsi_t_end;
+  run.output_interval = sc.fsi_output_interval;
+  run.checkpoint_interval = sc.fsi_checkpoint_interval;
+  ibv_fsi_state st;
+  ibv_fsi_state_get(f, &st);
+  /* ---- long runs (issue 10): the run record ---- */
+  char description[4096], prev_record[620];
+  describe(description, sizeof description, &sc, &s, have_structure, opt_restart, &ck, steps);
+  snprintf(prev_record, sizeof prev_record, "%s_run.txt", opt_restart ? ck.run.output : sc.fsi_output);
+  runlog log;
+  rc = runlog_begin(&log, sc.fsi_output, opt_restart ? prev_record : NULL, argc, argv, description, st.step, &err);
   if (!quiet)
-    fprintf(stderr, "ibvalve fsi: %ld steps of %g s on %dx%dx%d, %s, %zu markers\n", steps, p->dt, p->nx, p->nx,
-            2 * p->nx, sc.fsi_structure[0] ? sc.fsi_structure : "empty channel", s.n);
-  double t0 = ibv_wall();
+    fprintf(stderr, "ibvalve fsi: %s steps %ld..%ld of %g s on %dx%dx%d, %s, %zu markers\n",
+            opt_restart ? "restart:" : "", st.step + 1, steps, p->dt, p->nx, p->nx, 2 * p->nx,
+            sc.fsi_structure[0] ? sc.fsi_structure : "empty channel", s.n);
+  struct sigaction sa, old_int, old_term;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART | SA_RESETHAND; /* a second signal ends the program at once */
+  stop_signal = 0;
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
   int status = 0;
-  rc = ibv_fsi_write_snapshot(f, state_path, &err);
-  for (long n = 0; !rc && n < steps; n++) {
+  if (!rc) rc = ibv_fsi_write_snapshot(f, state_path, &err);
+  while (!rc && st.step < steps) {
+    double t_prev = st.t;
     rc = ibv_fsi_step(f, &err);
     if (rc) break;
-    ibv_fsi_state st;
     ibv_fsi_state_get(f, &st);
     fprintf(bc, "%.8f %.6f %.6f %.6f %.6f\n", st.t, st.P_ao / IBV_MMHG, st.Q, st.P_wk / IBV_MMHG, st.P_lv / IBV_MMHG);
-    if ((n + 1) % per_output == 0 || n + 1 == steps) {
+    if (st.step % per_output == 0 || st.step == steps) {
       fflush(bc);
       rc = ibv_fsi_write_snapshot(f, state_path, &err);
     }
-    if (!quiet && ((n + 1) % per_report == 0 || n + 1 == steps)) {
-      double el = ibv_wall() - t0;
-      fprintf(stderr,
-              "  step %7ld  t %.5f s  P_lv %7.2f  P_ao %7.2f mmHg  Q %8.2f ml/s  CFL %.3f  %.1f s, %.0f s left\n",
-              st.step, st.t, st.P_lv / IBV_MMHG, st.P_ao / IBV_MMHG, st.Q, st.cfl, el,
-              el / (double)(n + 1) * (double)(steps - n - 1));
+    /* checkpoint: every checkpoint_interval, at the end, after a signal; the trace first */
+    if (!rc && (st.step % per_ckpt == 0 || st.step == steps || stop_signal)) {
+      if (fflush(bc) || fsync(fileno(bc))) rc = ibv_fail(&err, IBV_EIO, "%s: %s", bc_path, strerror(errno));
+      if (!rc) rc = ibv_checkpoint_write(ckpt_path, f, &run, &err);
     }
+    if (!quiet && (st.step % per_report == 0 || st.step == steps)) runlog_progress(stderr, &log, &st, steps);
+    int beat = (int)floor(t_prev / FSI_CYCLE);
+    if (!quiet && floor(st.t / FSI_CYCLE) > beat) {
+      fflush(bc);
+      runlog_beat_summary(stderr, bc_path, beat, FSI_CYCLE);
+    }
+    if (!rc && stop_signal) break;
   }
-  fclose(bc);
+  sigaction(SIGINT, &old_int, NULL);
+  sigaction(SIGTERM, &old_term, NULL);
+  if (fclose(bc) && !rc) rc = ibv_fail(&err, IBV_EIO, "%s: %s", bc_path, strerror(errno));
+  const char *how = "done";
+  char how_buf[128];
   if (rc) {
     fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
-    if (rc == IBV_EBLOWUP) fprintf(stderr, "ibvalve fsi: the last good state is in %s\n", state_path);
+    if (rc == IBV_EBLOWUP) {
+      fprintf(stderr, "ibvalve fsi: the last good state is in %s; the last checkpoint in %s\n", state_path, ckpt_path);
+      how = "blew up";
+    } else
+      how = "failed";
     status = rc == IBV_EBLOWUP ? 6 : 1;
+  } else if (stop_signal) {
+    snprintf(how_buf, sizeof how_buf, "stopped by %s, checkpoint written",
+             stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
+    how = how_buf;
+    fprintf(stderr, "ibvalve fsi: %s at step %ld, t = %.8f s; continue with ibvalve fsi --restart %s\n", how, st.step,
+            st.t, ckpt_path);
+    status = FSI_EXIT_STOPPED;
   } else if (!quiet) {
-    fprintf(stderr, "ibvalve fsi: done in %.1f s; wrote %s and %s\n", ibv_wall() - t0, bc_path, state_path);
+    fprintf(stderr, "ibvalve fsi: done in %.1f s; wrote %s, %s and %s\n", ibv_wall() - log.wall0, bc_path, state_path,
+            ckpt_path);
   }
+  if (log.segment && runlog_end(&log, how, st.step, &err)) {
+    fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
+    if (!status) status = 1;
+  }
+  runlog_free(&log);
   ibv_fsi_free(f);
+  ibv_checkpoint_free(&ck);
   ibv_structure_free(&s);
   return status;
 }
