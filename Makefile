@@ -51,9 +51,10 @@ DEPS_OK  = $(BUILD)/.deps-build
 # stamp file changes only when the version does, so the program is rebuilt only then.
 IBV_VERSION := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
 VERSION_STAMP = $(BUILD)/gen/version.txt
+.PHONY: FORCE
 TDEPS_OK = $(BUILD)/.deps-test
 
-.PHONY: all run test verify bench asan paper clean deps FORCE
+.PHONY: all run test verify bench asan paper clean deps
 all: $(BIN)/ibvalve
 
 deps: $(DEPS_OK)
