@@ -409,7 +409,7 @@ static int write_xdmf(const ibv_frames *fr, ibv_err *err) {
 int ibv_frames_create(ibv_frames **out, const char *prefix, const ibv_frames_params *p, const ibv_fsi *f,
                       ibv_err *err) {
   *out = NULL;
-  const ibv_fsi_params *fp = ibv_fsi_params_of(f);
+  const ibv_fsi_params *fp = ibv_fsi_params_get(f);
   if (!(p->frame_interval > 0) || !isfinite(p->frame_interval))
     return ibv_fail(err, IBV_EINPUT, "frames: frame_interval = %g, expected > 0 (s)", p->frame_interval);
   if (!(p->field_interval >= 0) || !isfinite(p->field_interval))
