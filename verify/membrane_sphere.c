@@ -42,6 +42,12 @@
 #include "ib/shapes.h"
 #include "ibcase.h"
 
+/* Relaxation: projected gradient descent until the relative residual is
+ * RELAX_TOL (asserted <= RESID_BOUND on every grid) or RELAX_ITERS steps. */
+#define RELAX_TOL   3e-5
+#define RESID_BOUND 1e-4
+#define RELAX_ITERS 40000
+
 typedef struct sphere {
   double c[3], R;
 } sphere;
@@ -60,11 +66,11 @@ static double sphere_sdf(const double x[3], const void *ctx) {
  * the spring forces are balanced by a uniform pressure jump lam: the coupled
  * problem's exact solution is then u = 0 with [p] = lam. Returns the
  * relative residual max|F - lam grad V| / max|F|. */
-static double relax_to_equilibrium(ibv_structure *s, const int *faces, size_t nf, int iters) {
+static double relax_to_equilibrium(ibv_structure *s, const int *faces, size_t nf, int iters, double tol) {
   size_t n = s->n;
   double *F = malloc(3 * n * sizeof(double)), *G = malloc(3 * n * sizeof(double));
   double V0 = ibv_shape_volume(s->X, faces, nf), res = 1.0, a = 0.1 / (6.0 * s->kappa[0]);
-  for (int it = 0; it <= iters; it++) {
+  for (int it = 0; it <= iters && res > tol; it++) {
     ibv_structure_forces(s, s->X, IBV_FORCE_SPRINGS, F, NULL, NULL);
     for (size_t q = 0; q < 3 * n; q++) G[q] = 0;
     for (size_t f = 0; f < nf; f++)
@@ -117,10 +123,10 @@ typedef struct relaxed {
 } relaxed;
 
 static int relaxed_get(relaxed *cache, int N, double R, const double c[3]) {
-  if (cache->N == N) return 0;
   double h = 1.0 / N;
   int level = 0;
   while (1.1 * R / (1 << level) > 0.5 * h) level++; /* icosphere edge about 1.1 R / 2^level */
+  if (cache->N && cache->level == level) return 0;  /* same mesh: grids 16 and 24 share level 4 */
   ibv_err err;
   if (cache->N) {
     ibv_structure_free(&cache->s);
@@ -138,7 +144,7 @@ static int relaxed_get(relaxed *cache, int N, double R, const double c[3]) {
     SL2 += (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]);
   }
   for (size_t e = 0; e < s->ns; e++) s->kappa[e] = 8 * IBV_PI * R * R / SL2;
-  cache->resid = relax_to_equilibrium(s, cache->faces, cache->nf, 4000);
+  cache->resid = relax_to_equilibrium(s, cache->faces, cache->nf, RELAX_ITERS, RELAX_TOL);
   cache->N = N;
   cache->level = level;
   return 0;
@@ -188,14 +194,14 @@ int main(void) {
   ibc_threads();
   const char *cs = "membrane-sphere";
   int full = vh_full_scale();
-  int Ns[3] = {16, 32, 64}, nN = full ? 3 : 2;
+  int Ns[5] = {16, 24, 32, 48, 64}, nN = full ? 5 : 3;
   const char *kernels[2] = {"IB_4", "IB_5"};
   FILE *tab = vh_table_open(cs, "kernel N h level markers dp dp_exact rel_err umax vol_drift_per_s wall_s");
   int ok = 1;
   printf("%-5s %4s %9s %3s %7s %11s %11s %10s %10s %11s %7s\n", "kern", "N", "h", "lev", "markers", "dp", "dp_exact",
          "rel_err", "umax", "drift/s", "wall_s");
-  double hs[4], um[2][4], dr[2][4], re[2][4], wall[2] = {0, 0};
-  result res[2][4];
+  double hs[5], um[2][5], dr[2][5], re[2][5], wall[2] = {0, 0}, rworst = 0;
+  result res[2][5];
   for (int q = 0; q < nN; q++) /* grids outer: the relaxed membrane is shared */
     for (int kk = 0; kk < 2; kk++) {
       if (run(kernels[kk], Ns[q], &res[kk][q])) return 1;
@@ -222,12 +228,27 @@ int main(void) {
     ok &= vh_check(cs, q, worst, "<= 0.02", worst <= 0.02, wall[kk]);
     snprintf(q, sizeof q, "%s Laplace jump err finest/coarsest", kernels[kk]);
     ok &= vh_check(cs, q, re[kk][nN - 1] / re[kk][0], "< 1", re[kk][nN - 1] < re[kk][0], wall[kk]);
+    /* bounds on every grid: the spurious current as a capillary number
+     * umax mu / T (the natural velocity scale T/mu = 10 cm/s) and the volume
+     * drift per second */
+    double cmax = 0, dmax = 0;
+    for (int g = 0; g < nN; g++) {
+      cmax = vh_max(cmax, um[kk][g] * 0.1 / 1.0);
+      dmax = vh_max(dmax, dr[kk][g]);
+      rworst = vh_max(rworst, res[kk][g].resid);
+    }
+    snprintf(q, sizeof q, "%s spurious |u| mu/T (max over grids)", kernels[kk]);
+    ok &= vh_check(cs, q, cmax, "<= 1e-3", cmax <= 1e-3, wall[kk]);
+    snprintf(q, sizeof q, "%s |volume drift| per s (max over grids)", kernels[kk]);
+    ok &= vh_check(cs, q, dmax, "<= 1e-3", dmax <= 1e-3, wall[kk]);
     double su = vh_loglog_slope(hs, um[kk], nN), sd = vh_loglog_slope(hs, dr[kk], nN);
     snprintf(q, sizeof q, "%s spurious |u| order", kernels[kk]);
     ok &= vh_check(cs, q, su, ">= 0.4 (decays; see header)", su >= 0.4, wall[kk]);
     snprintf(q, sizeof q, "%s volume drift order", kernels[kk]);
     ok &= vh_check(cs, q, sd, ">= 0.6 (about first order)", sd >= 0.6, wall[kk]);
   }
+  ok &= vh_check(cs, "equilibrium residual of the relaxed membrane (max over grids)", rworst, "<= 1e-4",
+                 rworst <= RESID_BOUND, 0);
   if (tab) fclose(tab);
   if (cache.N) {
     ibv_structure_free(&cache.s);
