@@ -94,6 +94,7 @@ test: $(TESTS) $(BIN)/ibvalve
 	@sh tests/run_tests.sh $(TESTS)
 	@sh tests/cli.sh $(BIN)/ibvalve
 	@sh tests/cli_analyze.sh $(BIN)/ibvalve
+	@sh tests/cli_extreme.sh $(BIN)/ibvalve
 
 verify: test $(VERIFY) $(BIN)/ibvalve
 	@SCALE=$(SCALE) sh verify/run_verify.sh $(VERIFY)

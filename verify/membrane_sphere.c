@@ -18,17 +18,29 @@
  * nothing to do with the IB coupling; it is first relaxed at fixed volume
  * (relax_to_equilibrium below) so that u = 0 is the exact solution.
  *
- * Measured at t = 0.1 s (dt = 2e-3 s), for IB_4 and IB_5, h = 1/16 and 1/32
- * (and 1/64 at SCALE=full), marker spacing about h/3 on every grid: [p]
- * from cells more than 3h inside minus cells more than 3h outside, the
- * largest spurious velocity, and the relative volume drift per unit time.
- * Expected: [p] within 2% at every h and the error decreasing; volume drift
- * about first order (observed slopes 0.68-0.74 on 1/16-1/32, 0.81-0.84 on
- * 1/16-1/64; the check is >= 0.6). The spurious velocity is expected first
- * order asymptotically; on these grids the observed slope is only 0.44-0.61
- * (the 3-D case is pre-asymptotic at R = 5h..20h, and at 1/64 the
- * relaxation stops at a residual near 1e-2), so the check asks only for
- * decay at a rate >= 0.4 and the table records the observed rate.
+ * Measured at t = 0.1 s (dt = 2e-3 s), for IB_4 and IB_5, h = 1/16, 1/24,
+ * 1/32 (and 1/48, 1/64 at SCALE=full; N = 64 costs 60 s for IB_4 and 30 s
+ * for IB_5 on the loaded 2-core machine, too much for CI), icosphere edges
+ * below h/2 (level 4 on 1/16 and 1/24, 5 on 1/32 and 1/48, 6 on 1/64; the
+ * level is shared and relaxed once): [p] from cells more than 3h inside
+ * minus cells more than 3h outside, the largest spurious velocity, and the
+ * relative volume drift per unit time.
+ * Asserted:
+ *  - the relaxation residual max|F - lam grad V| / max|F| <= 1e-4 on every
+ *    grid (it iterates to 3e-5; with a fixed 4000 iterations the 1/64 mesh
+ *    stopped at 8.5e-3, which no check saw);
+ *  - [p] within 2% at every h and the error smaller on the finest grid than
+ *    on the coarsest;
+ *  - bounds on every grid: spurious |u| mu / T <= 1e-3 (the spurious
+ *    current as a capillary number; observed 0.79e-3 / 0.88e-3 at 1/16, IB_4
+ *    / IB_5) and |volume drift| per second <= 0.025 h (first order with the
+ *    observed constant 0.012-0.018 and a margin);
+ *  - least-squares slopes over the grids: volume drift >= 0.6 (about first
+ *    order; observed 0.67/0.73 on 1/16-1/32, 0.81-0.84 on 1/16-1/64), and
+ *    spurious |u| >= 0.4: first order is expected asymptotically, but on these
+ *    grids the observed slope is only 0.43-0.61 (the 3-D case is
+ *    pre-asymptotic at R = 5h..20h), so the check asks only for decay at a
+ *    rate >= 0.4 and the table records the observed rate.
  *
  * Output: verify/results/membrane-sphere.dat
  *   kernel N h level markers dp dp_exact rel_err umax vol_drift_per_s wall_s */
@@ -234,13 +246,13 @@ int main(void) {
     double cmax = 0, dmax = 0;
     for (int g = 0; g < nN; g++) {
       cmax = vh_max(cmax, um[kk][g] * 0.1 / 1.0);
-      dmax = vh_max(dmax, dr[kk][g]);
+      dmax = vh_max(dmax, dr[kk][g] / hs[g]);
       rworst = vh_max(rworst, res[kk][g].resid);
     }
     snprintf(q, sizeof q, "%s spurious |u| mu/T (max over grids)", kernels[kk]);
     ok &= vh_check(cs, q, cmax, "<= 1e-3", cmax <= 1e-3, wall[kk]);
-    snprintf(q, sizeof q, "%s |volume drift| per s (max over grids)", kernels[kk]);
-    ok &= vh_check(cs, q, dmax, "<= 1e-3", dmax <= 1e-3, wall[kk]);
+    snprintf(q, sizeof q, "%s |volume drift| per s / h (max over grids)", kernels[kk]);
+    ok &= vh_check(cs, q, dmax, "<= 0.025 (first order)", dmax <= 0.025, wall[kk]);
     double su = vh_loglog_slope(hs, um[kk], nN), sd = vh_loglog_slope(hs, dr[kk], nN);
     snprintf(q, sizeof q, "%s spurious |u| order", kernels[kk]);
     ok &= vh_check(cs, q, su, ">= 0.4 (decays; see header)", su >= 0.4, wall[kk]);

@@ -32,8 +32,9 @@ static void usage_design(FILE *out) {
           "  SCENE              scene file (libconfig, `version = 1; design = { ... };`);\n"
           "                     without one the embedded default scene is used: the paper's\n"
           "                     standard valve at N = 192 (see --print-scene)\n"
-          "  --N N              override design.N (3*2^k: 48, 96, 192, 384, ...)\n"
-          "  --pressure MMHG    override design.pressure_mmHg (> 0)\n"
+          "  --N N              override design.N (3*2^k: 12, ..., 192, 384, 768 at most;\n"
+          "                     384 takes seconds, 768 many minutes)\n"
+          "  --pressure MMHG    override design.pressure_mmHg (> 0, <= 1000)\n"
           "  --law NAME         constitutive variant: standard, linear, half_rate, double_rate,\n"
           "                     low_strain (0.10/0.36), high_strain (0.20/0.72)\n"
           "  --geometry NAME    geometry variant: standard, minus2mm_free_edge, plus2mm_free_edge,\n"
@@ -150,6 +151,11 @@ static int read_scene(ibv_scene *scene, const design_args *o) {
   if (o->have_pressure) scene->design.pressure_mmHg = o->pressure;
   if (ibv_loaded_params_check(&scene->design, &err)) {
     fprintf(stderr, "ibvalve design: command line: %s\n", err.msg);
+    return 2;
+  }
+  if (scene->design.N > IBV_LOADED_N_MAX) {
+    fprintf(stderr, "ibvalve design: command line: N = %d: at most %d (N = 768 takes many minutes; see --help)\n",
+            scene->design.N, IBV_LOADED_N_MAX);
     return 2;
   }
   return 0;

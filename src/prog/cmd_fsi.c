@@ -10,16 +10,23 @@
  * names the step, time, velocity and marker, leaves the last good
  * <output>_state.h5 in place and exits with status 6. */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include <unistd.h>
 
 #include "args.h"
 #include "cardio/fsi.h"
 #include "cardio/scene.h"
 #include "commands.h"
 #include "ib/structure.h"
+
+/* Memory of a run per fluid cell: 117 MB for the empty 64x64x128 channel,
+ * 159 MB with the N = 48 valve (measured max RSS, issue 11), rounded up. */
+#define FSI_BYTES_PER_CELL 250
 
 static void usage_fsi(FILE *out) {
   fprintf(out,
@@ -34,7 +41,9 @@ static void usage_fsi(FILE *out) {
           "  SCENE              scene file with an fsi group (see src/cardio/scene.h)\n"
           "  --structure FILE   design file with /structure (from `ibvalve design`); without\n"
           "                     one the drive runs an empty channel\n"
-          "  --nx N             cells across x and y (the box has N x N x 2N)\n"
+          "  --nx N             cells across x and y (the box has N x N x 2N; about 250 bytes a\n"
+          "                     cell: nx = 96 needs ~0.5 GB, 384 ~28 GB; a grid larger than\n"
+          "                     the machine's memory is refused)\n"
           "  --dt DT            time step, s\n"
           "  --t-end T          end time, s\n"
           "  --load NAME        normal, hypotensive, hypertensive\n"
@@ -52,8 +61,10 @@ static void usage_fsi(FILE *out) {
 int cmd_fsi(int argc, char **argv) {
   const char *scene_path = NULL;
   const char *opt_structure = NULL, *opt_out = NULL, *opt_load = NULL, *opt_kernel = NULL;
-  double v, opt_nx = 0, opt_dt = 0, opt_t_end = -1, opt_threads = 0, opt_interval = 0;
-  int quiet = 0;
+  /* an option given on the command line is always passed on to the checks, so
+   * --dt 0 or --t-end -1 is refused rather than read as "not given" */
+  double v, opt_nx = 0, opt_dt = 0, opt_t_end = 0, opt_threads = 0, opt_interval = 0;
+  int quiet = 0, set_nx = 0, set_dt = 0, set_t_end = 0, set_threads = 0, set_interval = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     const char *val = i + 1 < argc ? argv[i + 1] : NULL;
@@ -84,15 +95,20 @@ int cmd_fsi(int argc, char **argv) {
     else if (!strcmp(a, "--nx")) {
       if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2;
       opt_nx = v;
+      set_nx = 1;
     } else if (!strcmp(a, "--threads")) {
       if (arg_number("fsi", a, val, &v) || v != floor(v)) return 2;
       opt_threads = v;
+      set_threads = 1;
     } else if (!strcmp(a, "--dt")) {
       if (arg_number("fsi", a, val, &opt_dt)) return 2;
+      set_dt = 1;
     } else if (!strcmp(a, "--t-end")) {
       if (arg_number("fsi", a, val, &opt_t_end)) return 2;
+      set_t_end = 1;
     } else if (!strcmp(a, "--output-interval")) {
       if (arg_number("fsi", a, val, &opt_interval)) return 2;
+      set_interval = 1;
     } else if (a[0] == '-') {
       fprintf(stderr, "ibvalve fsi: command line: unknown option '%s' (see ibvalve fsi --help)\n", a);
       return 2;
@@ -119,13 +135,24 @@ int cmd_fsi(int argc, char **argv) {
     fprintf(stderr, "ibvalve fsi: command line: --load: %s\n", err.msg);
     return 2;
   }
-  if (opt_nx) p->nx = (int)opt_nx;
-  if (opt_threads) p->threads = (int)opt_threads;
-  if (opt_dt) p->dt = opt_dt;
-  if (opt_t_end >= 0) sc.fsi_t_end = opt_t_end;
-  if (opt_interval) sc.fsi_output_interval = opt_interval;
+  if (set_nx) p->nx = opt_nx > INT_MAX ? INT_MAX : opt_nx < INT_MIN ? INT_MIN : (int)opt_nx;
+  if (set_threads) p->threads = opt_threads > INT_MAX ? INT_MAX : opt_threads < INT_MIN ? INT_MIN : (int)opt_threads;
+  if (set_dt) p->dt = opt_dt;
+  if (set_t_end) sc.fsi_t_end = opt_t_end;
+  if (set_interval) sc.fsi_output_interval = opt_interval;
   if (ibv_scene_fsi_check(&sc, &err)) { /* the scene's own values passed when it was read */
     fprintf(stderr, "ibvalve fsi: command line: %s\n", err.msg);
+    return 2;
+  }
+  /* a grid this machine cannot hold is refused here: the allocation would
+   * otherwise succeed lazily and the run be killed by the kernel later */
+  double need = FSI_BYTES_PER_CELL * 2.0 * (double)p->nx * p->nx * p->nx;
+  long pages = sysconf(_SC_PHYS_PAGES), psize = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && psize > 0 && need > (double)pages * psize) {
+    fprintf(stderr,
+            "ibvalve fsi: command line: nx = %d: the %dx%dx%d grid needs about %.1f GB (%d bytes a cell), more than "
+            "this machine's %.1f GB\n",
+            p->nx, p->nx, p->nx, 2 * p->nx, need / 1e9, FSI_BYTES_PER_CELL, (double)pages * psize / 1e9);
     return 2;
   }
   /* everything that can be checked is checked before anything is written */

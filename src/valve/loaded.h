@@ -41,8 +41,21 @@ struct ibv_loaded_params {
 
 void ibv_loaded_params_default(ibv_loaded_params *p);
 
-/* Check the parameters: N = 3*2^k (k >= 2), positive lengths and tensions,
- * pressure > 0. On failure err names the offending key. */
+/* Limits. N: N = 384 designs in seconds; N = 768 did not finish within 5
+ * minutes of wall time (31 s of CPU) on the two cores shared ~5-fold when it
+ * was measured (issue 11), so `ibvalve design` refuses larger N rather than
+ * run for hours (the library itself builds any N = 3*2^k: test_loaded's
+ * annulus at N = 3072). Pressure (ibv_loaded_params_check): the solve's absolute
+ * tolerance (tol, dyn) meets the round-off of forces that scale with the
+ * pressure (a Newton line search fails at 1e9 mmHg); 1000 mmHg is five times
+ * the hypertensive peak. */
+#define IBV_LOADED_N_MAX        768
+#define IBV_LOADED_PRESSURE_MAX 1000.0
+
+/* Check the parameters: N = 3*2^k (k >= 2), positive
+ * lengths and tensions, 0 < pressure <= IBV_LOADED_PRESSURE_MAX mmHg. On
+ * failure err names the offending key. */
+
 int ibv_loaded_params_check(const ibv_loaded_params *p, ibv_err *err);
 
 /* tension_base = p / ratio, dyn. */
