@@ -22,6 +22,7 @@
  * <output>_state.h5 and the last checkpoint in place and exits with status 6. */
 #include <errno.h>
 #include <inttypes.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -47,6 +48,10 @@
 static volatile sig_atomic_t stop_signal = 0;
 static void on_signal(int sig) { stop_signal = sig; }
 
+/* Memory of a run per fluid cell: 117 MB for the empty 64x64x128 channel,
+ * 159 MB with the N = 48 valve (measured max RSS), rounded up. */
+#define FSI_BYTES_PER_CELL 250
+
 static void usage_fsi(FILE *out) {
   fprintf(out,
           "usage: ibvalve fsi [SCENE] [options]\n"
@@ -61,7 +66,9 @@ static void usage_fsi(FILE *out) {
           "  SCENE              scene file with an fsi group (see src/cardio/scene.h)\n"
           "  --structure FILE   design file with /structure (from `ibvalve design`); without\n"
           "                     one the drive runs an empty channel\n"
-          "  --nx N             cells across x and y (the box has N x N x 2N)\n"
+          "  --nx N             cells across x and y (the box has N x N x 2N; about 250 bytes a\n"
+          "                     cell: nx = 96 needs ~0.5 GB, 384 ~28 GB; a grid larger than\n"
+          "                     the machine's memory is refused)\n"
           "  --dt DT            time step, s\n"
           "  --t-end T          end time, s (>= 0)\n"
           "  --load NAME        normal, hypotensive, hypertensive\n"
@@ -214,7 +221,7 @@ int cmd_fsi(int argc, char **argv) {
   ibv_scene sc;
   ibv_err err;
   int rc;
-  /* ---- checkpoint and restart : the scene of a restart is the checkpoint's ---- */
+  /* ---- checkpoint and restart: the scene of a restart is the checkpoint's ---- */
   ibv_checkpoint ck;
   memset(&ck, 0, sizeof ck);
   if (opt_restart) {
@@ -268,6 +275,17 @@ int cmd_fsi(int argc, char **argv) {
     ibv_checkpoint_free(&ck);
     return 2;
   }
+  /* a grid this machine cannot hold is refused here: the allocation would
+   * otherwise succeed lazily and the run be killed by the kernel later */
+  double need = FSI_BYTES_PER_CELL * 2.0 * (double)p->nx * p->nx * p->nx;
+  long pages = sysconf(_SC_PHYS_PAGES), psize = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && psize > 0 && need > (double)pages * psize) {
+    fprintf(stderr,
+            "ibvalve fsi: command line: nx = %d: the %dx%dx%d grid needs about %.1f GB (%d bytes a cell), more than "
+            "this machine's %.1f GB\n",
+            p->nx, p->nx, p->nx, 2 * p->nx, need / 1e9, FSI_BYTES_PER_CELL, (double)pages * psize / 1e9);
+    return 2;
+  }
   /* everything that can be checked is checked before anything is written */
   ibv_structure s;
   memset(&s, 0, sizeof s);
@@ -278,7 +296,7 @@ int cmd_fsi(int argc, char **argv) {
     return 2;
   }
   long steps = (long)ceil(sc.fsi_t_end / p->dt - 1e-9); /* the run's last step, counted from t = 0 */
-  /* ---- checkpoint and restart : refuse a checkpoint that is not this run's ---- */
+  /* ---- checkpoint and restart: refuse a checkpoint that is not this run's ---- */
   if (opt_restart) {
     rc = ibv_checkpoint_check(&ck, p, have_structure ? &s : NULL, &err);
     if (!rc && steps < ck.st.step)
@@ -360,7 +378,7 @@ int cmd_fsi(int argc, char **argv) {
   run.checkpoint_interval = sc.fsi_checkpoint_interval;
   ibv_fsi_state st;
   ibv_fsi_state_get(f, &st);
-  /* ---- long runs : the run record ---- */
+  /* ---- long runs: the run record ---- */
   char description[4096], prev_record[620];
   describe(description, sizeof description, &sc, &s, have_structure, opt_restart, &ck, steps);
   snprintf(prev_record, sizeof prev_record, "%s_run.txt", opt_restart ? ck.run.output : sc.fsi_output);
