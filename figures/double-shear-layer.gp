@@ -1,0 +1,12 @@
+# caption: Double shear layer (Bell, Colella and Glaz; $\delta = 1/30$, $\nu = 10^{-4}$, $t = 1$): self-convergence of the vorticity (RMS of the difference from the next coarser grid at its nodes) for the centred and upwind3 schemes against $h$ (case double-shear-layer).
+set terminal pdfcairo size 4.5in,3in font ',9' noenhanced
+set output out.'/double-shear-layer.pdf'
+set logscale xy
+set format xy '1e%T'
+set xlabel 'h'
+set ylabel 'RMS |omega_h - omega_2h|'
+set key bottom right font ',7'
+f = results.'/double-shear-layer.dat'
+plot "< grep '^centred' ".f." | awk '$6 != \"nan\"'" u 3:6 w lp pt 7 t 'centred', \
+     "< grep '^upwind3' ".f." | awk '$6 != \"nan\"'" u 3:6 w lp pt 5 t 'upwind3', \
+     2e4*x**2 w l dt 3 t 'O(h^2)'
