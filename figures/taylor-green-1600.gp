@@ -6,10 +6,8 @@ set ylabel '-dE/dt'
 set key top left font ',7'
 f = results.'/taylor-green-1600.dat'
 if (system("test -s ".f." && echo 1 || echo 0") + 0 == 1) {
-  set label 1 at 9, 0.0127 point pt 2 ps 2
-  plot f u 1:3 w l lw 2 t 'upwind3, 64^3', '-' u 1:2 w p pt 2 ps 2 t 'DNS peak (recalled)'
-9 0.0127
-e
+  set samples 2
+  plot f u 1:3 w l lw 2 t 'upwind3, 64^3', '+' u (9):(0.0127) every ::0::0 w p pt 2 ps 2 t 'DNS peak (recalled)'
 } else {
   set label 1 'not run (SCALE=full only)' at graph 0.3, 0.5
   plot [0:12][0:0.015] NaN notitle
