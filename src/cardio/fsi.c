@@ -186,3 +186,9 @@ static int fill_snapshot(hid_t file, const void *ctx, ibv_err *err) {
 int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err) {
   return ibv_h5_write_file(path, fill_snapshot, f, "snapshot", err);
 }
+
+void ibv_fsi_get_times(const ibv_fsi *f, ibv_ib_times *ib, ibv_fluid_times *fluid) {
+  memset(ib, 0, sizeof *ib);
+  if (f->ib) ibv_ib_get_times(f->ib, ib);
+  ibv_fluid_get_times(f->fluid, fluid);
+}

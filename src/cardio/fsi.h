@@ -20,6 +20,8 @@
 #ifndef IBV_FSI_H
 #define IBV_FSI_H
 #include "cardio/circulation.h"
+#include "fluid/fluid.h"
+#include "ib/ibstep.h"
 #include "ib/structure.h"
 
 typedef struct ibv_fsi_params {
@@ -74,6 +76,10 @@ const double *ibv_fsi_positions(const ibv_fsi *f);
 /* Write /fsi/X (n, 3) and the attributes step, t_s, P_ao_dyn_cm2,
  * P_wk_dyn_cm2, Q_ml_s into path (temporary name, then renamed). */
 int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err);
+
+/* The phase clocks of the steps so far (ibstep.h, fluid.h; ib all zero without a
+ * structure): for profiles and make bench. */
+void ibv_fsi_get_times(const ibv_fsi *f, ibv_ib_times *ib, ibv_fluid_times *fluid);
 
 void ibv_fsi_free(ibv_fsi *f);
 #endif

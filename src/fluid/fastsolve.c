@@ -1,35 +1,60 @@
 /* fastsolve.c -- x = (alpha I + beta L)^{-1} b by FFTW r2r transforms (see fastsolve.h).
  *
- * The field is copied into a packed work array (the interior faces only, for a velocity
- * component on its own wall axis), transformed in place by one 3-D r2r plan, divided
- * mode by mode by alpha + beta * lambda_k / (product of the transform norms), transformed
- * back by the inverse plan and copied out. FFTW's row-major 3-D plans take the axes in the
- * order (z, y, x) so that x, the fastest index of grid.h, is FFTW's last dimension. */
+ * Layout. The packed field (the interior faces only, for a velocity component on its own
+ * wall axis) lives in a work array of m2 planes of m1 rows; a row holds the m0 points along
+ * x and is padded to R doubles (R a multiple of 8, 64 bytes), a plane to P = R m1, so that
+ * every row and every plane starts with the alignment of the array itself and one FFTW plan
+ * serves them all through fftw_execute_r2r (FFTW's new-array interface). The padding holds
+ * 0 for ever: no pass writes it with anything else.
+ *
+ * One solve is one OpenMP parallel region of three passes, each a loop over independent
+ * pieces handed out one at a time (schedule dynamic: a thread that the machine's other
+ * load delays takes fewer pieces instead of holding the others at the barrier):
+ *   1. plane by plane (k): copy b in, 2-D transform along x and y;
+ *   2. row by row (j): 1-D transform along z of the row's R columns, the division
+ *      mode by mode by norm * (alpha + beta lambda), the inverse 1-D transform back
+ *      -- a row's columns (R m2 doubles) stay in cache through all three;
+ *   3. plane by plane: inverse 2-D transform, copy out to x (and the wall zeros).
+ * Each piece is transformed by the same single-threaded plan whatever thread takes it, so
+ * x does not depend on the thread count, bit for bit. The separable passes add in another
+ * order than a 3-D FFTW plan: x changes in the last bits (about 1e-16 relative) against
+ * the 3-D plans of the first version.
+ *
+ * FFTW's row-major plans take the axes in the order (z, y, x) so that x, the fastest index
+ * of grid.h, is FFTW's last dimension. */
 #include "fluid/fastsolve.h"
-#include "fluid/stencil.h"
 
 #include <fftw3.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "fluid/stencil.h"
 
 struct ibv_fastsolve {
   ibv_grid g;
-  int c;          /* component */
-  int kind[3];    /* IBV_AX_* of stencil.h per axis */
-  int m[3];       /* packed (transformed) length per axis */
-  int off[3];     /* first stored index that is packed (1 for DIR_FACE, else 0) */
-  double norm;    /* product of the per-axis transform norms */
-  double *eig[3]; /* per-axis eigenvalues of the 1-D second difference, 1/cm^2 */
-  double *work;   /* packed array, m0*m1*m2 */
-  int singular;   /* constant null vector when alpha = 0 */
-  int nthreads;   /* threads of the loops and of FFTW (1 on small grids) */
-  fftw_plan forward, backward;
+  int c;                    /* component */
+  int kind[3];              /* IBV_AX_* of stencil.h per axis */
+  int m[3];                 /* packed (transformed) length per axis */
+  int off[3];               /* first stored index that is packed (1 for DIR_FACE, else 0) */
+  size_t R, P;              /* padded row and plane strides of work (doubles) */
+  double norm;              /* product of the per-axis transform norms */
+  double *eig[3];           /* per-axis eigenvalues of the 1-D second difference, 1/cm^2 */
+  double *work;             /* P * m2 doubles */
+  int singular;             /* constant null vector when alpha = 0 */
+  int nthreads;             /* threads of a solve (1 on small grids) */
+  fftw_plan fplane, bplane; /* 2-D (y, x) transform of one plane */
+  fftw_plan fcol, bcol;     /* 1-D z transform of the R columns of one row */
+  fftw_plan fref, bref;     /* NULL, or the 3-D reference plans (opts->reference) */
 };
 
 void ibv_fastsolve_opts_default(ibv_fastsolve_opts *o) {
   o->threads = 2;
   o->estimate = 0;
   o->wisdom_path = NULL;
+  o->reference = 0;
 }
 
 int ibv_fastsolve_singular(const ibv_grid *g, int c) {
@@ -42,11 +67,27 @@ int ibv_fastsolve_singular(const ibv_grid *g, int c) {
 
 void ibv_fastsolve_free(ibv_fastsolve *fs) {
   if (!fs) return;
-  if (fs->forward) fftw_destroy_plan(fs->forward);
-  if (fs->backward) fftw_destroy_plan(fs->backward);
+  fftw_plan pl[6] = {fs->fplane, fs->bplane, fs->fcol, fs->bcol, fs->fref, fs->bref};
+  for (int q = 0; q < 6; q++)
+    if (pl[q]) fftw_destroy_plan(pl[q]);
   fftw_free(fs->work);
   for (int a = 0; a < 3; a++) free(fs->eig[a]);
   free(fs);
+}
+
+/* FFTW wisdom to path, through a temporary file in the same folder and a rename, so that a
+ * reader (another run starting at the same time) sees the old file or the new, never half. */
+static int export_wisdom(const char *path) {
+  char tmp[4096];
+  if (snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid()) >= (int)sizeof tmp) return 0;
+  FILE *f = fopen(tmp, "w");
+  if (!f) return 0;
+  fftw_export_wisdom_to_file(f);
+  int ok = !ferror(f);
+  ok = (fclose(f) == 0) && ok;
+  if (ok) ok = rename(tmp, path) == 0;
+  if (!ok) remove(tmp);
+  return ok;
 }
 
 int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c, const ibv_fastsolve_opts *opts, ibv_err *err) {
@@ -73,7 +114,7 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c, const ib
     fs->off[a] = kind == IBV_AX_DIR_FACE ? 1 : 0;
     fs->norm *= kind == IBV_AX_PERIODIC ? n : 2.0 * n;
     total *= (size_t)fs->m[a];
-    fs->eig[a] = malloc((size_t)fs->m[a] * sizeof(double));
+    fs->eig[a] = malloc((size_t)fs->m[a] * sizeof(double) + 1);
     if (!fs->eig[a]) {
       ibv_fastsolve_free(fs);
       return ibv_fail(err, IBV_ENOMEM, "fastsolve: out of memory");
@@ -107,29 +148,53 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c, const ib
         break;
     }
   }
+  if (total == 0) {
+    ibv_fastsolve_free(fs);
+    return ibv_fail(err, IBV_EINPUT, "fastsolve: component %d has no unknowns on a %dx%dx%d grid", c, g->n[0], g->n[1],
+                    g->n[2]);
+  }
   fs->singular = ibv_fastsolve_singular(g, c);
   fs->nthreads = total >= IBV_FLUID_OMP_MIN_POINTS ? opts->threads : 1;
-  fs->work = fftw_alloc_real(total);
+  fs->R = ((size_t)fs->m[0] + 7) / 8 * 8;
+  fs->P = fs->R * (size_t)fs->m[1];
+  const size_t wsize = fs->P * (size_t)fs->m[2];
+  fs->work = fftw_alloc_real(wsize);
   if (!fs->work) {
     ibv_fastsolve_free(fs);
-    return ibv_fail(err, IBV_ENOMEM, "fastsolve: out of memory for a %zu-point work array", total);
+    return ibv_fail(err, IBV_ENOMEM, "fastsolve: out of memory for a %zu-point work array", wsize);
   }
   if (!fftw_init_threads()) {
     ibv_fastsolve_free(fs);
     return ibv_fail(err, IBV_ESOLVE, "fastsolve: fftw_init_threads failed");
   }
-  fftw_plan_with_nthreads(fs->nthreads);
   if (opts->wisdom_path) fftw_import_wisdom_from_filename(opts->wisdom_path); /* absent: fine */
-  unsigned flags = opts->estimate ? FFTW_ESTIMATE : FFTW_MEASURE;
-  /* FFTW_MEASURE overwrites the array while planning: plan before any data is there. */
-  fs->forward = fftw_plan_r2r_3d(fs->m[2], fs->m[1], fs->m[0], fs->work, fs->work, fk[2], fk[1], fk[0], flags);
-  fs->backward = fftw_plan_r2r_3d(fs->m[2], fs->m[1], fs->m[0], fs->work, fs->work, bk[2], bk[1], bk[0], flags);
-  if (!fs->forward || !fs->backward) {
+  const unsigned flags = opts->estimate ? FFTW_ESTIMATE : FFTW_MEASURE;
+  /* FFTW_MEASURE overwrites the array while planning: plan before any data is there, then
+   * clear it (the padding must hold 0). */
+  fftw_plan_with_nthreads(1); /* the planner's thread count is process-wide: say it each time */
+  const int n2d[2] = {fs->m[1], fs->m[0]}, emb[2] = {fs->m[1], (int)fs->R};
+  const int nz = fs->m[2], P = (int)fs->P, R = (int)fs->R;
+  const fftw_r2r_kind f2[2] = {fk[1], fk[0]}, b2[2] = {bk[1], bk[0]};
+  double *w = fs->work;
+  fs->fplane = fftw_plan_many_r2r(2, n2d, 1, w, emb, 1, P, w, emb, 1, P, f2, flags);
+  fs->bplane = fftw_plan_many_r2r(2, n2d, 1, w, emb, 1, P, w, emb, 1, P, b2, flags);
+  fs->fcol = fftw_plan_many_r2r(1, &nz, R, w, NULL, P, 1, w, NULL, P, 1, &fk[2], flags);
+  fs->bcol = fftw_plan_many_r2r(1, &nz, R, w, NULL, P, 1, w, NULL, P, 1, &bk[2], flags);
+  int ok = fs->fplane && fs->bplane && fs->fcol && fs->bcol;
+  if (ok && opts->reference) { /* the 3-D plans on the packed m0 m1 m2 layout, FFTW's threads */
+    fftw_plan_with_nthreads(fs->nthreads);
+    fs->fref = fftw_plan_r2r_3d(fs->m[2], fs->m[1], fs->m[0], w, w, fk[2], fk[1], fk[0], flags);
+    fs->bref = fftw_plan_r2r_3d(fs->m[2], fs->m[1], fs->m[0], w, w, bk[2], bk[1], bk[0], flags);
+    fftw_plan_with_nthreads(1);
+    ok = fs->fref && fs->bref;
+  }
+  if (!ok) {
     ibv_fastsolve_free(fs);
     return ibv_fail(err, IBV_ESOLVE, "fastsolve: FFTW could not plan a %dx%dx%d transform", fs->m[0], fs->m[1],
                     fs->m[2]);
   }
-  if (opts->wisdom_path && !fftw_export_wisdom_to_filename(opts->wisdom_path)) {
+  memset(w, 0, wsize * sizeof *w);
+  if (opts->wisdom_path && !export_wisdom(opts->wisdom_path)) {
     ibv_fastsolve_free(fs);
     return ibv_fail(err, IBV_EIO, "fastsolve: cannot write FFTW wisdom to %s", opts->wisdom_path);
   }
@@ -141,68 +206,87 @@ int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const doub
   const ibv_grid *g = &fs->g;
   const int c = fs->c, m0 = fs->m[0], m1 = fs->m[1], m2 = fs->m[2];
   const int o0 = fs->off[0], o1 = fs->off[1], o2 = fs->off[2];
+  const size_t R = fs->R, P = fs->P;
   double *w = fs->work;
-#pragma omp parallel for collapse(2) num_threads(fs->nthreads)
-  for (int k = 0; k < m2; k++)
-    for (int j = 0; j < m1; j++) {
-      const double *src = b + ibv_grid_index(g, c, o0, j + o1, k + o2);
-      double *dst = w + (size_t)m0 * ((size_t)j + (size_t)m1 * k);
-      for (int i = 0; i < m0; i++) dst[i] = src[i];
-    }
-  fftw_execute(fs->forward);
   const double *e0 = fs->eig[0], *e1 = fs->eig[1], *e2 = fs->eig[2];
   const double inv_norm = 1.0 / fs->norm;
   const int drop_mean = fs->singular && alpha == 0;
+  /* DIR_FACE walls (only the component's own axis can be one) are not in the packed array:
+   * pass 3 writes 0 there. */
+  const int face_wall = c < 3 && fs->kind[c] == IBV_AX_DIR_FACE;
+  const int cnt0 = ibv_grid_count(g, c, 0), cnt1 = ibv_grid_count(g, c, 1);
+  const size_t s1 = (size_t)cnt0, s2 = (size_t)cnt0 * (size_t)cnt1;
   int bad = 0;
-#pragma omp parallel for collapse(2) reduction(| : bad) num_threads(fs->nthreads)
-  for (int k = 0; k < m2; k++)
-    for (int j = 0; j < m1; j++) {
-      double *row = w + (size_t)m0 * ((size_t)j + (size_t)m1 * k);
-      double ejk = e1[j] + e2[k];
-      for (int i = 0; i < m0; i++) {
-        double d = alpha + beta * (e0[i] + ejk);
-        if (drop_mean && i == 0 && j == 0 && k == 0) {
-          row[i] = 0;
-        } else if (d == 0) {
-          bad = 1;
-          row[i] = 0;
-        } else {
-          row[i] *= inv_norm / d;
-        }
-      }
+#pragma omp parallel num_threads(fs->nthreads) if (fs->nthreads > 1)
+  {
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < m2; k++) {
+      double *pl = w + P * (size_t)k;
+      for (int j = 0; j < m1; j++) memcpy(pl + R * j, b + ibv_grid_index(g, c, o0, j + o1, k + o2), m0 * sizeof *w);
+      fftw_execute_r2r(fs->fplane, pl, pl);
     }
-  if (bad) return ibv_fail(err, IBV_ESOLVE, "fastsolve: alpha = %g, beta = %g make the operator singular", alpha, beta);
-  fftw_execute(fs->backward);
-  /* The walls of a DIR_FACE axis (only the component's own axis can be one) are not in the
-   * packed array: zero them in x. */
-  if (c < 3 && fs->kind[c] == IBV_AX_DIR_FACE) {
-    const int cnt0 = ibv_grid_count(g, c, 0), cnt1 = ibv_grid_count(g, c, 1), cnt2 = ibv_grid_count(g, c, 2),
-              n = g->n[c];
-    for (int k = 0; k < cnt2; k++)
-      for (int j = 0; j < cnt1; j++) {
-        double *row = x + ibv_grid_index(g, c, 0, j, k);
-        if (c == 0) {
-          row[0] = row[n] = 0;
-        } else if ((c == 1 && (j == 0 || j == n)) || (c == 2 && (k == 0 || k == n))) {
-          for (int i = 0; i < cnt0; i++) row[i] = 0;
+#pragma omp for schedule(dynamic, 1) reduction(| : bad)
+    for (int j = 0; j < m1; j++) {
+      double *row = w + R * (size_t)j;
+      fftw_execute_r2r(fs->fcol, row, row);
+      for (int k = 0; k < m2; k++) {
+        double *r = row + P * (size_t)k;
+        const double ejk = e1[j] + e2[k];
+        for (int i = 0; i < m0; i++) {
+          double d = alpha + beta * (e0[i] + ejk);
+          if (d == 0) {
+            if (!(drop_mean && i == 0 && j == 0 && k == 0)) bad = 1;
+            r[i] = 0;
+          } else {
+            r[i] *= inv_norm / d;
+          }
         }
       }
+      fftw_execute_r2r(fs->bcol, row, row);
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < m2; k++) {
+      double *pl = w + P * (size_t)k;
+      fftw_execute_r2r(fs->bplane, pl, pl);
+      for (int j = 0; j < m1; j++) {
+        double *dst = x + ibv_grid_index(g, c, o0, j + o1, k + o2);
+        memcpy(dst, pl + R * j, m0 * sizeof *w);
+        if (face_wall && c == 0) dst[-1] = dst[m0] = 0;
+      }
+      if (face_wall && c == 1) {
+        double *lo = x + s2 * (size_t)k, *hi = lo + s1 * (size_t)(cnt1 - 1);
+        memset(lo, 0, s1 * sizeof *x);
+        memset(hi, 0, s1 * sizeof *x);
+      }
+      if (face_wall && c == 2 && k == 0) memset(x, 0, s2 * sizeof *x);
+      if (face_wall && c == 2 && k == m2 - 1) memset(x + s2 * (size_t)(m2 + 1), 0, s2 * sizeof *x);
+    }
   }
-#pragma omp parallel for collapse(2) num_threads(fs->nthreads)
-  for (int k = 0; k < m2; k++)
-    for (int j = 0; j < m1; j++) {
-      double *dst = x + ibv_grid_index(g, c, o0, j + o1, k + o2);
-      const double *src = w + (size_t)m0 * ((size_t)j + (size_t)m1 * k);
-      for (int i = 0; i < m0; i++) dst[i] = src[i];
-    }
+  if (bad) return ibv_fail(err, IBV_ESOLVE, "fastsolve: alpha = %g, beta = %g make the operator singular", alpha, beta);
   return IBV_OK;
 }
 
 void ibv_fastsolve_transforms_only(ibv_fastsolve *fs) {
-  fftw_execute(fs->forward);
-  fftw_execute(fs->backward);
+  if (fs->fref) {
+    fftw_execute(fs->fref);
+    fftw_execute(fs->bref);
+    return;
+  }
+  const int m1 = fs->m[1], m2 = fs->m[2];
+  double *w = fs->work;
+#pragma omp parallel num_threads(fs->nthreads) if (fs->nthreads > 1)
+  {
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < m2; k++) fftw_execute_r2r(fs->fplane, w + fs->P * k, w + fs->P * k);
+#pragma omp for schedule(dynamic, 1)
+    for (int j = 0; j < m1; j++) {
+      fftw_execute_r2r(fs->fcol, w + fs->R * j, w + fs->R * j);
+      fftw_execute_r2r(fs->bcol, w + fs->R * j, w + fs->R * j);
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < m2; k++) fftw_execute_r2r(fs->bplane, w + fs->P * k, w + fs->P * k);
+  }
 }
-
 /* The 7-point Laplacian with the per-axis rules of fastsolve.h, row by row (stencil.h); the
  * wall faces of a velocity component on its own wall axis must hold 0 (grid.h). */
 void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, const double *x, double *y, int threads) {

@@ -28,9 +28,13 @@
  *
  * A solver is planned once (FFTW_MEASURE unless opts say ESTIMATE) for one grid and one
  * field; alpha and beta are given at each solve, so a change of time step costs nothing.
- * FFTW wisdom is read from and written to opts->wisdom_path when one is given, so a second
- * run does not measure again. FFTW's planner keeps its own process-wide state (wisdom,
- * thread count); create and free solvers from one thread at a time.
+ * The 3-D transform is taken as 2-D transforms of the xy planes and 1-D transforms of the z
+ * columns, each by one single-threaded FFTW plan; a solve's threads share the planes and the
+ * columns (fastsolve.c), so the result is the same, bit for bit, on any number of threads.
+ * FFTW wisdom is read from and written to opts->wisdom_path when one is given (written to a
+ * temporary file, then renamed), so a second run does not measure again. FFTW's planner
+ * keeps its own process-wide state (wisdom, thread count); create and free solvers from one
+ * thread at a time.
  *
  * Indexing and units follow grid.h (x fastest; h in cm, L in 1/cm^2). The wall faces of a
  * DIR_FACE field are neither read by solve nor written with anything but 0. */
@@ -55,9 +59,11 @@ typedef struct ibv_fastsolve_opts {
   int threads;             /* FFTW threads (>= 1) */
   int estimate;            /* 1: FFTW_ESTIMATE (fast planning, for tests); 0: FFTW_MEASURE */
   const char *wisdom_path; /* NULL or a file for FFTW wisdom (read if present, written after planning) */
+  int reference;           /* 1: also plan FFTW's own 3-D transforms, threaded by FFTW, for
+                            * ibv_fastsolve_transforms_only (benchmarks); 0: not */
 } ibv_fastsolve_opts;
 
-/* Defaults: 2 threads, FFTW_MEASURE, no wisdom file. */
+/* Defaults: 2 threads, FFTW_MEASURE, no wisdom file, no reference plans. */
 void ibv_fastsolve_opts_default(ibv_fastsolve_opts *o);
 
 /* Plan the solver for component c (0, 1, 2: velocity faces; IBV_CELL: pressure). */
@@ -75,8 +81,10 @@ void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, co
 /* 1 when (alpha = 0) solves drop a constant null vector for this grid and component. */
 int ibv_fastsolve_singular(const ibv_grid *g, int c);
 
-/* Run the solver's forward and backward transforms once each on its work array (no
- * scaling): the FFT-only cost of one solve, for benchmarks. */
+/* The FFT-only cost of one solve, for benchmarks: with opts.reference, FFTW's own 3-D
+ * forward and backward plans (FFTW's threads), run once each on the work array -- the fixed
+ * reference "FFT set" of make bench; without, the solver's plane and column transforms
+ * (no copies, no division). */
 void ibv_fastsolve_transforms_only(ibv_fastsolve *fs);
 
 void ibv_fastsolve_free(ibv_fastsolve *fs);

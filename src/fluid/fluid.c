@@ -21,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/ibv.h"
 #include "fluid/fastsolve.h"
 #include "fluid/stencil.h"
 
@@ -45,6 +46,7 @@ struct ibv_fluid {
                          * IBV_FLUID_OMP_MIN_POINTS cells (fastsolve.h) */
   double t;      /* s */
   size_t bytes;
+  ibv_fluid_times times; /* phase clocks (ibv_fluid_get_times) */
 };
 
 void ibv_fluid_params_default(ibv_fluid_params *p) {
@@ -177,6 +179,8 @@ void ibv_fluid_set_state_force(ibv_fluid *fl, ibv_fluid_state_force *fn, void *c
   fl->sforce_ctx = fn ? ctx : NULL;
 }
 size_t ibv_fluid_bytes(const ibv_fluid *fl) { return fl->bytes; }
+void ibv_fluid_get_times(const ibv_fluid *fl, ibv_fluid_times *t) { *t = fl->times; }
+void ibv_fluid_reset_times(ibv_fluid *fl) { memset(&fl->times, 0, sizeof fl->times); }
 
 /* ---- discrete operators ------------------------------------------------------------------ */
 
@@ -185,7 +189,7 @@ static void divergence(const ibv_fluid *fl, double *const u[3], double *div) {
   const ibv_grid *g = &fl->g;
   const int n0 = g->n[0], n1 = g->n[1], n2 = g->n[2];
   const double ih = 1.0 / g->h;
-#pragma omp parallel for collapse(2) num_threads(fl->nthreads)
+#pragma omp for collapse(2) schedule(dynamic, 8) nowait
   for (int k = 0; k < n2; k++)
     for (int j = 0; j < n1; j++) {
       int jp = (g->periodic[1] && j + 1 == n1) ? 0 : j + 1;
@@ -238,7 +242,7 @@ static void add_gradient(const ibv_fluid *fl, int c, double s, const double *p, 
   const int *cnt = fl->cnt[c];
   const ptrdiff_t s1 = cnt[0], s2 = (ptrdiff_t)cnt[0] * cnt[1];
   const double sh = s / g->h;
-#pragma omp parallel for collapse(2) num_threads(fl->nthreads)
+#pragma omp for collapse(2) schedule(dynamic, 8) nowait
   for (int k = 0; k < cnt[2]; k++)
     for (int j = 0; j < cnt[1]; j++)
       if (!wall_row(g, c, j, k)) gradient_row(g, c, j, k, sh, p, y + s1 * j + s2 * k);
@@ -261,7 +265,7 @@ static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3]
   const double fb = f ? dt / fl->par.rho * f->body[c] : 0, fs = dt / fl->par.rho;
   const double *F = f ? f->face[c] : NULL;
   const int i0 = (c == 0 && !g->periodic[0]) ? 1 : 0, i1 = cnt[0] - i0; /* interior faces */
-#pragma omp parallel for collapse(2) num_threads(fl->nthreads)
+#pragma omp for collapse(2) schedule(dynamic, 8) nowait
   for (int k = 0; k < cnt[2]; k++)
     for (int j = 0; j < cnt[1]; j++) {
       const ptrdiff_t off = s1 * j + s2 * k;
@@ -290,23 +294,33 @@ static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3]
     }
 }
 
-/* Padded copy of component c with two ghost layers per side (rules in the file comment). */
+/* The interior of component c's padded copy (two ghost layers per side, filled by
+ * fill_ghosts with the rules of the file comment). */
 static void fill_pad(ibv_fluid *fl, int c, const double *u) {
   const ibv_grid *g = &fl->g;
   const int *cnt = fl->cnt[c], *pc = fl->pcnt[c];
   double *q = fl->pad[c];
   const size_t s1 = (size_t)pc[0], s2 = (size_t)pc[0] * pc[1];
-#pragma omp parallel for collapse(2) num_threads(fl->nthreads)
+#pragma omp for collapse(2) schedule(dynamic, 8) nowait
   for (int k = 0; k < cnt[2]; k++)
     for (int j = 0; j < cnt[1]; j++)
       memcpy(q + 2 + s1 * (j + 2) + s2 * (k + 2), u + ibv_grid_index(g, c, 0, j, k), (size_t)cnt[0] * sizeof(double));
+}
+
+/* The ghost layers of component c's padded copy along axis a (the interior and the ghosts
+ * of the axes before a must be in place). */
+static void fill_ghosts(ibv_fluid *fl, int c, int a) {
+  const ibv_grid *g = &fl->g;
+  const int *cnt = fl->cnt[c], *pc = fl->pcnt[c];
+  double *q = fl->pad[c];
+  const size_t s1 = (size_t)pc[0], s2 = (size_t)pc[0] * pc[1];
   const size_t st[3] = {1, s1, s2};
-  for (int a = 0; a < 3; a++) {
+  {
     const int n = cnt[a];
     const int kindper = g->periodic[a], normal = (a == c);
     /* loop over all padded points of the two other axes */
     const int b1 = a == 0 ? 1 : 0, b2 = a == 2 ? 1 : 2;
-#pragma omp parallel for collapse(2) num_threads(fl->nthreads)
+#pragma omp for collapse(2) schedule(dynamic, 8) nowait
     for (int r2 = 0; r2 < pc[b2]; r2++)
       for (int r1 = 0; r1 < pc[b1]; r1++) {
         double *line = q + st[b1] * r1 + st[b2] * r2 + 2 * st[a]; /* stored index 0 */
@@ -338,9 +352,23 @@ static inline double advect(const double *q, ptrdiff_t id, ptrdiff_t s, double U
 }
 
 /* N_c = (u . grad) u_c for all c, from the padded copies of u. */
+static void convection_rows(ibv_fluid *fl, double *const N[3]);
 static void convection(ibv_fluid *fl, double *const u[3], double *const N[3]) {
+#pragma omp parallel num_threads(fl->nthreads) if (fl->nthreads > 1)
+  {
+    for (int c = 0; c < 3; c++) fill_pad(fl, c, u[c]);
+#pragma omp barrier
+    for (int a = 0; a < 3; a++) {
+      for (int c = 0; c < 3; c++) fill_ghosts(fl, c, a);
+#pragma omp barrier
+    }
+    convection_rows(fl, N);
+  }
+}
+
+/* N_c = (u . grad) u_c for all c from the filled padded copies (inside a parallel region). */
+static void convection_rows(ibv_fluid *fl, double *const N[3]) {
   const ibv_grid *g = &fl->g;
-  for (int c = 0; c < 3; c++) fill_pad(fl, c, u[c]);
   const double ih = 1.0 / g->h;
   const int upwind = fl->par.convection == IBV_CONV_UPWIND3;
   ptrdiff_t sa[3][3]; /* strides of every component's padded array */
@@ -357,7 +385,7 @@ static void convection(ibv_fluid *fl, double *const u[3], double *const N[3]) {
     const double *q1 = fl->pad[a1], *q2 = fl->pad[a2];
     const ptrdiff_t d1c = sa[a1][c], d1a = sa[a1][a1], d2c = sa[a2][c], d2a = sa[a2][a2];
     const int i0 = (c == 0 && !g->periodic[0]) ? 1 : 0, i1 = cnt[0] - i0;
-#pragma omp parallel for collapse(2) num_threads(fl->nthreads)
+#pragma omp for collapse(2) schedule(dynamic, 8) nowait
     for (int k = 0; k < cnt[2]; k++)
       for (int j = 0; j < cnt[1]; j++) {
         double *Nrow = N[c] + ibv_grid_index(g, c, 0, j, k);
@@ -388,23 +416,32 @@ static void convection(ibv_fluid *fl, double *const u[3], double *const N[3]) {
 static int step_core(ibv_fluid *fl, double dt, double *const Na[3], double wa, double *const Nb[3], double wb,
                      const ibv_fluid_forcing *f, ibv_err *err) {
   const double rho = fl->par.rho, nu = fl->par.mu / rho;
+  const int nt = fl->nthreads;
   double *rhs = fl->rhs;
+  double t0 = ibv_wall(), t1;
   for (int c = 0; c < 3; c++) {
     double *u = fl->u[c];
+#pragma omp parallel num_threads(nt) if (nt > 1)
     build_rhs(fl, c, dt, Na, wa, Nb, wb, f, rhs);
     if (fl->sforce) fl->sforce(fl->sforce_ctx, fl, c, dt, u, rhs); /* u = u^n_c until solved */
     int st = ibv_fastsolve_solve(fl->fs[c], 1.0, -0.5 * nu * dt, rhs, u, err);
     if (st) return st;
   }
+  t1 = ibv_wall(), fl->times.viscous += t1 - t0, t0 = t1;
+#pragma omp parallel num_threads(nt) if (nt > 1)
   divergence(fl, fl->u, fl->div);
   int st = ibv_fastsolve_solve(fl->fs[3], 0.0, dt / rho, fl->div, fl->phi, err);
   if (st) return st;
-  for (int c = 0; c < 3; c++) add_gradient(fl, c, -dt / rho, fl->phi, fl->u[c]);
   const size_t nc = fl->size[3];
   const double half_mu = 0.5 * fl->par.mu;
   double *p = fl->p, *phi = fl->phi, *div = fl->div;
-#pragma omp parallel for num_threads(fl->nthreads)
-  for (size_t id = 0; id < nc; id++) p[id] += phi[id] - half_mu * div[id];
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    for (int c = 0; c < 3; c++) add_gradient(fl, c, -dt / rho, phi, fl->u[c]);
+#pragma omp for schedule(static) nowait
+    for (size_t id = 0; id < nc; id++) p[id] += phi[id] - half_mu * div[id];
+  }
+  t1 = ibv_wall(), fl->times.projection += t1 - t0;
   return IBV_OK;
 }
 
@@ -415,7 +452,9 @@ int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, i
   if (!conv) {
     st = step_core(fl, dt, NULL, 0, NULL, 0, forcing, err);
   } else if (fl->have_old) {
+    double t0 = ibv_wall();
     convection(fl, fl->u, fl->N);
+    fl->times.convection += ibv_wall() - t0;
     /* AB2 on a variable step: N^{n+1/2} ~ (1 + r/2) N^n - (r/2) N^{n-1}, r = dt / dt_old */
     const double r = dt / fl->dt_old;
     st = step_core(fl, dt, fl->N, 1 + 0.5 * r, fl->Nold, -0.5 * r, forcing, err);
@@ -452,6 +491,7 @@ int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, i
     for (int c = 0; c < 3; c++) fftw_free(u0[c]);
   }
   if (st) return st;
+  fl->times.steps++;
   fl->t += dt;
   fl->dt_old = dt;
   for (int c = 0; c < 3; c++) /* a cheap finiteness check on one value per component */
@@ -461,9 +501,11 @@ int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, i
 }
 
 int ibv_fluid_project(ibv_fluid *fl, ibv_err *err) {
+#pragma omp parallel num_threads(fl->nthreads) if (fl->nthreads > 1)
   divergence(fl, fl->u, fl->div);
   int st = ibv_fastsolve_solve(fl->fs[3], 0.0, 1.0, fl->div, fl->phi, err);
   if (st) return st;
+#pragma omp parallel num_threads(fl->nthreads) if (fl->nthreads > 1)
   for (int c = 0; c < 3; c++) add_gradient(fl, c, -1.0, fl->phi, fl->u[c]);
   return IBV_OK;
 }

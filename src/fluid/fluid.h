@@ -110,6 +110,18 @@ double ibv_fluid_disk_flux(const ibv_fluid *fl, const double centre[3], double r
 double ibv_fluid_max_divergence(const ibv_fluid *fl);
 double ibv_fluid_kinetic_energy(const ibv_fluid *fl);
 
+/* Wall-clock seconds of the parts of ibv_fluid_step, summed over the steps since creation
+ * (or the last reset): the convection term N^n (padded copies and differences; the first
+ * step's two are in viscous), the viscous part (right-hand sides, the state force and the
+ * three Helmholtz solves) and the projection (divergence, Poisson solve, gradient, pressure
+ * update). For profiles; two clock reads a part. */
+typedef struct ibv_fluid_times {
+  double convection, viscous, projection;
+  long steps;
+} ibv_fluid_times;
+void ibv_fluid_get_times(const ibv_fluid *fl, ibv_fluid_times *t);
+void ibv_fluid_reset_times(ibv_fluid *fl);
+
 /* Bytes held by the fluid's arrays (fields, work arrays, FFTW work arrays). */
 size_t ibv_fluid_bytes(const ibv_fluid *fl);
 

@@ -1,6 +1,7 @@
 /* ibstep.c -- explicit midpoint IB step and blow-up guard (ibstep.h). */
 #include "ib/ibstep.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,6 +75,7 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
     ibv_ib_free(ib);
     return rc;
   }
+  ibv_stencil_set_threads(ib->st, ibv_fluid_threads(fl)); /* the fluid's threads: --threads 1 means 1 */
   int ok = ib->X && ib->Xh && ib->Xn && ib->U && ib->F;
   for (int c = 0; c < 3; c++) {
     size_t m = ibv_grid_size(g, c);
@@ -214,17 +216,27 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   st = ibv_fluid_step(ib->fl, dt, &fo, err);
   if (st) return st;
   t1 = now(), tm->fluid += t1 - t0, t0 = t1;
-  /* guard on u^{n+1} */
-  int wc, wijk[3];
-  double umax = max_speed(g, u, &wc, wijk);
+  /* guard on u^{n+1}, folded into the pass that forms (u^n + u^{n+1})/2: max |u| and
+   * whether every value is finite; the full scan of max_speed runs only to word a blow-up. */
+  double umax = 0.0;
+  int finite = 1;
+  const int nt = ibv_fluid_threads(ib->fl);
+  for (int c = 0; c < 3; c++) {
+    const size_t m = ibv_grid_size(g, c);
+    const double *a = ib->un[c], *b = u[c];
+    double *avg = ib->uavg[c];
+#pragma omp parallel for schedule(static) reduction(max : umax) reduction(& : finite) num_threads(nt) if (nt > 1)
+    for (size_t q = 0; q < m; q++) {
+      avg[q] = 0.5 * (a[q] + b[q]);
+      const double v = fabs(b[q]);
+      finite &= v <= DBL_MAX; /* 0 for NaN and inf */
+      umax = v > umax ? v : umax;
+    }
+  }
+  if (!finite) return blowup(ib, dt, "the velocity is not finite", u, err);
   ib->cfl = umax * dt / g->h;
-  if (!isfinite(umax)) return blowup(ib, dt, "the velocity is not finite", u, err);
   if (ib->cfl > 1.0) return blowup(ib, dt, "the CFL number passed 1", u, err);
   /* X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1})/2 */
-  for (int c = 0; c < 3; c++) {
-    size_t m = ibv_grid_size(g, c);
-    for (size_t q = 0; q < m; q++) ib->uavg[c][q] = 0.5 * (ib->un[c][q] + u[c][q]);
-  }
   t1 = now(), tm->guard += t1 - t0, t0 = t1;
   if (ib->oneshot)
     st = ibv_interp_velocity(g, &ib->k, (const double *const *)ib->uavg, n, ib->Xh, ib->U, err);

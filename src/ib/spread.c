@@ -252,8 +252,9 @@ struct ibv_stencil {
   ibv_grid g;
   ibv_kernel k;
   size_t cap, nm;
-  double *w; /* cap x 6 x W signed weights */
-  int *idx;  /* cap x 6 x W stored indices */
+  double *w;   /* cap x 6 x W signed weights */
+  int *idx;    /* cap x 6 x W stored indices */
+  int threads; /* OpenMP threads of the operators (ibv_stencil_set_threads) */
 };
 
 /* Below this many markers the operators run on one thread. Measured on the
@@ -267,6 +268,7 @@ struct ibv_stencil {
 #define IBV_STENCIL_CUTOFF 16384
 #endif
 size_t ibv_stencil_thread_cutoff(void) { return IBV_STENCIL_CUTOFF; }
+void ibv_stencil_set_threads(ibv_stencil *st, int threads) { st->threads = threads > 1 ? threads : 1; }
 
 void ibv_stencil_free(ibv_stencil *st) {
   if (!st) return;
@@ -283,6 +285,11 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
   st->g = *g;
   st->k = *k;
   st->cap = capacity;
+#ifdef _OPENMP
+  st->threads = omp_get_max_threads();
+#else
+  st->threads = 1;
+#endif
   size_t per = 6 * (size_t)k->width * (capacity > 0 ? capacity : 1);
   st->w = malloc(per * sizeof(double));
   st->idx = malloc(per * sizeof(int));
@@ -303,7 +310,7 @@ int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
   const int W = k->width;
   double *w = st->w;
   int *idx = st->idx;
-#pragma omp parallel for schedule(static) if (nm >= IBV_STENCIL_CUTOFF)
+#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
   for (size_t m = 0; m < nm; m++)
     for (int a = 0; a < 3; a++)
       for (int nrm = 0; nrm < 2; nrm++) {
@@ -390,7 +397,7 @@ void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double 
     n0[c] = (size_t)ibv_grid_count(g, c, 0);
     n01[c] = n0[c] * (size_t)ibv_grid_count(g, c, 1);
   }
-#pragma omp parallel for schedule(static) if (nm >= IBV_STENCIL_CUTOFF)
+#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
   for (size_t m = 0; m < nm; m++) {
     switch (W) { /* a constant width for each instance of interp_marker */
       case 5: interp_marker(st, 5, n0, n01, u, m, U); break;
@@ -461,7 +468,7 @@ void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[
     ny[c] = ibv_grid_count(g, c, 1);
     n01[c] = n0[c] * (size_t)ny[c];
   }
-#pragma omp parallel if (nm >= IBV_STENCIL_CUTOFF)
+#pragma omp parallel num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
   {
     int nth = 1, tid = 0;
 #ifdef _OPENMP

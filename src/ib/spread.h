@@ -76,6 +76,9 @@ int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err);
 /* U[3m+c] = (J u)_c and f[c] += (S F)_c at the positions of the last set. */
 void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double *U);
 void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[3]);
+/* The threads of the workspace's operators (default: OpenMP's default thread count; below
+ * the cut-off one thread works whatever is set). The results do not depend on it. */
+void ibv_stencil_set_threads(ibv_stencil *st, int threads);
 /* Markers below which one thread does the work (measured, spread.c). */
 size_t ibv_stencil_thread_cutoff(void);
 void ibv_stencil_free(ibv_stencil *st);
