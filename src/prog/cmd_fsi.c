@@ -14,6 +14,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "args.h"
 #include "cardio/fsi.h"
@@ -43,10 +45,35 @@ static void usage_fsi(FILE *out) {
           "  --out PREFIX       output prefix (default fsi): PREFIX_bc.dat, PREFIX_state.h5\n"
           "  --output-interval T  seconds between snapshots (default 0.01)\n"
           "  -q, --quiet        no progress lines\n"
+          "\n"
+          "FFTW's plans are measured once and kept (wisdom) in $IBV_FFTW_WISDOM, by default\n"
+          "$XDG_CACHE_HOME/ibvalve/fftw.wisdom or ~/.cache/ibvalve/fftw.wisdom; IBV_FFTW_WISDOM=\"\"\n"
+          "keeps none. OMP_WAIT_POLICY is PASSIVE unless set (threads sleep, not spin, when idle).\n"
           "  -h, --help         this text\n"
           "\n"
           "Exit status: 0 done, 1 run-time failure, 2 bad input, 6 the run blew up (the last good\n"
           "state is kept in PREFIX_state.h5).\n");
+}
+
+/* The FFTW wisdom cache (see usage_fsi); NULL when there is none to use. */
+static const char *wisdom_cache(char *buf, size_t len) {
+  const char *env = getenv("IBV_FFTW_WISDOM");
+  if (env) return *env ? env : NULL;
+  const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
+  char dir[512];
+  if (xdg && *xdg)
+    snprintf(dir, sizeof dir, "%s/ibvalve", xdg);
+  else if (home && *home)
+    snprintf(dir, sizeof dir, "%s/.cache/ibvalve", home);
+  else
+    return NULL;
+  char parent[512];
+  snprintf(parent, sizeof parent, "%.*s", (int)(strrchr(dir, '/') - dir), dir);
+  mkdir(parent, 0755); /* exists already: fine */
+  if (mkdir(dir, 0755) != 0 && errno != EEXIST) return NULL;
+  if (access(dir, W_OK) != 0) return NULL;
+  if (snprintf(buf, len, "%s/fftw.wisdom", dir) >= (int)len) return NULL;
+  return buf;
 }
 
 int cmd_fsi(int argc, char **argv) {
@@ -124,6 +151,8 @@ int cmd_fsi(int argc, char **argv) {
   if (opt_dt) p->dt = opt_dt;
   if (opt_t_end >= 0) sc.fsi_t_end = opt_t_end;
   if (opt_interval) sc.fsi_output_interval = opt_interval;
+  char wisdom[600];
+  if (!p->wisdom_path) p->wisdom_path = wisdom_cache(wisdom, sizeof wisdom);
   if (ibv_scene_fsi_check(&sc, &err)) { /* the scene's own values passed when it was read */
     fprintf(stderr, "ibvalve fsi: command line: %s\n", err.msg);
     return 2;

@@ -8,7 +8,9 @@
  * Exit status: 0 success, 1 run-time failure (solver, I/O, plotting),
  * 2 bad input (nothing is written). */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "base/ibv.h"
 #include "commands.h"
@@ -31,7 +33,22 @@ static void usage_main(FILE *out) {
           "6 a simulation blew up (fsi).\n");
 }
 
+/* OpenMP threads that wait at the end of a parallel region or at a barrier spin by default
+ * (libgomp: some 300,000 polls) before they sleep. On a machine whose cores are shared with
+ * other work that spinning takes the core from the thread being waited for: measured on the
+ * loaded 2-core machine (load 11), a 48x48x96 fluid step on 2 threads cost 130-330 ms of CPU
+ * against 42-52 ms on 1, and as much wall time or more; with OMP_WAIT_POLICY=PASSIVE 2
+ * threads cost the CPU time of 1 (README, "Threads"). The policy is read from the
+ * environment once, before main: so the program sets it and starts itself again, unless
+ * the caller chose a policy. A failed exec changes nothing. */
+static void passive_wait_policy(char **argv) {
+  if (getenv("OMP_WAIT_POLICY")) return;
+  if (setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0) return;
+  execv("/proc/self/exe", argv);
+}
+
 int main(int argc, char **argv) {
+  passive_wait_policy(argv);
   ibv_keep_freed_memory(); /* the factorisations reuse freed memory (ibv.h) */
   if (argc < 2 || !strcmp(argv[1], "-h") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "help")) {
     usage_main(argc < 2 ? stderr : stdout);
