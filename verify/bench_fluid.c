@@ -9,7 +9,9 @@
  * Reported per grid: milliseconds per step (after two warm-up steps, the best of three
  * blocks' means: load from other processes can only add time), beside the lower bound of the same step's FFTW work alone: the 8 three-dimensional
  * transforms (a forward and a backward one for each velocity component and for the
- * pressure), timed on the solvers' own plans; the ratio is step / FFT-only (target <= 1.5).
+ * pressure), as FFTW's own threaded 3-D plans take them (ibv_fastsolve_opts.reference; the
+ * solver itself uses plane and column plans, fastsolve.c); the ratio is step / FFT-only
+ * (target <= 1.3, issue 9).
  * Memory: the fluid's arrays (ibv_fluid_bytes) and the process's peak resident set
  * (target <= 1 GiB at 96 x 96 x 192). */
 #include <math.h>
@@ -65,6 +67,7 @@ static int bench(int N, int steps, int threads) {
   ibv_fastsolve_opts_default(&o);
   o.threads = threads;
   o.wisdom_path = "build/fftw.wisdom";
+  o.reference = 1; /* FFTW's own threaded 3-D plans: the fixed reference of every bench */
   ibv_fastsolve *fs[4];
   for (int c = 0; c < 4; c++)
     if (ibv_fastsolve_create(&fs[c], &g, c, &o, &err)) return fprintf(stderr, "%s\n", err.msg), 1;

@@ -2,7 +2,12 @@
 # run_bench.sh PROGRAM... : run the benchmarks; each appends rows to bench.tsv.
 # Benchmarks whose targets are single-core (bench_design*) run with one
 # OpenMP and one BLAS thread; the others use the machine's cores.
+# OpenMP threads sleep instead of spinning while they wait (as bin/ibvalve sets it): on the
+# shared machine spinning costs more than the second thread gains (README, "Threads").
+# BENCH=full adds the fine grid (96x96x192, N = 384 valve) to bench_fsi: tens of minutes.
 set -u
+: "${OMP_WAIT_POLICY:=PASSIVE}"
+export OMP_WAIT_POLICY
 results=${IBV_RESULTS:-verify/results}
 mkdir -p "$results"
 printf 'name\tvalue\tunit\treference\tratio\n' > "$results/bench.tsv"
