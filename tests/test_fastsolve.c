@@ -8,6 +8,7 @@
  * axis lengths differ (7, 5, 6) so that a mix-up of axes cannot pass. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check_main.h"
 #include "fluid/fastsolve.h"
@@ -89,6 +90,47 @@ START_TEST(test_slabs) { /* Nz = 1, periodic z: the 2-D problems */
 }
 END_TEST
 
+/* The solve splits planes and columns between threads, each piece by the same plan: the
+ * result must be the same bit for bit on 1 and on 3 threads (a grid above the thread
+ * cut-off, walls in x and y as the FSI box, every component), and the planned reference
+ * transforms must not disturb it. */
+START_TEST(test_thread_count_independent) {
+  const int n[3] = {40, 36, 48}, per[3] = {0, 0, 1};
+  const double lo[3] = {0, 0, 0};
+  ibv_grid g;
+  ibv_err err;
+  ck_assert_int_eq(ibv_grid_init(&g, n, 0.1, lo, per, &err), IBV_OK);
+  for (int c = 0; c <= IBV_CELL; c++) {
+    size_t np = ibv_grid_size(&g, c);
+    ck_assert(np >= IBV_FLUID_OMP_MIN_POINTS);
+    double *b = malloc(np * sizeof *b), *x[2];
+    unsigned seed = 99u + (unsigned)c;
+    for (size_t i = 0; i < np; i++) b[i] = urand(&seed);
+    for (int t = 0; t < 2; t++) {
+      ibv_fastsolve_opts o;
+      ibv_fastsolve_opts_default(&o);
+      o.estimate = 1;
+      o.threads = t == 0 ? 1 : 3;
+      o.reference = t;
+      ibv_fastsolve *fs;
+      ck_assert_msg(ibv_fastsolve_create(&fs, &g, c, &o, &err) == IBV_OK, "%s", err.msg);
+      if (t) ibv_fastsolve_transforms_only(fs);
+      x[t] = malloc(np * sizeof *x[t]);
+      for (size_t i = 0; i < np; i++) x[t][i] = 1e300; /* every point must be written */
+      ck_assert_msg(
+          ibv_fastsolve_solve(fs, c == IBV_CELL ? 0.0 : 1.0, c == IBV_CELL ? 1.0 : -0.2, b, x[t], &err) == IBV_OK, "%s",
+          err.msg);
+      ibv_fastsolve_free(fs);
+    }
+    ck_assert_msg(memcmp(x[0], x[1], np * sizeof(double)) == 0, "component %d: 1 and 3 threads differ", c);
+    for (size_t i = 0; i < np; i++) ck_assert(fabs(x[0][i]) < 1e300);
+    free(b);
+    free(x[0]);
+    free(x[1]);
+  }
+}
+END_TEST
+
 START_TEST(test_bad_input) {
   ibv_grid g;
   ibv_err err;
@@ -110,6 +152,7 @@ static Suite *fastsolve_suite(void) {
   tcase_set_timeout(tc, 60);
   tcase_add_test(tc, test_all_combinations);
   tcase_add_test(tc, test_slabs);
+  tcase_add_test(tc, test_thread_count_independent);
   tcase_add_test(tc, test_bad_input);
   suite_add_tcase(s, tc);
   return s;

@@ -5,12 +5,15 @@
  *  - a step with convection, body force and a random face force leaves |D u| < 1e-12;
  *  - the disk meter integrates w = 1 to the disk's area (exact-area weights);
  *  - a run allocates only what its scene uses (Stokes flow: no convection arrays);
+ *  - the fields after three steps do not depend on the thread count, bit for bit;
  *  - bad input is refused.
  * (The FSI box's clamp and straightener, a state force, are tested in test_boxforce.c.) */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check_main.h"
+#include "fluid/fastsolve.h"
 #include "fluid/fluid.h"
 
 static double urand(unsigned *s) {
@@ -130,6 +133,51 @@ START_TEST(test_allocates_only_what_is_used) {
 }
 END_TEST
 
+/* Every threaded loop of a step writes disjoint rows and the fast solvers split planes and
+ * columns (fastsolve.h): three steps (the two-pass start, then AB2) with convection, a body
+ * force and a random face force give the same velocity and pressure bit for bit on 1 and
+ * on 3 threads, on a grid above the thread cut-off with the FSI box's walls. */
+START_TEST(test_thread_count_independent) {
+  const int n[3] = {40, 36, 48}, per[3] = {0, 0, 1};
+  ibv_grid g;
+  ibv_err err;
+  const double lo[3] = {-1, -1, -1};
+  ck_assert_int_eq(ibv_grid_init(&g, n, 0.05, lo, per, &err), IBV_OK);
+  ck_assert(ibv_grid_size(&g, IBV_CELL) >= IBV_FLUID_OMP_MIN_POINTS);
+  double *face[3], *res[2][4];
+  unsigned seed = 7u;
+  for (int c = 0; c < 3; c++) {
+    face[c] = malloc(ibv_grid_size(&g, c) * sizeof(double));
+    for (size_t q = 0; q < ibv_grid_size(&g, c); q++) face[c][q] = 100 * urand(&seed);
+  }
+  for (int t = 0; t < 2; t++) {
+    ibv_fluid_params p;
+    ibv_fluid_params_default(&p);
+    p.fft_estimate = 1;
+    p.threads = t == 0 ? 1 : 3;
+    ibv_fluid *fl;
+    ck_assert_msg(ibv_fluid_create(&fl, &g, &p, &err) == IBV_OK, "%s", err.msg);
+    ck_assert_int_eq(ibv_fluid_threads(fl), p.threads);
+    ibv_fluid_forcing f = {{0, 0, 50.0}, {face[0], face[1], face[2]}};
+    for (int s = 0; s < 3; s++) ck_assert_msg(ibv_fluid_step(fl, 1e-3, &f, &err) == IBV_OK, "%s", err.msg);
+    for (int c = 0; c < 4; c++) {
+      size_t np = ibv_grid_size(&g, c);
+      const double *src = c < 3 ? ibv_fluid_velocity(fl, c) : ibv_fluid_pressure(fl);
+      res[t][c] = malloc(np * sizeof(double));
+      memcpy(res[t][c], src, np * sizeof(double));
+    }
+    ibv_fluid_free(fl);
+  }
+  for (int c = 0; c < 4; c++) {
+    ck_assert_msg(memcmp(res[0][c], res[1][c], ibv_grid_size(&g, c) * sizeof(double)) == 0,
+                  "field %d: 1 and 3 threads differ", c);
+    free(res[0][c]);
+    free(res[1][c]);
+  }
+  for (int c = 0; c < 3; c++) free(face[c]);
+}
+END_TEST
+
 START_TEST(test_bad_input) {
   ibv_grid g;
   ibv_err err;
@@ -160,6 +208,7 @@ static Suite *fluid_suite(void) {
   tcase_add_test(tc, test_step_divergence);
   tcase_add_test(tc, test_meter_area);
   tcase_add_test(tc, test_allocates_only_what_is_used);
+  tcase_add_test(tc, test_thread_count_independent);
   tcase_add_test(tc, test_bad_input);
   suite_add_tcase(s, tc);
   return s;
