@@ -45,6 +45,7 @@ struct ibv_fastsolve {
   double *work;             /* P * m2 doubles */
   int singular;             /* constant null vector when alpha = 0 */
   int nthreads;             /* threads of a solve (1 on small grids) */
+  int maxthreads;           /* opts.threads, or 1 on small grids */
   fftw_plan fplane, bplane; /* 2-D (y, x) transform of one plane */
   fftw_plan fcol, bcol;     /* 1-D z transform of the R columns of one row */
   fftw_plan fref, bref;     /* NULL, or the 3-D reference plans (opts->reference) */
@@ -154,7 +155,7 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c, const ib
                     g->n[2]);
   }
   fs->singular = ibv_fastsolve_singular(g, c);
-  fs->nthreads = total >= IBV_FLUID_OMP_MIN_POINTS ? opts->threads : 1;
+  fs->nthreads = fs->maxthreads = total >= IBV_FLUID_OMP_MIN_POINTS ? opts->threads : 1;
   fs->R = ((size_t)fs->m[0] + 7) / 8 * 8;
   fs->P = fs->R * (size_t)fs->m[1];
   const size_t wsize = fs->P * (size_t)fs->m[2];
@@ -200,6 +201,10 @@ int ibv_fastsolve_create(ibv_fastsolve **out, const ibv_grid *g, int c, const ib
   }
   *out = fs;
   return IBV_OK;
+}
+
+void ibv_fastsolve_set_threads(ibv_fastsolve *fs, int threads) {
+  fs->nthreads = threads < 1 ? 1 : threads > fs->maxthreads ? fs->maxthreads : threads;
 }
 
 int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const double *b, double *x, ibv_err *err) {

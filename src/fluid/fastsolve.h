@@ -78,6 +78,10 @@ int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const doub
  * threads: OpenMP threads (grids under IBV_FLUID_OMP_MIN_POINTS points use 1). */
 void ibv_fastsolve_apply(const ibv_grid *g, int c, double alpha, double beta, const double *x, double *y, int threads);
 
+/* Threads of the next solves, 1 .. opts.threads (clamped; 1 on grids below the cut-off).
+ * The result does not depend on it. */
+void ibv_fastsolve_set_threads(ibv_fastsolve *fs, int threads);
+
 /* 1 when (alpha = 0) solves drop a constant null vector for this grid and component. */
 int ibv_fastsolve_singular(const ibv_grid *g, int c);
 

@@ -40,11 +40,12 @@ struct ibv_fluid {
   ibv_fluid_state_force *sforce; /* NULL or the caller's state force (fluid.h) */
   void *sforce_ctx;              /* its context, borrowed */
   ibv_fastsolve *fs[4];
-  int have_old;  /* N^{n-1} is available */
-  double dt_old; /* the step that produced N^{n-1}'s successor (for variable-step AB2) */
-  int nthreads;  /* OpenMP threads of the loops: params.threads, 1 on grids below
+  int have_old;   /* N^{n-1} is available */
+  double dt_old;  /* the step that produced N^{n-1}'s successor (for variable-step AB2) */
+  int nthreads;   /* OpenMP threads of the loops: params.threads, 1 on grids below
                          * IBV_FLUID_OMP_MIN_POINTS cells (fastsolve.h) */
-  double t;      /* s */
+  int maxthreads; /* nthreads at creation: the most ibv_fluid_set_threads allows */
+  double t;       /* s */
   size_t bytes;
   ibv_fluid_times times; /* phase clocks (ibv_fluid_get_times) */
 };
@@ -146,7 +147,7 @@ int ibv_fluid_create(ibv_fluid **out, const ibv_grid *g, const ibv_fluid_params 
     ibv_fluid_free(fl);
     return ibv_fail(err, IBV_ENOMEM, "fluid: out of memory for a %dx%dx%d grid", g->n[0], g->n[1], g->n[2]);
   }
-  fl->nthreads = (p->threads > 0 && fl->size[3] >= IBV_FLUID_OMP_MIN_POINTS) ? p->threads : 1;
+  fl->nthreads = fl->maxthreads = (p->threads > 0 && fl->size[3] >= IBV_FLUID_OMP_MIN_POINTS) ? p->threads : 1;
   ibv_fastsolve_opts fo;
   ibv_fastsolve_opts_default(&fo);
   fo.threads = fl->nthreads;
@@ -172,6 +173,10 @@ const ibv_grid *ibv_fluid_grid(const ibv_fluid *fl) { return &fl->g; }
 double ibv_fluid_time(const ibv_fluid *fl) { return fl->t; }
 void ibv_fluid_set_time(ibv_fluid *fl, double t) { fl->t = t; }
 void ibv_fluid_restart(ibv_fluid *fl) { fl->have_old = 0; }
+void ibv_fluid_set_threads(ibv_fluid *fl, int threads) {
+  fl->nthreads = threads < 1 ? 1 : threads > fl->maxthreads ? fl->maxthreads : threads;
+  for (int c = 0; c < 4; c++) ibv_fastsolve_set_threads(fl->fs[c], fl->nthreads);
+}
 double ibv_fluid_density(const ibv_fluid *fl) { return fl->par.rho; }
 int ibv_fluid_threads(const ibv_fluid *fl) { return fl->nthreads; }
 void ibv_fluid_set_state_force(ibv_fluid *fl, ibv_fluid_state_force *fn, void *ctx) {

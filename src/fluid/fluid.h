@@ -97,6 +97,9 @@ double ibv_fluid_density(const ibv_fluid *fl); /* rho, g/cm^3 */
 /* OpenMP threads of the fluid's loops: params.threads, or 1 on small grids. */
 int ibv_fluid_threads(const ibv_fluid *fl);
 void ibv_fluid_set_time(ibv_fluid *fl, double t);
+/* Between steps: the threads of the next steps, 1 .. params.threads (clamped; small grids
+ * stay at 1). The fields do not depend on it, bit for bit (tests/test_fluid.c). */
+void ibv_fluid_set_threads(ibv_fluid *fl, int threads);
 /* Forget N^{n-1}: the next step starts like the first one. */
 void ibv_fluid_restart(ibv_fluid *fl);
 

@@ -25,7 +25,38 @@ struct ibv_ib {
   ibv_ib_times times; /* phase clocks (ibv_ib_get_times) */
   int oneshot;        /* 1: the one-shot operators (ibv_ib_set_oneshot) */
   ibv_stencil *st;    /* kernel weights of X^n, then of X^{n+1/2} */
+  int tmax;           /* the fluid's threads at creation: the most the policy uses */
+  int tuse;           /* threads of the steps after the last trial (thread policy) */
+  double trial[2];    /* wall seconds of this period's trial steps on 1 and on tmax threads */
 };
+
+/* Thread policy. On a machine shared with other work a second thread can cost more wall time
+ * than it saves (each wait at a barrier waits for a thread the machine may not run for
+ * milliseconds), and which count wins changes with the load. Every IBV_IB_PERIOD steps the
+ * step runs IBV_IB_TRIAL steps on 1 thread, then IBV_IB_TRIAL on tmax, and the rest of the
+ * period on whichever took less wall time. Nothing computed depends on the thread count
+ * (fluid.h, spread.h: bitwise), so the choice changes the run time only; the trials cost
+ * at most 2 * 10 / 200 = 10% of the steps at the slower count. */
+enum { IBV_IB_PERIOD = 200, IBV_IB_TRIAL = 10 };
+
+static int policy_threads(const ibv_ib *ib) {
+  if (ib->tmax <= 1) return 1;
+  long k = ib->step % IBV_IB_PERIOD;
+  return k < IBV_IB_TRIAL ? 1 : k < 2 * IBV_IB_TRIAL ? ib->tmax : ib->tuse;
+}
+
+static void policy_record(ibv_ib *ib, double wall) {
+  if (ib->tmax <= 1 || ib->step == 0) return; /* step 0: the two-pass start, not a fair trial */
+  long k = ib->step % IBV_IB_PERIOD;
+  if (k < IBV_IB_TRIAL)
+    ib->trial[0] += wall;
+  else if (k < 2 * IBV_IB_TRIAL)
+    ib->trial[1] += wall;
+  if (k == 2 * IBV_IB_TRIAL - 1) {
+    ib->tuse = ib->trial[1] < ib->trial[0] ? ib->tmax : 1;
+    ib->trial[0] = ib->trial[1] = 0;
+  }
+}
 
 static double now(void) {
   struct timespec ts;
@@ -75,7 +106,8 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
     ibv_ib_free(ib);
     return rc;
   }
-  ibv_stencil_set_threads(ib->st, ibv_fluid_threads(fl)); /* the fluid's threads: --threads 1 means 1 */
+  ib->tmax = ib->tuse = ibv_fluid_threads(fl); /* the fluid's threads: --threads 1 means 1 */
+  ibv_stencil_set_threads(ib->st, ib->tmax);
   int ok = ib->X && ib->Xh && ib->Xn && ib->U && ib->F;
   for (int c = 0; c < 3; c++) {
     size_t m = ibv_grid_size(g, c);
@@ -179,6 +211,10 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   int st;
   ibv_ib_times *tm = &ib->times;
   double t0 = now(), t1;
+  const double t_start = t0;
+  const int nth = policy_threads(ib);
+  ibv_fluid_set_threads(ib->fl, nth);
+  ibv_stencil_set_threads(ib->st, nth);
   /* X^{n+1/2} = X^n + dt/2 J(X^n) u^n */
   if (ib->oneshot)
     st = ibv_interp_velocity(g, &ib->k, (const double *const *)u, n, ib->X, ib->U, err);
@@ -220,7 +256,7 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
    * whether every value is finite; the full scan of max_speed runs only to word a blow-up. */
   double umax = 0.0;
   int finite = 1;
-  const int nt = ibv_fluid_threads(ib->fl);
+  const int nt = nth;
   for (int c = 0; c < 3; c++) {
     const size_t m = ibv_grid_size(g, c);
     const double *a = ib->un[c], *b = u[c];
@@ -246,8 +282,10 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   for (size_t q = 0; q < 3 * n; q++) ib->Xn[q] = ib->X[q] + dt * ib->U[q];
   if (bad_marker(g, ib->Xn, n) < n) return blowup(ib, dt, "a marker left the box or is not finite", u, err);
   memcpy(ib->X, ib->Xn, 3 * n * sizeof(double)); /* X keeps its address (ibstep.h) */
-  ib->step++;
   t1 = now(), tm->interp_h += t1 - t0;
+  policy_record(ib, t1 - t_start);
+  ib->step++;
   tm->steps++;
+  if (nth > 1) tm->threaded_steps++;
   return IBV_OK;
 }

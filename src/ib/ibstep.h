@@ -67,10 +67,16 @@ double ibv_ib_energy(const ibv_ib *ib);
  * spreading (with clearing the force field), the fluid step, the guard scan
  * on u^{n+1} (with forming (u^n + u^{n+1})/2), the interpolation at
  * X^{n+1/2} and the final update. For profiles; they cost two clock reads
- * per phase. */
+ * per phase.
+ *
+ * Threads: the fluid's (ibv_fluid_threads at creation) at most. Every 200 steps the step
+ * tries 10 steps on 1 thread and 10 on that count and runs the rest on the faster
+ * (ibstep.c): on a shared machine 2 threads are then not slower than 1 by more than the
+ * trials. The results do not depend on it, bit for bit. */
 typedef struct ibv_ib_times {
   double interp_n, forces, weights, spread, fluid, guard, interp_h;
   long steps;
+  long threaded_steps; /* steps the thread policy ran on more than one thread */
 } ibv_ib_times;
 /* on = 1: interpolate and spread with the one-shot operators of spread.h
  * (kernel weights recomputed for each use), the path before the stencil
