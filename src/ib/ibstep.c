@@ -25,6 +25,8 @@ struct ibv_ib {
   ibv_ib_times times; /* phase clocks (ibv_ib_get_times) */
   int oneshot;        /* 1: the one-shot operators (ibv_ib_set_oneshot) */
   ibv_stencil *st;    /* kernel weights of X^n, then of X^{n+1/2} */
+  size_t *perm;       /* cell order: perm[m] is the file index of the m-th marker by grid cell */
+  double *Xs, *Ws;    /* positions and marker values (U or F) in cell order (n x 3) */
   int tmax;           /* the fluid's threads at creation: the most the policy uses */
   int tuse;           /* threads of the steps after the last trial (thread policy) */
   double trial[2];    /* wall seconds of this period's trial steps on 1 and on tmax threads */
@@ -58,6 +60,59 @@ static void policy_record(ibv_ib *ib, double wall) {
   }
 }
 
+/* Marker order. The interpolation and spreading run over the markers sorted by the grid
+ * cell that holds them (z, then y, then x), so consecutive markers touch the same cache
+ * lines of the grid; the structure, the forces, the positions the caller sees and every
+ * output keep the file order (perm maps between the two). Measured on the loaded machine
+ * (CPU time, 1 thread, kernel weights + interpolation + spreading of the designed valves,
+ * best of 8): 38.9 -> 35.4 ms for N = 192 on 48x48x96, 164.5 -> 147.5 ms for N = 384 on
+ * 96x96x192. Interpolation and weights are per marker, so unchanged to the bit; spreading adds
+ * into each grid point in the new order, which changes the last bits of f (README). Most
+ * markers are target points that barely move: the order is made again every
+ * IBV_IB_RESORT steps. */
+enum { IBV_IB_RESORT = 10000 };
+typedef struct {
+  long key;
+  size_t idx;
+} cell_key;
+static int cell_key_cmp(const void *a, const void *b) {
+  const cell_key *x = a, *y = b;
+  if (x->key != y->key) return x->key < y->key ? -1 : 1;
+  return x->idx < y->idx ? -1 : x->idx > y->idx;
+}
+static int sort_markers(ibv_ib *ib, ibv_err *err) {
+  const ibv_grid *g = ibv_fluid_grid(ib->fl);
+  cell_key *k = malloc((ib->n + 1) * sizeof *k);
+  if (!k) return ibv_fail(err, IBV_ENOMEM, "ib: out of memory sorting %zu markers", ib->n);
+  for (size_t m = 0; m < ib->n; m++) {
+    long c[3];
+    for (int a = 0; a < 3; a++) {
+      double x = floor((ib->X[3 * m + a] - g->lo[a]) / g->h);
+      long v = isfinite(x) ? (long)fmax(fmin(x, 1e9), -1e9) : 0;
+      if (g->periodic[a]) v = ((v % g->n[a]) + g->n[a]) % g->n[a];
+      c[a] = v < 0 ? 0 : v >= g->n[a] ? g->n[a] - 1 : v;
+    }
+    k[m].key = (c[2] * g->n[1] + c[1]) * g->n[0] + c[0];
+    k[m].idx = m;
+  }
+  qsort(k, ib->n, sizeof *k, cell_key_cmp);
+  for (size_t m = 0; m < ib->n; m++) ib->perm[m] = k[m].idx;
+  free(k);
+  return IBV_OK;
+}
+static void gather(const size_t *perm, size_t n, const double *src, double *dst) {
+  for (size_t m = 0; m < n; m++) {
+    const double *a = src + 3 * perm[m];
+    dst[3 * m] = a[0], dst[3 * m + 1] = a[1], dst[3 * m + 2] = a[2];
+  }
+}
+static void scatter(const size_t *perm, size_t n, const double *src, double *dst) {
+  for (size_t m = 0; m < n; m++) {
+    double *a = dst + 3 * perm[m];
+    a[0] = src[3 * m], a[1] = src[3 * m + 1], a[2] = src[3 * m + 2];
+  }
+}
+
 static double now(void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -74,6 +129,9 @@ void ibv_ib_free(ibv_ib *ib) {
   free(ib->Xn);
   free(ib->U);
   free(ib->F);
+  free(ib->perm);
+  free(ib->Xs);
+  free(ib->Ws);
   ibv_stencil_free(ib->st);
   for (int c = 0; c < 3; c++) {
     free(ib->un[c]);
@@ -100,6 +158,9 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
   ib->Xn = malloc(b);
   ib->U = malloc(b);
   ib->F = malloc(b);
+  ib->Xs = malloc(b);
+  ib->Ws = malloc(b);
+  ib->perm = malloc((s->n + 1) * sizeof *ib->perm);
   const ibv_grid *g = ibv_fluid_grid(fl);
   int rc = ibv_stencil_create(&ib->st, g, k, s->n, err);
   if (rc) {
@@ -108,7 +169,7 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
   }
   ib->tmax = ib->tuse = ibv_fluid_threads(fl); /* the fluid's threads: --threads 1 means 1 */
   ibv_stencil_set_threads(ib->st, ib->tmax);
-  int ok = ib->X && ib->Xh && ib->Xn && ib->U && ib->F;
+  int ok = ib->X && ib->Xh && ib->Xn && ib->U && ib->F && ib->Xs && ib->Ws && ib->perm;
   for (int c = 0; c < 3; c++) {
     size_t m = ibv_grid_size(g, c);
     ib->un[c] = malloc(m * sizeof(double));
@@ -121,6 +182,10 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
     return ibv_fail(err, IBV_ENOMEM, "ib: out of memory for %zu markers", s->n);
   }
   memcpy(ib->X, s->X, 3 * s->n * sizeof(double));
+  if ((rc = sort_markers(ib, err))) {
+    ibv_ib_free(ib);
+    return rc;
+  }
   *out = ib;
   return IBV_OK;
 }
@@ -215,12 +280,15 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   const int nth = policy_threads(ib);
   ibv_fluid_set_threads(ib->fl, nth);
   ibv_stencil_set_threads(ib->st, nth);
-  /* X^{n+1/2} = X^n + dt/2 J(X^n) u^n */
+  if (ib->step > 0 && ib->step % IBV_IB_RESORT == 0 && (st = sort_markers(ib, err))) return st;
+  /* X^{n+1/2} = X^n + dt/2 J(X^n) u^n (in cell order, U back in file order) */
+  gather(ib->perm, n, ib->X, ib->Xs);
   if (ib->oneshot)
-    st = ibv_interp_velocity(g, &ib->k, (const double *const *)u, n, ib->X, ib->U, err);
-  else if (!(st = ibv_stencil_set(ib->st, n, ib->X, err)))
-    ibv_stencil_interp(ib->st, (const double *const *)u, ib->U);
+    st = ibv_interp_velocity(g, &ib->k, (const double *const *)u, n, ib->Xs, ib->Ws, err);
+  else if (!(st = ibv_stencil_set(ib->st, n, ib->Xs, err)))
+    ibv_stencil_interp(ib->st, (const double *const *)u, ib->Ws);
   if (st) return st;
+  scatter(ib->perm, n, ib->Ws, ib->U);
   for (size_t q = 0; q < 3 * n; q++) ib->Xh[q] = ib->X[q] + 0.5 * dt * ib->U[q];
   if (bad_marker(g, ib->Xh, n) < n) return blowup(ib, dt, "a half-step position left the box or is not finite", u, err);
   t1 = now(), tm->interp_n += t1 - t0, t0 = t1;
@@ -228,8 +296,9 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   st = ibv_structure_forces(ib->s, ib->Xh, IBV_FORCE_ALL, ib->F, NULL, err);
   if (st) return st;
   t1 = now(), tm->forces += t1 - t0, t0 = t1;
+  gather(ib->perm, n, ib->Xh, ib->Xs);
   if (!ib->oneshot) {
-    st = ibv_stencil_set(ib->st, n, ib->Xh, err);
+    st = ibv_stencil_set(ib->st, n, ib->Xs, err);
     if (st) return st;
   }
   t1 = now(), tm->weights += t1 - t0, t0 = t1;
@@ -237,10 +306,11 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
     memset(ib->f[c], 0, ibv_grid_size(g, c) * sizeof(double));
     memcpy(ib->un[c], u[c], ibv_grid_size(g, c) * sizeof(double));
   }
+  gather(ib->perm, n, ib->F, ib->Ws);
   if (ib->oneshot)
-    st = ibv_spread_force(g, &ib->k, n, ib->Xh, ib->F, ib->f, err);
+    st = ibv_spread_force(g, &ib->k, n, ib->Xs, ib->Ws, ib->f, err);
   else
-    ibv_stencil_spread(ib->st, ib->F, ib->f);
+    ibv_stencil_spread(ib->st, ib->Ws, ib->f);
   if (st) return st;
   t1 = now(), tm->spread += t1 - t0, t0 = t1;
   ibv_fluid_forcing fo;
@@ -275,10 +345,11 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   /* X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1})/2 */
   t1 = now(), tm->guard += t1 - t0, t0 = t1;
   if (ib->oneshot)
-    st = ibv_interp_velocity(g, &ib->k, (const double *const *)ib->uavg, n, ib->Xh, ib->U, err);
+    st = ibv_interp_velocity(g, &ib->k, (const double *const *)ib->uavg, n, ib->Xs, ib->Ws, err);
   else
-    ibv_stencil_interp(ib->st, (const double *const *)ib->uavg, ib->U);
+    ibv_stencil_interp(ib->st, (const double *const *)ib->uavg, ib->Ws);
   if (st) return st;
+  scatter(ib->perm, n, ib->Ws, ib->U);
   for (size_t q = 0; q < 3 * n; q++) ib->Xn[q] = ib->X[q] + dt * ib->U[q];
   if (bad_marker(g, ib->Xn, n) < n) return blowup(ib, dt, "a marker left the box or is not finite", u, err);
   memcpy(ib->X, ib->Xn, 3 * n * sizeof(double)); /* X keeps its address (ibstep.h) */
