@@ -60,6 +60,7 @@ typedef struct {
   double wall, cpu, fft, output; /* s per step; fft: the 8-transform set */
   double ph[11];                 /* s per step, see names below */
   double peak_mib, markers;
+  double threaded; /* fraction of the timed steps the thread policy ran on more than one thread */
 } result;
 enum { NPH = 11 };
 static const char *ph_name[NPH] = {"interp_Xn",  "forces",     "weights_Xh", "spread",     "convection", "viscous",
@@ -159,6 +160,7 @@ static void valve_child(const char *path, int nx, double dt, int threads, int wa
   ph[9] = r->wall - sum;
   ph[10] = r->output;
   r->markers = (double)s.n;
+  r->threaded = (double)(a1.threaded_steps - a0.threaded_steps) / sn;
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   r->peak_mib = ru.ru_maxrss / 1024.0;
@@ -299,6 +301,8 @@ static int valve_case(int N, int nx, double dt, double beat_steps, double mem_ta
         snprintf(name, sizeof name, "fsi_phase_%s_%s_valve%d_2thr (ref: step)", ph_name[k], g, N);
         vh_bench(name, q->ph[k], "s/step", q->wall);
       }
+    snprintf(name, sizeof name, "fsi_threaded_step_fraction_%s_valve%d_%dthr", g, N, th);
+    vh_bench(name, q->threaded, "", 0);
     snprintf(name, sizeof name, "fsi_steps_per_s_%s_valve%d_%dthr", g, N, th);
     vh_bench(name, 1.0 / q->wall, "steps/s", 0);
     snprintf(name, sizeof name, "fsi_one_beat_%s_valve%d_%dthr (%.0f steps)", g, N, th, beat_steps);

@@ -34,28 +34,30 @@ struct ibv_ib {
 
 /* Thread policy. On a machine shared with other work a second thread can cost more wall time
  * than it saves (each wait at a barrier waits for a thread the machine may not run for
- * milliseconds), and which count wins changes with the load. Every IBV_IB_PERIOD steps the
- * step runs IBV_IB_TRIAL steps on 1 thread, then IBV_IB_TRIAL on tmax, and the rest of the
- * period on whichever took less wall time. Nothing computed depends on the thread count
- * (fluid.h, spread.h: bitwise), so the choice changes the run time only; the trials cost
- * at most 2 * 10 / 200 = 10% of the steps at the slower count. */
-enum { IBV_IB_PERIOD = 200, IBV_IB_TRIAL = 10 };
+ * milliseconds), and which count wins changes with the load. In every period of
+ * IBV_IB_PERIOD steps, steps IBV_IB_T0 .. IBV_IB_T0 + 2 IBV_IB_TRIAL - 1 are trials that
+ * alternate 1 thread and tmax (alternating, so a change of load hits both alike; after the
+ * start, so the first touch of the arrays is not in them); the other steps run on the
+ * choice of the last trial, tmax only when its trials took less than 0.95 of the 1-thread
+ * ones, 1 before the first trial. Nothing computed depends on the thread count (fluid.h,
+ * spread.h: bitwise), so the choice changes the run time only; the trials are 10% of the
+ * steps, half of them at the slower count. */
+enum { IBV_IB_PERIOD = 200, IBV_IB_T0 = 20, IBV_IB_TRIAL = 10 };
 
 static int policy_threads(const ibv_ib *ib) {
   if (ib->tmax <= 1) return 1;
-  long k = ib->step % IBV_IB_PERIOD;
-  return k < IBV_IB_TRIAL ? 1 : k < 2 * IBV_IB_TRIAL ? ib->tmax : ib->tuse;
+  long k = ib->step % IBV_IB_PERIOD - IBV_IB_T0;
+  if (k >= 0 && k < 2 * IBV_IB_TRIAL) return (k & 1) ? ib->tmax : 1;
+  return ib->tuse;
 }
 
 static void policy_record(ibv_ib *ib, double wall) {
-  if (ib->tmax <= 1 || ib->step == 0) return; /* step 0: the two-pass start, not a fair trial */
-  long k = ib->step % IBV_IB_PERIOD;
-  if (k < IBV_IB_TRIAL)
-    ib->trial[0] += wall;
-  else if (k < 2 * IBV_IB_TRIAL)
-    ib->trial[1] += wall;
+  if (ib->tmax <= 1) return;
+  long k = ib->step % IBV_IB_PERIOD - IBV_IB_T0;
+  if (k < 0 || k >= 2 * IBV_IB_TRIAL) return;
+  ib->trial[k & 1] += wall;
   if (k == 2 * IBV_IB_TRIAL - 1) {
-    ib->tuse = ib->trial[1] < ib->trial[0] ? ib->tmax : 1;
+    ib->tuse = ib->trial[1] < 0.95 * ib->trial[0] ? ib->tmax : 1;
     ib->trial[0] = ib->trial[1] = 0;
   }
 }
@@ -167,7 +169,8 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
     ibv_ib_free(ib);
     return rc;
   }
-  ib->tmax = ib->tuse = ibv_fluid_threads(fl); /* the fluid's threads: --threads 1 means 1 */
+  ib->tmax = ibv_fluid_threads(fl); /* the fluid's threads: --threads 1 means 1 */
+  ib->tuse = 1;
   ibv_stencil_set_threads(ib->st, ib->tmax);
   int ok = ib->X && ib->Xh && ib->Xn && ib->U && ib->F && ib->Xs && ib->Ws && ib->perm;
   for (int c = 0; c < 3; c++) {

@@ -69,8 +69,8 @@ double ibv_ib_energy(const ibv_ib *ib);
  * X^{n+1/2} and the final update. For profiles; they cost two clock reads
  * per phase.
  *
- * Threads: the fluid's (ibv_fluid_threads at creation) at most. Every 200 steps the step
- * tries 10 steps on 1 thread and 10 on that count and runs the rest on the faster
+ * Threads: the fluid's (ibv_fluid_threads at creation) at most. In every 200 steps, 20
+ * trial steps alternate 1 thread and that count, and the other steps run on the faster
  * (ibstep.c): on a shared machine 2 threads are then not slower than 1 by more than the
  * trials. The results do not depend on it, bit for bit. */
 typedef struct ibv_ib_times {
