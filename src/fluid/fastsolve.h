@@ -56,7 +56,7 @@
 typedef struct ibv_fastsolve ibv_fastsolve;
 
 typedef struct ibv_fastsolve_opts {
-  int threads;             /* FFTW threads (>= 1) */
+  int threads;             /* threads of a solve (>= 1; its OpenMP threads share the planes and columns) */
   int estimate;            /* 1: FFTW_ESTIMATE (fast planning, for tests); 0: FFTW_MEASURE */
   const char *wisdom_path; /* NULL or a file for FFTW wisdom (read if present, written after planning) */
   int reference;           /* 1: also plan FFTW's own 3-D transforms, threaded by FFTW, for

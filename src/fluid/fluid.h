@@ -45,7 +45,7 @@ typedef struct ibv_fluid_params {
   double rho;              /* density, g/cm^3 */
   double mu;               /* dynamic viscosity, poise */
   int convection;          /* enum ibv_convection */
-  int threads;             /* OpenMP and FFTW threads (2; grids under IBV_FLUID_OMP_MIN_POINTS
+  int threads;             /* OpenMP threads, the most (2; grids under IBV_FLUID_OMP_MIN_POINTS
                              * cells use 1, fastsolve.h) */
   int fft_estimate;        /* 1: FFTW_ESTIMATE planning (tests); 0: FFTW_MEASURE */
   const char *wisdom_path; /* NULL or FFTW wisdom cache file */

@@ -41,7 +41,7 @@ static void usage_fsi(FILE *out) {
           "  --t-end T          end time, s\n"
           "  --load NAME        normal, hypotensive, hypertensive\n"
           "  --kernel NAME      IB_3, IB_4, IB_5, IB_6, BSPLINE_3 ... BSPLINE_6\n"
-          "  --threads N        OpenMP and FFTW threads\n"
+          "  --threads N        OpenMP threads, the most (a run tries 1 and N and uses the faster)\n"
           "  --out PREFIX       output prefix (default fsi): PREFIX_bc.dat, PREFIX_state.h5\n"
           "  --output-interval T  seconds between snapshots (default 0.01)\n"
           "  -q, --quiet        no progress lines\n"
