@@ -247,6 +247,7 @@ START_TEST(test_stencil_same) {
   ck_assert_int_eq(ibv_stencil_create(&st, &g, &k, NM, NULL), IBV_OK);
   for (int th = 1; th <= 3; th += 2) {
     omp_set_num_threads(th);
+    ibv_stencil_set_threads(st, th); /* the workspace keeps its own count (spread.h) */
     for (int c = 0; c < 3; c++) memset(f2.u[c], 0, ibv_grid_size(&g, c) * sizeof(double));
     ck_assert_int_eq(ibv_stencil_set(st, NM, X, NULL), IBV_OK);
     ibv_stencil_spread(st, F, f2.u);
