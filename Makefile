@@ -50,6 +50,8 @@ VERIFY   = $(patsubst verify/%.c,$(BUILD)/verify/%,$(VER_SRC))
 BENCH_SRC= $(wildcard verify/bench_*.c)
 BENCH    = $(patsubst verify/%.c,$(BUILD)/verify/%,$(BENCH_SRC))
 DEPS_OK  = $(BUILD)/.deps-build
+# tests, verification and benchmarks keep FFTW wisdom in the build folder, not in ~/.cache
+export IBV_FFTW_WISDOM ?= $(CURDIR)/$(BUILD)/tmp/fftw.wisdom
 # The program's version, `git describe` at build time (PREFIX_run.txt of ibvalve fsi); the
 # stamp file changes only when the version does, so the program is rebuilt only then.
 IBV_VERSION := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
@@ -102,6 +104,7 @@ run: $(BIN)/ibvalve
 	@echo "wrote $(BUILD)/run/valve.h5 and $(BUILD)/run/valve.png"
 
 test: $(TESTS) $(BIN)/ibvalve
+	@mkdir -p $(BUILD)/tmp
 	@sh tools/layers.sh src
 	@sh tests/run_tests.sh $(TESTS)
 	@sh tests/cli.sh $(BIN)/ibvalve
@@ -113,6 +116,7 @@ verify: test $(VERIFY) $(BIN)/ibvalve
 	@SCALE=$(SCALE) sh verify/run_verify.sh $(VERIFY)
 
 bench: $(BENCH) $(BIN)/ibvalve
+	@mkdir -p $(BUILD)/tmp
 	@sh verify/run_bench.sh $(BENCH)
 
 asan:

@@ -117,6 +117,44 @@ static void split_run(int with_structure, int n, int nx) {
   ibv_structure_free(&s);
 }
 
+/* The markers' cell order fixes the summation order of spreading, so it is part of the
+ * state: a run whose order was changed (here reversed, as a re-sort every IBV_IB_RESORT
+ * steps would change it) continues bitwise only if the restart restores that order. */
+START_TEST(test_order_restored) {
+  ibv_fsi_params p;
+  params(&p);
+  ibv_structure s;
+  sphere(&s);
+  ibv_err err;
+  ibv_fsi *a, *b;
+  ck_assert_int_eq(ibv_fsi_create(&a, &p, &s, &err), IBV_OK);
+  ck_assert_int_eq(ibv_fsi_create(&b, &p, &s, &err), IBV_OK);
+  size_t *rev = malloc(s.n * sizeof *rev), bad[3] = {0, 0, 1};
+  for (size_t m = 0; m < s.n; m++) rev[m] = ibv_ib_order(ibv_fsi_ib(a))[s.n - 1 - m];
+  ibv_fsi_state ra[16], rb[16];
+  steps(a, 3, ra);
+  steps(b, 3, rb);
+  ck_assert_int_eq(ibv_ib_set_order(ibv_fsi_ib(a), rev, &err), IBV_OK);
+  ck_assert_int_eq(ibv_ib_set_order(ibv_fsi_ib(b), rev, &err), IBV_OK);
+  ck_assert_int_eq(ibv_ib_set_order(ibv_fsi_ib(b), bad, &err), IBV_EINPUT); /* not a permutation */
+  steps(a, 5, ra + 3);
+  char path[512];
+  path_in_tmp(path, sizeof path, "ckpt_order.h5");
+  ibv_checkpoint_run r = run_info();
+  ck_assert_msg(ibv_checkpoint_write(path, b, &r, &err) == IBV_OK, "%s", err.msg);
+  ibv_fsi_free(b);
+  ibv_fsi *c = restart(path, &s);
+  ck_assert(memcmp(ibv_ib_order(ibv_fsi_ib(c)), rev, s.n * sizeof *rev) == 0);
+  steps(c, 5, rb + 3);
+  ck_assert(memcmp(ra, rb, 8 * sizeof ra[0]) == 0);
+  same_state(a, c, &s);
+  free(rev);
+  ibv_fsi_free(a);
+  ibv_fsi_free(c);
+  ibv_structure_free(&s);
+}
+END_TEST
+
 /* Restarted past the start-up clamp (0.01 s), where the straightener reads the stored flux,
  * on a grid fine enough (h = 0.1875 cm) for its 0.2 cm slab to hold a layer of faces. */
 START_TEST(test_bitwise_restart) { split_run(1, 52, 24); }
@@ -245,6 +283,7 @@ static Suite *checkpoint_suite(void) {
   tcase_add_test(tc, test_bitwise_restart);
   tcase_add_test(tc, test_bitwise_restart_channel);
   tcase_add_test(tc, test_restart_at_zero);
+  tcase_add_test(tc, test_order_restored);
   tcase_add_test(tc, test_interrupted_write);
   tcase_add_test(tc, test_refused);
   suite_add_tcase(s, tc);

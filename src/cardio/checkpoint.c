@@ -144,6 +144,13 @@ static int fill(hid_t file, const void *vctx, ibv_err *err) {
     if ((g = H5Gcreate2(file, "ib", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)) < 0) return -1;
     hsize_t dims[2] = {s->n, 3};
     fail |= ibv_h5_write_dataset(g, "X", H5T_NATIVE_DOUBLE, 2, dims, ibv_ib_positions(ibv_fsi_ib(f)));
+    /* the cell order of the markers: it fixes the summation order of spreading */
+    long long *order = malloc(s->n * sizeof *order);
+    const size_t *perm = ibv_ib_order(ibv_fsi_ib(f));
+    if (!order) fail = 1;
+    for (size_t m = 0; order && m < s->n; m++) order[m] = (long long)perm[m];
+    if (order) fail |= ibv_h5_write_dataset(g, "order", H5T_NATIVE_LLONG, 1, dims, order);
+    free(order);
     H5Gclose(g);
   }
   if (!fail) {
@@ -378,6 +385,17 @@ static int restore_open(hid_t file, const char *path, const ibv_checkpoint *ck, 
     if (g < 0) return ibv_fail(err, IBV_EINPUT, "checkpoint %s: group /ib missing", path);
     hsize_t want[2] = {(hsize_t)ck->markers, 3};
     rc = read_into(g, path, "ib", "X", 2, want, ibv_ib_positions(ib), err);
+    if (!rc) {
+      hsize_t od[1] = {0};
+      long long *order = ibv_h5_read_dataset(g, "order", H5T_NATIVE_LLONG, sizeof(long long), 1, od);
+      size_t *perm = order && od[0] == (hsize_t)ck->markers ? malloc((size_t)ck->markers * sizeof *perm) : NULL;
+      if (!perm)
+        rc = ibv_fail(err, IBV_EINPUT, "checkpoint %s: /ib/order missing or not of length %lld", path, ck->markers);
+      for (size_t m = 0; perm && m < (size_t)ck->markers; m++) perm[m] = order[m] < 0 ? (size_t)-1 : (size_t)order[m];
+      if (perm) rc = ibv_ib_set_order(ib, perm, err);
+      free(perm);
+      free(order);
+    }
     H5Gclose(g);
     if (!rc) ibv_ib_set_counters(ib, ck->st.step, ck->st.cfl);
   }

@@ -49,6 +49,8 @@
  *                      when have_history = 1)
  *   /ib/X              (markers, 3) marker positions X^n, cm (absent without a
  *                      structure)
+ *   /ib/order          int64 (markers) the markers' cell order (ibv_ib_order): it fixes
+ *                      the summation order of spreading, so a restart restores it
  *   /fftw_wisdom       char (bytes + 1) FFTW's exported wisdom, NUL-terminated
  * The file is written as <path>.tmp and renamed over path when it is
  * complete (base/h5util.h, with an fsync first), so an interrupted write

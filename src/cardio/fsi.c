@@ -196,3 +196,8 @@ int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err) {
 }
 
 size_t ibv_fsi_markers(const ibv_fsi *f) { return f->s ? f->s->n : 0; }
+void ibv_fsi_get_times(const ibv_fsi *f, ibv_ib_times *ib, ibv_fluid_times *fluid) {
+  memset(ib, 0, sizeof *ib);
+  if (f->ib) ibv_ib_get_times(f->ib, ib);
+  ibv_fluid_get_times(f->fluid, fluid);
+}

@@ -80,6 +80,9 @@ int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err);
 
 /* For writers of output (frames.h): the run's marker count (0 without a structure). */
 size_t ibv_fsi_markers(const ibv_fsi *f);
+/* The phase clocks of the steps so far (ibstep.h, fluid.h; ib all zero without a
+ * structure): for profiles and make bench. */
+void ibv_fsi_get_times(const ibv_fsi *f, ibv_ib_times *ib, ibv_fluid_times *fluid);
 
 void ibv_fsi_free(ibv_fsi *f);
 

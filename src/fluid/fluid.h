@@ -45,7 +45,7 @@ typedef struct ibv_fluid_params {
   double rho;              /* density, g/cm^3 */
   double mu;               /* dynamic viscosity, poise */
   int convection;          /* enum ibv_convection */
-  int threads;             /* OpenMP and FFTW threads (2; grids under IBV_FLUID_OMP_MIN_POINTS
+  int threads;             /* OpenMP threads, the most (2; grids under IBV_FLUID_OMP_MIN_POINTS
                              * cells use 1, fastsolve.h) */
   int fft_estimate;        /* 1: FFTW_ESTIMATE planning (tests); 0: FFTW_MEASURE */
   const char *wisdom_path; /* NULL or FFTW wisdom cache file */
@@ -97,6 +97,9 @@ double ibv_fluid_density(const ibv_fluid *fl); /* rho, g/cm^3 */
 /* OpenMP threads of the fluid's loops: params.threads, or 1 on small grids. */
 int ibv_fluid_threads(const ibv_fluid *fl);
 void ibv_fluid_set_time(ibv_fluid *fl, double t);
+/* Between steps: the threads of the next steps, 1 .. params.threads (clamped; small grids
+ * stay at 1). The fields do not depend on it, bit for bit (tests/test_fluid.c). */
+void ibv_fluid_set_threads(ibv_fluid *fl, int threads);
 /* Forget N^{n-1}: the next step starts like the first one. */
 void ibv_fluid_restart(ibv_fluid *fl);
 
@@ -120,6 +123,18 @@ double ibv_fluid_disk_flux(const ibv_fluid *fl, const double centre[3], double r
 /* max |D u| over cells (1/s) and the kinetic energy rho/2 sum |u|^2 h^3 (erg). */
 double ibv_fluid_max_divergence(const ibv_fluid *fl);
 double ibv_fluid_kinetic_energy(const ibv_fluid *fl);
+
+/* Wall-clock seconds of the parts of ibv_fluid_step, summed over the steps since creation
+ * (or the last reset): the convection term N^n (padded copies and differences; the first
+ * step's two are in viscous), the viscous part (right-hand sides, the state force and the
+ * three Helmholtz solves) and the projection (divergence, Poisson solve, gradient, pressure
+ * update). For profiles; two clock reads a part. */
+typedef struct ibv_fluid_times {
+  double convection, viscous, projection;
+  long steps;
+} ibv_fluid_times;
+void ibv_fluid_get_times(const ibv_fluid *fl, ibv_fluid_times *t);
+void ibv_fluid_reset_times(ibv_fluid *fl);
 
 /* Bytes held by the fluid's arrays (fields, work arrays, FFTW work arrays). */
 size_t ibv_fluid_bytes(const ibv_fluid *fl);

@@ -61,6 +61,13 @@ double ibv_ib_last_cfl(const ibv_ib *ib);
  * reports; the step itself reads only the positions and the fluid. */
 void ibv_ib_set_counters(ibv_ib *ib, long steps, double cfl);
 
+/* The markers' cell order (ibstep.c: interpolation and spreading run over the markers
+ * sorted by grid cell, re-sorted every IBV_IB_RESORT steps): order[m] is the file index of
+ * the m-th marker. The order fixes the summation order of spreading, so a bitwise restart
+ * must restore it: ibv_ib_set_order takes a permutation of 0..n-1 (IBV_EINPUT otherwise). */
+const size_t *ibv_ib_order(const ibv_ib *ib);
+int ibv_ib_set_order(ibv_ib *ib, const size_t *order, ibv_err *err);
+
 /* Elastic energy of the structure at the current positions (erg). */
 double ibv_ib_energy(const ibv_ib *ib);
 
@@ -70,10 +77,16 @@ double ibv_ib_energy(const ibv_ib *ib);
  * spreading (with clearing the force field), the fluid step, the guard scan
  * on u^{n+1} (with forming (u^n + u^{n+1})/2), the interpolation at
  * X^{n+1/2} and the final update. For profiles; they cost two clock reads
- * per phase. */
+ * per phase.
+ *
+ * Threads: the fluid's (ibv_fluid_threads at creation) at most. In every 200 steps, 20
+ * trial steps alternate 1 thread and that count, and the other steps run on the faster
+ * (ibstep.c): on a shared machine 2 threads are then not slower than 1 by more than the
+ * trials. The results do not depend on it, bit for bit. */
 typedef struct ibv_ib_times {
   double interp_n, forces, weights, spread, fluid, guard, interp_h;
   long steps;
+  long threaded_steps; /* steps the thread policy ran on more than one thread */
 } ibv_ib_times;
 /* on = 1: interpolate and spread with the one-shot operators of spread.h
  * (kernel weights recomputed for each use), the path before the stencil

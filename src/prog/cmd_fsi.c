@@ -28,6 +28,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "args.h"
@@ -73,7 +74,7 @@ static void usage_fsi(FILE *out) {
           "  --t-end T          end time, s (>= 0)\n"
           "  --load NAME        normal, hypotensive, hypertensive\n"
           "  --kernel NAME      IB_3, IB_4, IB_5, IB_6, BSPLINE_3 ... BSPLINE_6\n"
-          "  --threads N        OpenMP and FFTW threads (>= 1)\n"
+             "  --threads N        OpenMP threads, the most (a run tries 1 and N and uses the faster)\n"
           "  --out PREFIX       output prefix (default fsi): PREFIX_bc.dat, PREFIX_state.h5,\n"
           "                     PREFIX_checkpoint.h5, PREFIX_run.txt\n"
           "  --output-interval T  seconds between snapshots (default 0.01)\n"
@@ -90,6 +91,10 @@ static void usage_fsi(FILE *out) {
           "                     (two runs with one wisdom file plan, and so compute, alike)\n"
           "  -q, --quiet        no progress lines\n"
           "  -h, --help         this text\n"
+          "\n"
+          "FFTW's plans are measured once and kept (wisdom) in $IBV_FFTW_WISDOM, by default\n"
+          "$XDG_CACHE_HOME/ibvalve/fftw.wisdom or ~/.cache/ibvalve/fftw.wisdom; IBV_FFTW_WISDOM=\"\"\n"
+          "keeps none. OMP_WAIT_POLICY is PASSIVE unless set (threads sleep, not spin, when idle).\n"
           "\n"
           "Progress: a line per percent (step, t, P_lv, P_ao, Q, CFL, steps per second, time left)\n"
           "and at the end of each 0.8 s beat its summary (the columns of `ibvalve analyze`).\n"
@@ -133,6 +138,27 @@ static void describe(char *buf, size_t n, const ibv_scene *sc, const ibv_structu
 
 static const char *load_name(ibv_load l) {
   return l == IBV_LOAD_HYPO ? "hypotensive" : l == IBV_LOAD_HYPER ? "hypertensive" : "normal";
+}
+
+/* The FFTW wisdom cache (see usage_fsi); NULL when there is none to use. */
+static const char *wisdom_cache(char *buf, size_t len) {
+  const char *env = getenv("IBV_FFTW_WISDOM");
+  if (env) return *env ? env : NULL;
+  const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
+  char dir[512];
+  if (xdg && *xdg)
+    snprintf(dir, sizeof dir, "%s/ibvalve", xdg);
+  else if (home && *home)
+    snprintf(dir, sizeof dir, "%s/.cache/ibvalve", home);
+  else
+    return NULL;
+  char parent[512];
+  snprintf(parent, sizeof parent, "%.*s", (int)(strrchr(dir, '/') - dir), dir);
+  mkdir(parent, 0755); /* exists already: fine */
+  if (mkdir(dir, 0755) != 0 && errno != EEXIST) return NULL;
+  if (access(dir, W_OK) != 0) return NULL;
+  if (snprintf(buf, len, "%s/fftw.wisdom", dir) >= (int)len) return NULL;
+  return buf;
 }
 
 int cmd_fsi(int argc, char **argv) {
@@ -270,6 +296,8 @@ int cmd_fsi(int argc, char **argv) {
   if (have_interval) sc.fsi_output_interval = opt_interval;
   if (have_ckpt_interval) sc.fsi_checkpoint_interval = opt_ckpt_interval;
   p->wisdom_path = opt_restart ? NULL : opt_wisdom; /* a restart plans with the checkpoint's wisdom */
+  char wisdom[600];
+  if (!opt_restart && !p->wisdom_path) p->wisdom_path = wisdom_cache(wisdom, sizeof wisdom);
   if (ibv_scene_fsi_check(&sc, &err)) {             /* the scene's own values passed when it was read */
     fprintf(stderr, "ibvalve fsi: command line: %s\n", err.msg);
     ibv_checkpoint_free(&ck);
