@@ -72,6 +72,30 @@ static void policy_record(ibv_ib *ib, double wall) {
  * into each grid point in the new order, which changes the last bits of f (README). Most
  * markers are target points that barely move: the order is made again every
  * IBV_IB_RESORT steps. */
+/* First marker outside the walls or not finite; n if none. */
+static size_t bad_marker(const ibv_grid *g, const double *X, size_t n) {
+  for (size_t m = 0; m < n; m++)
+    for (int a = 0; a < 3; a++) {
+      double x = X[3 * m + a];
+      if (!isfinite(x)) return m;
+      if (!g->periodic[a] && (x < g->lo[a] || x > g->lo[a] + g->n[a] * g->h)) return m;
+    }
+  return n;
+}
+
+/* The box as "[x0, x1] x [y0, y1] x z periodic", for messages. */
+static void box_text(const ibv_grid *g, char *buf, size_t len) {
+  size_t k = 0;
+  const char *ax = "xyz";
+  for (int a = 0; a < 3 && k < len; a++) {
+    int w = g->periodic[a]
+                ? snprintf(buf + k, len - k, "%s%c periodic", a ? " x " : "", ax[a])
+                : snprintf(buf + k, len - k, "%s[%g, %g]", a ? " x " : "", g->lo[a], g->lo[a] + g->n[a] * g->h);
+    if (w < 0) break;
+    k += (size_t)w;
+  }
+}
+
 enum { IBV_IB_RESORT = 10000 };
 typedef struct {
   long key;
@@ -148,6 +172,15 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
   if (!fl || !s || !k) return ibv_fail(err, IBV_EINPUT, "ib: null argument");
   int st = ibv_structure_check(s, err);
   if (st) return st;
+  const ibv_grid *g = ibv_fluid_grid(fl);
+  size_t bad = bad_marker(g, s->X, s->n);
+  if (bad < s->n) { /* in file order, before the cell sort would clamp it into the box */
+    char box[160];
+    box_text(g, box, sizeof box);
+    const double *x = s->X + 3 * bad;
+    return ibv_fail(err, IBV_EINPUT, "ib: marker %zu at (%.5g, %.5g, %.5g) is outside the box %s (cm) or not finite",
+                    bad, x[0], x[1], x[2], box);
+  }
   ibv_ib *ib = calloc(1, sizeof *ib);
   if (!ib) return ibv_fail(err, IBV_ENOMEM, "ib: out of memory");
   ib->fl = fl;
@@ -163,7 +196,6 @@ int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv
   ib->Xs = malloc(b);
   ib->Ws = malloc(b);
   ib->perm = malloc((s->n + 1) * sizeof *ib->perm);
-  const ibv_grid *g = ibv_fluid_grid(fl);
   int rc = ibv_stencil_create(&ib->st, g, k, s->n, err);
   if (rc) {
     ibv_ib_free(ib);
@@ -263,31 +295,35 @@ static size_t fastest_marker(const double *U, size_t n, double *speed) {
   return w;
 }
 
-/* First marker outside the walls or not finite; n if none. */
-static size_t bad_marker(const ibv_grid *g, const double *X, size_t n) {
-  for (size_t m = 0; m < n; m++)
-    for (int a = 0; a < 3; a++) {
-      double x = X[3 * m + a];
-      if (!isfinite(x)) return m;
-      if (!g->periodic[a] && (x < g->lo[a] || x > g->lo[a] + g->n[a] * g->h)) return m;
-    }
-  return n;
-}
-
-static int blowup(ibv_ib *ib, double dt, const char *why, double *const u[3], ibv_err *err) {
+/* out: the marker that left the box (bad_marker), or n when the cause is the velocity. */
+static int blowup(ibv_ib *ib, double dt, const char *why, size_t out, const double *Xout, double *const u[3],
+                  ibv_err *err) {
   const ibv_grid *g = ibv_fluid_grid(ib->fl);
+  if (out < ib->n) {
+    char box[160];
+    box_text(g, box, sizeof box);
+    const double *x = Xout + 3 * out;
+    return ibv_fail(err, IBV_EBLOWUP,
+                    "blow-up at step %ld, t = %.6g s (dt = %.3g s): %s: marker %zu at (%.5g, %.5g, %.5g), box %s (cm)",
+                    ib->step + 1, ibv_fluid_time(ib->fl), dt, why, out, x[0], x[1], x[2], box);
+  }
   int wc, wijk[3] = {0, 0, 0};
   double umax = max_speed(g, u, &wc, wijk);
+  /* the markers' speed in u^{n+1} at X^{n+1/2} (U still holds the half step's, from u^n,
+   * which is 0 at a first step); the file order, so the index is the structure's */
+  ibv_err e2;
+  if (ibv_interp_velocity(g, &ib->k, (const double *const *)u, ib->n, ib->Xh, ib->U, &e2))
+    for (size_t q = 0; q < 3 * ib->n; q++) ib->U[q] = NAN;
   double vmax;
   size_t m = fastest_marker(ib->U, ib->n, &vmax);
   double strain = 0.0;
   long e = ibv_structure_worst_spring(ib->s, ib->Xh, &strain);
   return ibv_fail(err, IBV_EBLOWUP,
                   "blow-up at step %ld, t = %.6g s (dt = %.3g s): %s; max |u| = %.4g cm/s "
-                  "(CFL %.3g) at component %d face (%d,%d,%d); fastest marker %zu at "
+                  "(CFL %.3g) at component %d face (%d,%d,%d); fastest marker %zu (u^{n+1} at X^{n+1/2}) at "
                   "(%.5g, %.5g, %.5g) moving %.4g cm/s; largest spring strain %.4g (spring %ld)",
                   ib->step + 1, ibv_fluid_time(ib->fl), dt, why, umax, umax * dt / g->h, wc, wijk[0], wijk[1], wijk[2],
-                  m, ib->X[3 * m], ib->X[3 * m + 1], ib->X[3 * m + 2], vmax, strain, e);
+                  m, ib->Xh[3 * m], ib->Xh[3 * m + 1], ib->Xh[3 * m + 2], vmax, strain, e);
 }
 
 int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
@@ -303,6 +339,15 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   const int nth = policy_threads(ib);
   ibv_fluid_set_threads(ib->fl, nth);
   ibv_stencil_set_threads(ib->st, nth);
+  size_t out = bad_marker(g, ib->X, n); /* positions written between steps (ibv_ib_positions) */
+  if (out < n) {
+    char box[160];
+    box_text(g, box, sizeof box);
+    const double *x = ib->X + 3 * out;
+    return ibv_fail(err, IBV_EINPUT,
+                    "ib: step %ld: marker %zu at (%.5g, %.5g, %.5g) is outside the box %s (cm) or not finite",
+                    ib->step + 1, out, x[0], x[1], x[2], box);
+  }
   if (ib->step > 0 && ib->step % IBV_IB_RESORT == 0 && (st = sort_markers(ib, err))) return st;
   /* X^{n+1/2} = X^n + dt/2 J(X^n) u^n (in cell order, U back in file order) */
   gather(ib->perm, n, ib->X, ib->Xs);
@@ -313,7 +358,8 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   if (st) return st;
   scatter(ib->perm, n, ib->Ws, ib->U);
   for (size_t q = 0; q < 3 * n; q++) ib->Xh[q] = ib->X[q] + 0.5 * dt * ib->U[q];
-  if (bad_marker(g, ib->Xh, n) < n) return blowup(ib, dt, "a half-step position left the box or is not finite", u, err);
+  out = bad_marker(g, ib->Xh, n);
+  if (out < n) return blowup(ib, dt, "a half-step position left the box or is not finite", out, ib->Xh, u, err);
   t1 = now(), tm->interp_n += t1 - t0, t0 = t1;
   /* F^{n+1/2} and f = S F */
   st = ibv_structure_forces(ib->s, ib->Xh, IBV_FORCE_ALL, ib->F, NULL, err);
@@ -362,9 +408,9 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
       umax = v > umax ? v : umax;
     }
   }
-  if (!finite) return blowup(ib, dt, "the velocity is not finite", u, err);
+  if (!finite) return blowup(ib, dt, "the velocity is not finite", n, NULL, u, err);
   ib->cfl = umax * dt / g->h;
-  if (ib->cfl > 1.0) return blowup(ib, dt, "the CFL number passed 1", u, err);
+  if (ib->cfl > 1.0) return blowup(ib, dt, "the CFL number passed 1", n, NULL, u, err);
   /* X^{n+1} = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1})/2 */
   t1 = now(), tm->guard += t1 - t0, t0 = t1;
   if (ib->oneshot)
@@ -374,7 +420,8 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   if (st) return st;
   scatter(ib->perm, n, ib->Ws, ib->U);
   for (size_t q = 0; q < 3 * n; q++) ib->Xn[q] = ib->X[q] + dt * ib->U[q];
-  if (bad_marker(g, ib->Xn, n) < n) return blowup(ib, dt, "a marker left the box or is not finite", u, err);
+  out = bad_marker(g, ib->Xn, n);
+  if (out < n) return blowup(ib, dt, "a marker left the box or is not finite", out, ib->Xn, u, err);
   memcpy(ib->X, ib->Xn, 3 * n * sizeof(double)); /* X keeps its address (ibstep.h) */
   t1 = now(), tm->interp_h += t1 - t0;
   policy_record(ib, t1 - t_start);

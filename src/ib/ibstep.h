@@ -43,10 +43,16 @@
 
 typedef struct ibv_ib ibv_ib;
 
-/* Couple structure s (positions start at s->X) to fluid fl with kernel k. */
+/* Couple structure s (positions start at s->X) to fluid fl with kernel k. A marker
+ * outside the fluid's walls (or not finite) is refused, IBV_EINPUT, with a message
+ * naming the marker (its index in s), its position and the box. */
 int ibv_ib_create(ibv_ib **out, ibv_fluid *fl, const ibv_structure *s, const ibv_kernel *k, ibv_err *err);
 
-/* One midpoint step; body (may be NULL) is a uniform body force at t^{n+1/2}, dyn/cm^3. */
+/* One midpoint step; body (may be NULL) is a uniform body force at t^{n+1/2}, dyn/cm^3.
+ * The guard returns IBV_EBLOWUP (positions kept at X^n) when the velocity is not finite,
+ * the CFL number passes 1, or a marker leaves the walls; the message names the step, and
+ * the marker that left (its position and the box) or the fastest one. A marker written
+ * outside the walls between steps is IBV_EINPUT. */
 int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err);
 
 /* Current marker positions X^n (n x 3, cm); writable between steps. The pointer
