@@ -43,7 +43,8 @@
  *    rate >= 0.4 and the table records the observed rate.
  *
  * Output: verify/results/membrane-sphere.dat
- *   kernel N h level markers dp dp_exact rel_err umax vol_drift_per_s wall_s */
+ *   kernel N h level markers dp dp_exact rel_err umax vol_drift_per_s wall_s
+ * Figure: figures/membrane-sphere.gp (paper/make_paper.sh draws it). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -91,7 +91,8 @@
  * the estimate, not a slow drift.
  *
  * Output: verify/results/stiff-stability.dat
- *   sweep h T0 s_t dt_max dt_est ratio steps_hi guard_half guard_double E_rise_over_bound wall_s */
+ *   sweep h T0 s_t dt_max dt_est ratio steps_hi guard_half guard_double E_rise_over_bound wall_s
+ * Figure: figures/stiff-stability.gp (paper/make_paper.sh draws it). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -38,7 +38,8 @@
  * bound missed, or the guard firing.
  *
  * Output: verify/results/target-penalty.dat
- *   kappa_t dt steps d d_exact rel_err order w_mid w_diff w_order wall_s */
+ *   kappa_t dt steps d d_exact rel_err order w_mid w_diff w_order wall_s
+ * Figure: figures/target-penalty.gp (paper/make_paper.sh draws it). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
