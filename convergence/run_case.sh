@@ -1,0 +1,138 @@
+#!/bin/sh
+# run_case.sh [options] CASE : run one case of the paper's fluid-structure results (issue 12),
+# resumable. Opt-in, hours a case: never part of make test / verify / paper.
+#
+#   sh convergence/run_case.sh normal                 design the valve, start (or resume) the run
+#   sh convergence/run_case.sh --dry-run normal       print what it would do, run nothing
+#   sh convergence/run_case.sh --list                 the case table
+#   make fsi-case CASE=normal                         the same through make, then keeps the data
+#
+# Options:
+#   --runs DIR     parent of the run folders (default $IBV_RUNS, else $HOME/runs); the case runs
+#                  in DIR/CASE, outside the work tree (checkpoints and 3-D fields are large)
+#   --t-end T      stop at T s instead of the case's end (a test, or a run in pieces: a later
+#                  call with a larger T, or without --t-end, resumes from the checkpoint)
+#   --threads N    OpenMP/FFTW threads (default 2). A restart is bitwise identical to an
+#                  uninterrupted run only with the same thread count: keep N for a case.
+#   --bin PATH     the ibvalve program (default bin/ibvalve of this repository, built if missing)
+#   --dry-run      print the commands and the state of the run folder, run nothing
+#
+# In DIR/CASE: valve.h5 (ibvalve design), CASE_bc.dat, CASE_run.txt, CASE_checkpoint.h5,
+# CASE_frames.h5 (+ CASE_rSTEP_frames.h5 for each resumed segment), CASE.log (progress),
+# wisdom.txt (FFTW plans, so that a restart plans as the first segment did).
+# Resuming: if CASE_checkpoint.h5 exists the run continues with `ibvalve fsi --restart` (the
+# same bits as an uninterrupted run); if the trace already reaches the end the script says so
+# and exits 0; otherwise it designs the valve (if valve.h5 is missing) and starts from rest.
+# SIGTERM/SIGINT to ibvalve stops it after the step with a checkpoint (exit 75): run the
+# script again to go on.
+#
+# Exit status: what ibvalve fsi returned (0 done, 75 stopped, resumable), 2 bad arguments.
+set -u
+root=$(cd "$(dirname "$0")/.." && pwd)
+
+# The case table. Columns: case nx N dt t_end load law geometry frame_s field_s ckpt_s hours
+#   hours: the expected wall time on the 2 cores of this machine with --threads 2 and no other
+#   load, from the measured steps: coarse (48x48x96, N = 192) 0.115 s a step on one thread
+#   unloaded (issue 12), ~0.07 s with two (taken as 0.6x; the FFT and the spread scale about
+#   so), 100,000 steps for three beats; fine (96x96x192, N = 384) 0.25 s a step at best,
+#   160,000 steps for 0.8 s. Under the load of other jobs (2 cores shared) expect 2-3x more:
+#   normal1 (1 thread, 2026-12-16) ran 0.37 s a step.
+#   Variants run two beats (the second beat's peak flow and closure are what their figures
+#   show); the standard valve three beats at each load; the fine grid 0.8 s (first systole
+#   and closure), extended with --t-end as sessions allow (the paper runs four beats).
+cases='
+normal        48  192 2.4e-5 2.4 normal       standard    standard          0.01 0.1  0.02  2.0
+hypotensive   48  192 2.4e-5 2.4 hypotensive  standard    standard          0.01 0.1  0.02  2.0
+hypertensive  48  192 2.4e-5 2.4 hypertensive standard    standard          0.01 0.1  0.02  2.0
+low_strain    48  192 2.4e-5 1.6 normal       low_strain  standard          0.01 0.1  0.02  1.3
+high_strain   48  192 2.4e-5 1.6 normal       high_strain standard          0.01 0.1  0.02  1.3
+linear        48  192 2.4e-5 1.6 normal       linear      standard          0.01 0.1  0.02  1.3
+half_rate     48  192 2.4e-5 1.6 normal       half_rate   standard          0.01 0.1  0.02  1.3
+double_rate   48  192 2.4e-5 1.6 normal       double_rate standard          0.01 0.1  0.02  1.3
+minus2mm_free_edge 48 192 2.4e-5 1.6 normal   standard    minus2mm_free_edge 0.01 0.1 0.02  1.3
+plus2mm_free_edge  48 192 2.4e-5 1.6 normal   standard    plus2mm_free_edge  0.01 0.1 0.02  1.3
+minus2mm_height    48 192 2.4e-5 1.6 normal   standard    minus2mm_height    0.01 0.1 0.02  1.3
+plus2mm_height     48 192 2.4e-5 1.6 normal   standard    plus2mm_height     0.01 0.1 0.02  1.3
+fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 6.7
+small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4
+'
+# small48: the small valve of the teaching scenes (N = 48 on 24x24x48), not the paper's
+# resolution; it runs in minutes and exercises the whole chain (frames, checkpoints, keep).
+
+usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; }
+runs=${IBV_RUNS:-$HOME/runs} t_end_opt= threads=2 bin= dry=0 case=
+while [ $# -gt 0 ]; do
+  case $1 in
+    -h|--help) usage; exit 0 ;;
+    --list) printf 'case nx N dt t_end load law geometry frame_s field_s checkpoint_s hours_2cores\n'
+            printf '%s\n' "$cases" | awk 'NF' ; exit 0 ;;
+    --dry-run) dry=1 ;;
+    --runs|--t-end|--threads|--bin)
+      [ $# -ge 2 ] || { echo "run_case: $1 needs a value (see --help)" >&2; exit 2; }
+      case $1 in --runs) runs=$2 ;; --t-end) t_end_opt=$2 ;; --threads) threads=$2 ;; --bin) bin=$2 ;; esac
+      shift ;;
+    -*) echo "run_case: unknown option '$1' (see --help)" >&2; exit 2 ;;
+    *) [ -z "$case" ] || { echo "run_case: more than one case ('$case', '$1')" >&2; exit 2; }; case=$1 ;;
+  esac
+  shift
+done
+[ -n "$case" ] || { echo "run_case: no case given (see --list)" >&2; exit 2; }
+row=$(printf '%s\n' "$cases" | awk -v c="$case" '$1 == c')
+[ -n "$row" ] || { echo "run_case: unknown case '$case'; the cases: $(printf '%s\n' "$cases" | awk 'NF {printf "%s ", $1}')" >&2; exit 2; }
+set -- $row
+nx=$2 N=$3 dt=$4 t_end=$5 load=$6 law=$7 geometry=$8 frame=$9 field=${10} ckpt=${11} hours=${12}
+if [ -n "$t_end_opt" ]; then
+  awk -v t="$t_end_opt" 'BEGIN { exit !(t + 0 > 0 && t ~ /^[0-9.eE+-]+$/) }' ||
+    { echo "run_case: --t-end '$t_end_opt': expected a time > 0 (s)" >&2; exit 2; }
+  t_end=$t_end_opt
+fi
+case $threads in ''|*[!0-9]*|0) echo "run_case: --threads '$threads': expected a whole number >= 1" >&2; exit 2 ;; esac
+case $runs in /*) ;; *) runs=$(pwd)/$runs ;; esac
+case "$runs/" in "$root"/*) echo "run_case: --runs $runs is inside the work tree; runs go outside it" >&2; exit 2 ;; esac
+if [ -z "$bin" ]; then
+  bin=$root/bin/ibvalve
+  [ "$dry" = 1 ] || [ -x "$bin" ] || make -C "$root" -s bin/ibvalve || exit 1
+fi
+case $bin in /*) ;; *) bin=$(pwd)/$bin ;; esac
+dir=$runs/$case
+run() { # run LOG COMMAND...: in the run folder, appending stdout and stderr to LOG (- : none)
+  log=$1; shift
+  if [ "$dry" = 1 ]; then
+    if [ "$log" = - ]; then echo "  (dry run) cd $dir && $*"; else echo "  (dry run) cd $dir && $* >> $(basename "$log")"; fi
+  elif [ "$log" = - ]; then (cd "$dir" && "$@")
+  else (cd "$dir" && "$@" >> "$log" 2>&1); fi
+}
+
+echo "run_case: $case: ${nx}x${nx}x$((2 * nx)) cells, N = $N, dt $dt s, t_end $t_end s, load $load, law $law," \
+     "geometry $geometry, $threads threads; expected ~$hours h on 2 cores unloaded (case's full length)"
+echo "run_case: folder $dir"
+[ "$dry" = 1 ] || mkdir -p "$dir" || exit 1
+reached=$(awk '!/^#/ { t = $1 } END { if (t != "") print t }' "$dir/${case}_bc.dat" 2>/dev/null)
+if [ -n "$reached" ] && awk -v r="$reached" -v e="$t_end" -v dt="$dt" 'BEGIN { exit !(r + 0.5 * dt >= e) }'; then
+  echo "run_case: $case already reaches t = $reached s (>= $t_end): nothing to run; keep it with tools/keep_run.sh $case $dir"
+  exit 0
+fi
+common="--t-end $t_end --threads $threads --out $case --frame-interval $frame --field-interval $field --checkpoint-interval $ckpt"
+if [ -f "$dir/${case}_checkpoint.h5" ]; then
+  echo "run_case: resuming from ${case}_checkpoint.h5 (trace reaches t = ${reached:-?} s)"
+  run "$dir/$case.log" "$bin" fsi --restart "${case}_checkpoint.h5" $common
+  rc=$?
+else
+  if [ -f "$dir/${case}_bc.dat" ]; then
+    echo "run_case: a trace without a checkpoint (t = ${reached:-?} s): it cannot be resumed, starting again from rest"
+  fi
+  if [ ! -f "$dir/valve.h5" ]; then
+    run - "$bin" design --N "$N" --law "$law" --geometry "$geometry" --no-png -q --out valve.h5 || exit 1
+  fi
+  run "$dir/$case.log" "$bin" fsi --structure valve.h5 --nx "$nx" --dt "$dt" --load "$load" \
+    --fftw-wisdom wisdom.txt $common
+  rc=$?
+fi
+[ "$dry" = 1 ] && { echo "  (dry run) progress in $dir/$case.log"; exit 0; }
+tail -n 3 "$dir/$case.log"
+case $rc in
+  0) echo "run_case: $case done to t = $t_end s; keep it: tools/keep_run.sh $case $dir" ;;
+  75) echo "run_case: $case stopped with a checkpoint; run this script again to resume" ;;
+  *) echo "run_case: $case: ibvalve exited $rc (see $dir/$case.log)" ;;
+esac
+exit $rc
