@@ -20,6 +20,7 @@
 
 #include "args.h"
 #include "base/h5util.h"
+#include "cardio/orifice.h"
 #include "commands.h"
 
 static void usage_frames(FILE *out) {
@@ -44,6 +45,13 @@ static void usage_frames(FILE *out) {
           "  --frames LIST  the frames to use instead, comma separated (e.g. 0,5,9)\n"
           "  --all          every frame (for `make movie`)\n"
           "  --list         print the frames (frame step t Q field) and exit\n"
+          "  --orifice      print the geometric orifice area of every frame and exit: the free\n"
+          "                 edges' polygon (middle layer, row K-1, commissure to commissure)\n"
+          "                 projected on z = 0, signed in the annulus's sense (closed: ~0, crossed\n"
+          "                 coaptation: < 0; src/cardio/orifice.h), the annulus's projected area\n"
+          "                 and their ratio; with --beat-peaks only the frame of largest Q of each\n"
+          "                 beat (the orifice at peak flow)\n"
+          "  --layer L      the leaflet layer of --orifice: 0 outer, 1 middle (default), 2 inner\n"
           "  -h, --help     this text\n"
           "\n"
           "Exit status: 0 done, 1 a file could not be written, 2 bad input.\n");
@@ -130,17 +138,86 @@ static void write_cut(FILE *o, const double *X, const int *quad, size_t nq, size
   }
 }
 
+static int read_int_attr(hid_t file, const char *obj, const char *name, int *v) {
+  hid_t g = H5Oexists_by_name(file, obj, H5P_DEFAULT) > 0 ? H5Gopen2(file, obj, H5P_DEFAULT) : -1;
+  hid_t at = g >= 0 ? H5Aopen(g, name, H5P_DEFAULT) : -1;
+  int bad = at < 0 || H5Aread(at, H5T_NATIVE_INT, v) < 0;
+  if (at >= 0) H5Aclose(at);
+  if (g >= 0) H5Gclose(g);
+  return bad;
+}
+
+/* --orifice: the orifice area (orifice.h) of the middle layer of every frame, or (cycle > 0)
+ * of the frame of largest Q in each beat [b cycle, (b + 1) cycle). */
+static int print_orifice(hid_t file, hid_t fg, const char *path, const frame_info *fi, long n, double cycle, int lay) {
+  int N = 0, K = 0;
+  hsize_t d[2];
+  int *layer = NULL;
+  if (read_int_attr(file, "mesh/leaflet", "N", &N) || read_int_attr(file, "mesh/leaflet", "K", &K) ||
+      !(layer = ibv_h5_read_dataset(file, "mesh/leaflet/layer", H5T_NATIVE_INT, sizeof(int), 1, d))) {
+    fprintf(stderr, "ibvalve frames: %s: no leaflet mesh (/mesh/leaflet N, K, layer): not a valve run\n", path);
+    return 2;
+  }
+  size_t nv = d[0], first = 0;
+  while (first < nv && layer[first] < lay) first++;
+  free(layer);
+  if (first + (size_t)N * (size_t)K > nv) {
+    fprintf(stderr, "ibvalve frames: %s: the leaflet mesh has no layer %d of N K = %d x %d vertices\n", path, lay, N,
+            K);
+    return 2;
+  }
+  long *which = calloc((size_t)n + 1, sizeof *which), m = 0;
+  if (!which) return 1;
+  if (cycle > 0) {
+    for (long i = 0; i < n; i++) {
+      long b = (long)floor(fi[i].t / cycle + 1e-9);
+      if (m && (long)floor(fi[which[m - 1]].t / cycle + 1e-9) == b) {
+        if (fi[i].Q > fi[which[m - 1]].Q) which[m - 1] = i;
+      } else
+        which[m++] = i;
+    }
+    printf("beat\t");
+  } else
+    for (long i = 0; i < n; i++) which[m++] = i;
+  printf("frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\n");
+  int status = 0;
+  for (long w = 0; w < m && !status; w++) {
+    long i = which[w];
+    char name[32];
+    snprintf(name, sizeof name, "%06ld", i);
+    hid_t g = H5Gopen2(fg, name, H5P_DEFAULT);
+    double *X = g >= 0 ? read_d(g, "leaflet/X", 2, d) : NULL;
+    double Ao = 0, Aa = 0;
+    ibv_err err;
+    if (!X || d[0] != nv) {
+      fprintf(stderr, "ibvalve frames: %s: frame %s has no leaflet positions of %zu vertices\n", path, name, nv);
+      status = 2;
+    } else if (ibv_orifice_area(X + 3 * first, N, K, &Ao, &Aa, &err)) {
+      fprintf(stderr, "ibvalve frames: %s: frame %s: %s\n", path, name, err.msg);
+      status = 2;
+    } else {
+      if (cycle > 0) printf("%ld\t", (long)floor(fi[i].t / cycle + 1e-9));
+      printf("%ld\t%ld\t%.6f\t%.4f\t%.6f\t%.6f\t%.5f\n", i, fi[i].step, fi[i].t, fi[i].Q, Ao, Aa, Ao / Aa);
+    }
+    free(X);
+    if (g >= 0) H5Gclose(g);
+  }
+  free(which);
+  return status;
+}
+
 int cmd_frames(int argc, char **argv) {
   const char *path = NULL, *dir = NULL, *list_frames = NULL;
   double cycle = 0.8;
-  int beat = 0, all = 0, list = 0;
+  int beat = 0, all = 0, list = 0, orifice = 0, peaks = 0, olayer = 1;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
       usage_frames(stdout);
       return 0;
     }
-    int takes = !strcmp(a, "--out") || !strcmp(a, "--beat") || !strcmp(a, "--cycle") || !strcmp(a, "--frames");
+    int takes = !strcmp(a, "--out") || !strcmp(a, "--beat") || !strcmp(a, "--cycle") || !strcmp(a, "--frames") ||
+                !strcmp(a, "--layer");
     if (takes && !val) {
       fprintf(stderr, "ibvalve frames: command line: %s needs a value (see ibvalve frames --help)\n", a);
       return 2;
@@ -150,7 +227,14 @@ int cmd_frames(int argc, char **argv) {
       dir = val;
     else if (!strcmp(a, "--frames"))
       list_frames = val;
-    else if (!strcmp(a, "--beat")) {
+    else if (!strcmp(a, "--layer")) {
+      if (arg_int("frames", a, val, &olayer)) return 2;
+      if (olayer < 0 || olayer > 2) {
+        fprintf(stderr, "ibvalve frames: command line: --layer '%s': expected 0 (outer), 1 (middle) or 2 (inner)\n",
+                val);
+        return 2;
+      }
+    } else if (!strcmp(a, "--beat")) {
       if (arg_int("frames", a, val, &beat)) return 2;
     } else if (!strcmp(a, "--cycle")) {
       if (arg_number("frames", a, val, &cycle)) return 2;
@@ -162,6 +246,10 @@ int cmd_frames(int argc, char **argv) {
       all = 1;
     else if (!strcmp(a, "--list"))
       list = 1;
+    else if (!strcmp(a, "--orifice"))
+      orifice = 1;
+    else if (!strcmp(a, "--beat-peaks"))
+      peaks = 1;
     else if (a[0] == '-') {
       fprintf(stderr, "ibvalve frames: command line: unknown option '%s' (see ibvalve frames --help)\n", a);
       return 2;
@@ -172,7 +260,12 @@ int cmd_frames(int argc, char **argv) {
       return 2;
     }
   }
-  if (!path || (!dir && !list)) {
+  if (peaks && !orifice) {
+    fprintf(stderr, "ibvalve frames: command line: --beat-peaks goes with --orifice (see --help)\n");
+    return 2;
+  }
+  if (orifice) dir = NULL, list = 0;
+  if (!path || (!dir && !list && !orifice)) {
     fprintf(stderr, "ibvalve frames: command line: expected PREFIX_frames.h5 and --out DIR (see --help)\n");
     return 2;
   }
@@ -215,6 +308,7 @@ int cmd_frames(int argc, char **argv) {
     printf("# frame step t_s Q_ml_s field\n");
     for (long i = 0; i < n; i++) printf("%ld %ld %.6f %.4f %d\n", i, fi[i].step, fi[i].t, fi[i].Q, fi[i].field);
   }
+  if (!status && orifice) status = print_orifice(file, fg, path, fi, n, peaks ? cycle : 0, olayer);
   static const char *labels[8] = {"closed",    "unloading",    "opening", "just open",
                                   "peak flow", "decelerating", "closing", "just closed"};
   int named = 0;

@@ -1,0 +1,33 @@
+/* orifice.h -- the geometric orifice area of the valve: the open area inside the free edges,
+ * seen along the axis (issue 12's opening metric; model.md §S6 for the leaflet mesh).
+ *
+ * Definition. The leaflet mesh of one layer has N columns around the valve (j periodic, the
+ * commissures at j = 0, N/3, 2N/3) and K rows from the annulus (k = 0) to the free edge
+ * (k = K - 1), vertex (j, k) at index k N + j (frames.h, /mesh/leaflet). Project every vertex
+ * on the plane z = 0, (x, y, z) -> (x, y). The free edges of the three leaflets, joined at the
+ * commissures, are the closed polygon F = (X(0, K-1), X(1, K-1), ..., X(N-1, K-1)); the
+ * annulus is the closed polygon A of row 0. The orifice area is
+ *     A_o = s * sum_j (x_j y_{j+1} - x_{j+1} y_j) / 2    over the polygon F,
+ * with s = +1 or -1 the sign that makes the same sum over A positive: the integral over the
+ * plane of the winding number of F about each point, counted in the annulus's sense. Where F
+ * is a simple curve (an open valve) it is the area of the region F bounds: the area inside
+ * the annulus not covered by the leaflets' projection, as long as no leaflet's belly reaches
+ * inside its own free edge. A closed valve's free edges run from the commissures to the centre
+ * and back, so A_o -> 0; where coapting leaflets cross in projection, the crossed lobes have
+ * winding number -1 and A_o may be slightly negative (it is reported as it is, not clipped).
+ * The annulus area |sum over A| / 2 gives the open fraction A_o / A_annulus. */
+#ifndef IBV_ORIFICE_H
+#define IBV_ORIFICE_H
+#include <stddef.h>
+
+#include "base/ibv.h"
+
+/* Signed area of the closed polygon of n points (x, y) = (xy[i * stride], xy[i * stride + 1]),
+ * the shoelace sum: positive for counter-clockwise points; 0 for n < 3. */
+double ibv_polygon_area(const double *xy, size_t n, size_t stride);
+
+/* The orifice area A_o and the annulus area of one layer's mesh X (N K points (x, y, z),
+ * row-major as above), by the definition above, cm^2. IBV_EINPUT for N < 3, K < 2, NULL
+ * pointers, a non-finite coordinate or an annulus of zero area. */
+int ibv_orifice_area(const double *X, int N, int K, double *orifice, double *annulus, ibv_err *err);
+#endif

@@ -1,0 +1,142 @@
+/* test_orifice.c -- the geometric orifice area (orifice.h) on synthetic valves with known
+ * answers: every polygon below has an exact area, so the checks are to rounding (a few ulps of
+ * the area times the number of terms), not a tolerance fitted to the result. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "cardio/orifice.h"
+#include "check_main.h"
+
+#define TOL 1e-12
+
+/* A mesh of N columns and K rows: row 0 the annulus, a circle of radius R at z = 0; the rows
+ * between straight interpolations towards the free edge; the free edge given by free(j) -> (x, y)
+ * at height z = 1.5 + sin(j) (the projection must ignore z). sense = -1 numbers the columns
+ * clockwise. */
+typedef void (*edge_fn)(int j, int N, double R, double rho, double *x, double *y);
+
+static double *mesh(int N, int K, double R, double rho, int sense, edge_fn edge) {
+  double *X = calloc(3 * (size_t)N * (size_t)K, sizeof *X);
+  for (int j = 0; j < N; j++) {
+    double th = sense * 2 * IBV_PI * j / N, ex, ey;
+    edge(sense > 0 ? j : (N - j) % N, N, R, rho, &ex, &ey);
+    for (int k = 0; k < K; k++) {
+      double s = (double)k / (K - 1), *p = X + 3 * ((size_t)k * N + j);
+      p[0] = (1 - s) * R * cos(th) + s * ex;
+      p[1] = (1 - s) * R * sin(th) + s * ey;
+      p[2] = 1.5 * s + (k == K - 1 ? sin(j) : 0);
+    }
+  }
+  return X;
+}
+
+/* Open valve: the free edge on the annulus circle itself (leaflets folded flat against the
+ * wall): A_o = the regular N-gon's area N R^2 sin(2 pi / N) / 2. */
+static void edge_circle(int j, int N, double R, double rho, double *x, double *y) {
+  (void)rho;
+  *x = R * cos(2 * IBV_PI * j / N);
+  *y = R * sin(2 * IBV_PI * j / N);
+}
+
+/* Star: each leaflet's free edge two straight pieces, commissure (radius R, angles 0, 120,
+ * 240 degrees) -> a point at radius rho on the leaflet's mid-angle -> next commissure, N/3
+ * columns a leaflet sampled uniformly along the pieces. The hexagon has area
+ * 6 * (1/2) R rho sin(60 deg) = (3 sqrt 3 / 2) R rho; rho = 0: closed, A_o = 0. */
+static void edge_star(int j, int N, double R, double rho, double *x, double *y) {
+  int m = N / 3, l = j / m, i = j % m;
+  double c0 = 2 * IBV_PI * l / 3, mid = c0 + IBV_PI / 3, c1 = c0 + 2 * IBV_PI / 3;
+  double s = 2.0 * i / m; /* 0 .. 2 over the leaflet */
+  double ax = R * cos(c0), ay = R * sin(c0), bx = rho * cos(mid), by = rho * sin(mid);
+  double cx = R * cos(c1), cy = R * sin(c1);
+  if (s <= 1) {
+    *x = ax + s * (bx - ax);
+    *y = ay + s * (by - ay);
+  } else {
+    *x = bx + (s - 1) * (cx - bx);
+    *y = by + (s - 1) * (cy - by);
+  }
+}
+
+START_TEST(polygon_area_exact) {
+  double sq[8] = {0, 0, 2, 0, 2, 3, 0, 3}; /* 2 x 3 rectangle, counter-clockwise */
+  ck_assert_double_eq_tol(ibv_polygon_area(sq, 4, 2), 6, TOL);
+  double cw[8] = {0, 0, 0, 3, 2, 3, 2, 0};
+  ck_assert_double_eq_tol(ibv_polygon_area(cw, 4, 2), -6, TOL);
+  double far[8] = {1e6, 1e6, 1e6 + 2, 1e6, 1e6 + 2, 1e6 + 3, 1e6, 1e6 + 3}; /* far from the origin */
+  ck_assert_double_eq_tol(ibv_polygon_area(far, 4, 2), 6, 1e-9);
+  double bow[8] = {0, 0, 1, 1, 1, 0, 0, 1}; /* a bow tie: winding +1 and -1 lobes cancel */
+  ck_assert_double_eq_tol(ibv_polygon_area(bow, 4, 2), 0, TOL);
+  ck_assert_double_eq(ibv_polygon_area(sq, 2, 2), 0);
+}
+END_TEST
+
+START_TEST(open_circle) {
+  const int N = 48, K = 9;
+  const double R = 1.25, ngon = 0.5 * N * R * R * sin(2 * IBV_PI / N);
+  for (int sense = -1; sense <= 1; sense += 2) {
+    double *X = mesh(N, K, R, 0, sense, edge_circle), Ao, Aa;
+    ibv_err e;
+    ck_assert_int_eq(ibv_orifice_area(X, N, K, &Ao, &Aa, &e), IBV_OK);
+    ck_assert_double_eq_tol(Aa, ngon, TOL);
+    ck_assert_double_eq_tol(Ao, ngon, TOL); /* the sign follows the annulus's sense */
+    free(X);
+  }
+}
+END_TEST
+
+START_TEST(star_partly_open_and_closed) {
+  const int N = 192, K = 5;
+  const double R = 1.25;
+  for (int sense = -1; sense <= 1; sense += 2)
+    for (double rho = 0; rho <= 1.0; rho += 0.25) {
+      double *X = mesh(N, K, R, rho, sense, edge_star), Ao, Aa;
+      ibv_err e;
+      ck_assert_int_eq(ibv_orifice_area(X, N, K, &Ao, &Aa, &e), IBV_OK);
+      ck_assert_double_eq_tol(Ao, 1.5 * sqrt(3.0) * R * rho, TOL);
+      ck_assert_double_eq_tol(Aa, 0.5 * N * R * R * sin(2 * IBV_PI / N), TOL);
+      free(X);
+    }
+}
+END_TEST
+
+/* Overlapping coaptation: the free edge passes the centre by -rho (each leaflet's mid point on
+ * the far side), so every lobe is crossed: the winding number is -1 on the hexagon and
+ * A_o = -(3 sqrt 3 / 2) R rho, reported as it is. */
+START_TEST(crossed_closure_negative) {
+  const int N = 96, K = 3;
+  const double R = 1.25, rho = 0.1;
+  double *X = mesh(N, K, R, -rho, 1, edge_star), Ao, Aa;
+  ibv_err e;
+  ck_assert_int_eq(ibv_orifice_area(X, N, K, &Ao, &Aa, &e), IBV_OK);
+  ck_assert_double_eq_tol(Ao, -1.5 * sqrt(3.0) * R * rho, TOL);
+  free(X);
+}
+END_TEST
+
+START_TEST(bad_input) {
+  double X[3 * 6] = {0}, Ao, Aa;
+  ibv_err e;
+  ck_assert_int_eq(ibv_orifice_area(X, 2, 3, &Ao, &Aa, &e), IBV_EINPUT);
+  ck_assert_int_eq(ibv_orifice_area(X, 3, 1, &Ao, &Aa, &e), IBV_EINPUT);
+  ck_assert_int_eq(ibv_orifice_area(NULL, 3, 2, &Ao, &Aa, &e), IBV_EINPUT);
+  ck_assert_int_eq(ibv_orifice_area(X, 3, 2, &Ao, &Aa, &e), IBV_EINPUT); /* zero annulus */
+  double *M = mesh(6, 2, 1, 0.5, 1, edge_star);
+  M[4] = NAN;
+  ck_assert_int_eq(ibv_orifice_area(M, 6, 2, &Ao, &Aa, &e), IBV_EINPUT);
+  free(M);
+}
+END_TEST
+
+static Suite *orifice_suite(void) {
+  Suite *s = suite_create("orifice");
+  TCase *tc = tcase_create("core");
+  tcase_add_test(tc, polygon_area_exact);
+  tcase_add_test(tc, open_circle);
+  tcase_add_test(tc, star_partly_open_and_closed);
+  tcase_add_test(tc, crossed_closure_negative);
+  tcase_add_test(tc, bad_input);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
+IBV_TEST_MAIN(orifice_suite)
