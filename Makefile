@@ -10,6 +10,8 @@
 #   make movies     run the teaching scenes of scenes/ and render each as build/movies/NAME.mp4 (opt-in)
 #   make check-paraview  (opt-in) a short run with frames opened by ParaView's pvbatch
 #   make movie RUN=PREFIX  (opt-in) a movie of a run's frames (gnuplot + ffmpeg)
+#   make fsi-case CASE=NAME  (opt-in, hours) run or resume one case of convergence/run_case.sh
+#                   (--list for the cases) in $(RUNS)/NAME, then keep its data in convergence/data/NAME
 #
 # Layout: every src/LAYER/*.c (base, fluid, ib, valve, cardio) is part of the
 # library; src/prog/*.c is the program; every tests/test_*.c is one Check
@@ -57,7 +59,7 @@ VERSION_STAMP = $(BUILD)/gen/version.txt
 .PHONY: FORCE
 TDEPS_OK = $(BUILD)/.deps-test
 
-.PHONY: all run test verify bench asan paper movies clean deps check-paraview movie
+.PHONY: all run test verify bench asan paper movies clean deps check-paraview movie fsi-case
 all: $(BIN)/ibvalve
 
 deps: $(DEPS_OK)
@@ -152,6 +154,15 @@ movie: $(BIN)/ibvalve
 	ffmpeg -loglevel error -y -framerate 10 -i $(RUN)_movie/frame_%04d.png -vf "scale=trunc(iw/2)*2:trunc(ih/2)*2" \
 	  -pix_fmt yuv420p $(RUN)_movie.mp4
 	@echo "movie: wrote $(RUN)_movie.mp4"
+
+# Opt-in, hours a case (never part of test, verify or paper): the paper's FSI runs of issue 12.
+# The run is resumable (run it again after an interruption); T_END=T stops early, THREADS=N.
+# make paper only draws from convergence/data, which this target fills.
+RUNS ?= $(HOME)/runs
+fsi-case: $(BIN)/ibvalve
+	@test -n "$(CASE)" || { echo "usage: make fsi-case CASE=NAME [T_END=T] [THREADS=N] [RUNS=DIR]"; sh convergence/run_case.sh --list; exit 2; }
+	sh convergence/run_case.sh --runs $(RUNS) $(if $(T_END),--t-end $(T_END)) $(if $(THREADS),--threads $(THREADS)) --bin $(BIN)/ibvalve $(CASE); \
+	  rc=$$?; [ $$rc -eq 0 ] || exit $$rc; IBVALVE=$(BIN)/ibvalve sh tools/keep_run.sh $(CASE) $(RUNS)/$(CASE)
 
 clean:
 	rm -rf build build-asan bin verify/results

@@ -1,0 +1,111 @@
+#!/bin/sh
+# keep_run.sh CASE RUNDIR [PREFIX] : copy into the repository (convergence/data/CASE/) only what the
+# FSI figures and tables need from a run of `ibvalve fsi` in RUNDIR (files PREFIX_*, PREFIX default
+# CASE), small and with provenance. The run folder is only read (copy, never move); a run still
+# going is kept as far as it got (marked partial). Never checkpoints, states or 3-D fields.
+#
+# Writes convergence/data/CASE/ (replacing what was there):
+#   PREFIX_bc.dat            the trace decimated: the header, the first row, every 10th row
+#                            (steps 10, 20, ...) and the last row; t to 1e-8 s, pressures to 1e-3
+#                            mmHg, Q to 1e-3 ml/s
+#   PREFIX_beats.tsv,        `ibvalve analyze` of the full (not decimated) trace
+#   PREFIX_beats_detail.tsv
+#   PREFIX_run.txt           the run record (command, version, grid, segments)
+#   PREFIX_orifice.tsv       `ibvalve frames --orifice` of every frame (all frame series of the
+#                            run, PREFIX_frames.h5 and the restarts' PREFIX_rSTEP_frames.h5)
+#   PREFIX_metrics.tsv       per beat: the sealing and opening metrics (tools/fsi_metrics.sh)
+#   slices/                  `ibvalve frames --beat B --out` of the last full beat (beat 0 if
+#                            none is full): eight panels, w to 4 digits
+#   PROVENANCE               where it came from: folder, host, date, sizes and sha256 of the
+#                            source files, the time reached and whether the run is done/partial
+# Environment: IBVALVE (default bin/ibvalve), CYCLE (0.8 s).
+set -u
+[ $# -ge 2 ] && [ $# -le 3 ] || { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+case=$1 run=$2 prefix=${3:-$1}
+root=$(cd "$(dirname "$0")/.." && pwd)
+ib=${IBVALVE:-$root/bin/ibvalve} cycle=${CYCLE:-0.8}
+case $case in ''|*/*|.*) echo "keep_run: CASE '$case': expected a plain name" >&2; exit 2 ;; esac
+bc=$run/${prefix}_bc.dat
+[ -s "$bc" ] || { echo "keep_run: $bc: no trace (expected the PREFIX_bc.dat of ibvalve fsi)" >&2; exit 2; }
+[ -x "$ib" ] || { echo "keep_run: $ib: no ibvalve program (make bin/ibvalve)" >&2; exit 2; }
+dest=$root/convergence/data/$case
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+# A snapshot of the trace (the run may be writing it): only whole lines.
+awk '/^#/ || NF == 5' "$bc" > "$tmp/${prefix}_bc.dat"
+rm -rf "$dest" && mkdir -p "$dest/slices" || exit 1
+awk '/^#/ { print; next }
+     { n++; if (n == 1 || n % 10 == 0) { printf "%.8f %.3f %.3f %.3f %.3f\n", $1, $2, $3, $4, $5; last = n } else held = $0 }
+     END { if (n != last) { split(held, c, " "); printf "%.8f %.3f %.3f %.3f %.3f\n", c[1], c[2], c[3], c[4], c[5] } }' \
+  "$tmp/${prefix}_bc.dat" > "$dest/${prefix}_bc.dat"
+"$ib" analyze "$tmp/${prefix}_bc.dat" --cycle "$cycle" > "$tmp/analyze.txt" ||
+  { echo "keep_run: ibvalve analyze failed on $bc" >&2; cat "$tmp/analyze.txt"; exit 1; }
+cp "$tmp/${prefix}_beats.tsv" "$tmp/${prefix}_beats_detail.tsv" "$dest/"
+[ -f "$run/${prefix}_run.txt" ] && cp "$run/${prefix}_run.txt" "$dest/"
+t_reached=$(awk '!/^#/ { t = $1 } END { print t }' "$tmp/${prefix}_bc.dat")
+t_end=$(sed -n 's/^dt: .*t_end \([0-9.e+-]*\) s.*/\1/p' "$run/${prefix}_run.txt" 2>/dev/null | tail -n 1)
+state=partial
+[ -n "$t_end" ] && awk -v r="$t_reached" -v e="$t_end" 'BEGIN { exit !(r + 1e-7 >= e) }' &&
+  grep -q '^end: *[0-9]' "$run/${prefix}_run.txt" 2>/dev/null && state=done
+
+# frames: every series of the run that holds frames (a restart that ended before its first
+# frame step leaves an empty one), oldest first
+frames=
+for f in $(ls "$run/${prefix}_frames.h5" "$run/${prefix}"_r[0-9]*_frames.h5 2>/dev/null); do
+  "$ib" frames "$f" --list > /dev/null 2>&1 && frames="$frames $f"
+done
+nfull=$(awk -v r="$t_reached" -v c="$cycle" 'BEGIN { printf "%d", (r + 1e-7) / c }')
+beat=$((nfull > 0 ? nfull - 1 : 0))
+if [ -n "$frames" ]; then
+  : > "$tmp/orifice.tsv"
+  for f in $frames; do
+    "$ib" frames "$f" --orifice > "$tmp/o.tsv" || { echo "keep_run: ibvalve frames --orifice failed on $f" >&2; exit 1; }
+    tail -n +2 "$tmp/o.tsv" | awk -v s="$(basename "$f")" '{ print $0 "\t" s }' >> "$tmp/orifice.tsv"
+  done
+  { printf 'frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tseries\n'
+    sort -t "$(printf '\t')" -k2,2n -s "$tmp/orifice.tsv" | awk -F'\t' '!seen[$2]++'; } > "$dest/${prefix}_orifice.tsv"
+  # slices: the series with the most frames in the beat
+  best= bestn=0
+  for f in $frames; do
+    k=$("$ib" frames "$f" --list | awk -v a="$beat" -v c="$cycle" '!/^#/ && $3 >= a * c - 1e-9 && $3 < (a + 1) * c - 1e-9' | wc -l)
+    [ "$k" -gt "$bestn" ] && best=$f bestn=$k
+  done
+  if [ -n "$best" ]; then
+    "$ib" frames "$best" --beat "$beat" --cycle "$cycle" --out "$tmp/slices" > "$tmp/frames.txt" 2>&1 ||
+      { echo "keep_run: ibvalve frames failed on $best"; cat "$tmp/frames.txt"; exit 1; } >&2
+    for p in "$tmp"/slices/*.dat; do
+      awk 'NF == 3 { printf "%.4f %.4f %.4g\n", $1, $2, $3; next } NF == 2 { printf "%.5f %.5f\n", $1, $2; next } { print }' \
+        "$p" > "$dest/slices/$(basename "$p")"
+    done
+    cp "$tmp/slices/frames.tsv" "$tmp/slices/slices.gp" "$dest/slices/"
+    printf 'slices: beat %d of %s (%d frames in the beat)\n' "$beat" "$(basename "$best")" "$bestn" > "$tmp/slices_note"
+  fi
+fi
+[ -f "$tmp/slices_note" ] || { rmdir "$dest/slices" 2>/dev/null; echo "slices: none (the run wrote no frames)" > "$tmp/slices_note"; }
+sh "$root/tools/fsi_metrics.sh" "$dest" "$prefix" > "$dest/${prefix}_metrics.tsv" || exit 1
+
+# the valve's N: the frames' leaflet mesh, else a design file in the run folder
+N=-
+for f in $frames "$run"/valve*.h5; do
+  [ -f "$f" ] || continue
+  N=$(h5dump -a /mesh/leaflet/N "$f" 2>/dev/null | sed -n 's/^ *(0): //p')
+  [ -n "$N" ] || N=$(h5dump -a /loaded/N "$f" 2>/dev/null | sed -n 's/^ *(0): //p')
+  [ -n "$N" ] && break
+done
+grid=$(sed -n 's/^grid: *\([0-9x]*\) cells.*/\1/p' "$run/${prefix}_run.txt" 2>/dev/null | head -n 1)
+[ -n "$grid" ] || grid=$(sed -n '1s/.*(grid \([0-9x]*\),.*/\1/p' "$tmp/${prefix}_bc.dat")
+{
+  echo "case:       $case"
+  echo "source:     $(cd "$run" && pwd) (prefix $prefix) on $(hostname), kept $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  echo "by:         tools/keep_run.sh at $(git -C "$root" describe --always --dirty 2>/dev/null); the run: $(sed -n "s/^version: *//p" "$run/${prefix}_run.txt" 2>/dev/null | sort -u | tr "\n" " ")"
+  echo "valve:      N = ${N:-?}; grid ${grid:-?} cells"
+  echo "status:     $state, t reached $t_reached s of ${t_end:-?} s ($nfull full beat(s) of $cycle s)"
+  cat "$tmp/slices_note"
+  echo "trace:      $(grep -vc '^#' "$tmp/${prefix}_bc.dat") rows, decimated to $(grep -vc '^#' "$dest/${prefix}_bc.dat") (first, every 10th, last)"
+  echo "sources (bytes, sha256 at the time of copying):"
+  for f in "$bc" "$run/${prefix}_run.txt" $frames; do
+    [ -f "$f" ] && printf '  %s %s %s\n' "$(basename "$f")" "$(wc -c < "$f" | tr -d ' ')" "$(sha256sum < "$f" | cut -c1-64)"
+  done
+  echo "not kept:   checkpoints, PREFIX_state.h5, 3-D fields, the design file (re-made by convergence/run_case.sh)"
+} > "$dest/PROVENANCE"
+echo "keep_run: $case ($state, t = $t_reached s) -> $dest ($(du -sk "$dest" | cut -f1) KB)"
