@@ -10,7 +10,14 @@
 #   4. the side-by-side table of the paper's numbers and ours
 #      (paper/paper_numbers.sh -> verify/results/paper_numbers.tsv); with
 #      FSI_BEATS=PREFIX_beats.tsv (from `ibvalve analyze PREFIX_bc.dat`) the
-#      FSI rows are filled from that run, FSI_N names its resolution;
+#      FSI rows are filled from that run, FSI_N names its resolution; by
+#      default from the kept run of the paper's case (convergence/data/normal,
+#      else the partial normal1: the paper's coarse case, N = 192, 48x48x96);
+#   4b. the kept fluid-structure runs (convergence/data/CASE, tools/keep_run.sh;
+#      never re-run here, `make fsi-case` does): for each, its trace figure
+#      (figures/fsi-trace.gp) and slice views (figures/fsi-slices.gp) with the
+#      case, N, grid and how far it got in the caption, and the table of sealing
+#      and opening metrics of all of them (tools/fsi_metrics.sh --all);
 #   5. run every figures/*.gp with gnuplot (results='verify/results',
 #      out='figures/out'); the first line '# caption: ...' is its caption;
 #      the paper's figures (paper_figures below) lead, the rest follow;
@@ -37,6 +44,16 @@ make -s build/verify/paper_inputs && build/verify/paper_inputs > "$build/paper_i
 bin/ibvalve design --N 384 --out "$build/valve_N384.h5" --png "$out/loaded_N384.png" --data "$build/design384" \
   > "$build/design_N384.txt" ||
   { echo "make_paper: design at N = 384 failed"; status=1; }
+# the FSI rows: the paper's case only (the standard valve, N = 192, 48x48x96, normal load)
+fsi_data=convergence/data
+if [ -z "${FSI_BEATS:-}" ]; then
+  for c in normal normal1; do
+    if [ -f "$fsi_data/$c/${c}_beats.tsv" ]; then
+      FSI_BEATS=$fsi_data/$c/${c}_beats.tsv
+      FSI_N=$(sed -n 's/^valve: *N = \([0-9]*\);.*/\1/p' "$fsi_data/$c/PROVENANCE"); break
+    fi
+  done
+fi
 sh paper/paper_numbers.sh paper/paper_values.tsv "$build/design384/numbers.tsv" "$results/paper-inputs.dat" 384 \
   "$results/paper_numbers.tsv" "$build/paper_numbers.tex" "${FSI_BEATS:-}" "${FSI_N:--}" ||
   { echo "make_paper: side-by-side table failed"; status=1; }
@@ -49,12 +66,48 @@ for c in $cases; do
   printf '\n\n' >> "$results/error_time_blocks.dat"
 done
 
+# the kept FSI runs: figures and the metrics table (fsi_runs.tex); nothing is simulated here
+: > "$build/fsi_runs.tex"
+fsi_cases=
+for d in "$fsi_data"/*/; do [ -f "$d/PROVENANCE" ] && fsi_cases="$fsi_cases $(basename "$d")"; done
+for c in $fsi_cases; do
+  d=$fsi_data/$c; prov=$d/PROVENANCE
+  valve=$(sed -n 's/^valve: *//p' "$prov"); st=$(sed -n 's/^status: *//p' "$prov")
+  note=$(sed -n 's/^note: *//p' "$prov")
+  desc=$(printf '%s' "Kept run \\texttt{$c}: $valve; $st. $note" | sed -e 's/_/\\_/g' -e 's/\^/\\^{}/g' -e 's/%/\\%/g')
+  bc=$(ls "$d"/*_bc.dat | head -n 1)
+  if gnuplot -e "bc='$bc'; out='$out'; name='fsi-trace-$c'" figures/fsi-trace.gp; then
+    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-trace-%s.pdf}\\caption{%s %s}\\label{fig:fsi-trace-%s}\\end{figure}\n' \
+      "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-trace.gp)" "$desc" "$c" >> "$build/fsi_runs.tex"
+  else echo "make_paper: figure fsi-trace for $c failed"; status=1; fi
+  if [ -f "$d/slices/slices.gp" ]; then
+    if gnuplot -e "data='$d/slices'; out='$out'; name='fsi-slices-$c'" figures/fsi-slices.gp; then
+      printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-slices-%s.pdf}\\caption{%s %s %s}\\label{fig:fsi-slices-%s}\\end{figure}\n' \
+        "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-slices.gp)" "$desc" "$(sed -n 's/^slices: *//p' "$prov" | sed 's/_/\\_/g')" "$c" >> "$build/fsi_runs.tex"
+    else echo "make_paper: figure fsi-slices for $c failed"; status=1; fi
+  fi
+done
+if [ -n "$fsi_cases" ]; then
+  sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
+  {
+    printf '%s\n' '\begin{longtable}{@{}llllrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\bar{\Delta P}$ mean $P_{lv} - P_{ao}$ while forward; $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution).}\label{tab:fsi-metrics}\\'
+    printf '%s\n' '\toprule case & N & grid & beat & $t_c$ (s) & $V_{rev}$ & $V_{close}$ & $V_{leak}$ (ml) & $Q_{peak}$ (ml/s) & $\bar{\Delta P}$ (mmHg) & net (ml) & $A_o$ (cm$^2$) & open & $A_{min}$\\ \midrule\endhead'
+    tail -n +2 "$results/fsi_metrics.tsv" | awk -F'\t' '{ c = $1; gsub(/_/, "\\_", c); b = $5 ($6 == 1 ? " (partial)" : "")
+      printf "%s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s\\\\\n", c, $2, $3, b, $7, $8, $9, $10, $11, $12, $14, $16, $17, $18 }'
+    printf '%s\n' '\bottomrule\end{longtable}'
+  } >> "$build/fsi_runs.tex"
+else
+  printf '%s\n' 'No run is kept yet (\texttt{make fsi-case CASE=normal}, then \texttt{make paper}).' >> "$build/fsi_runs.tex"
+fi
+
 # figures: the paper's construction figures first (paper_figures.tex), then the verification figures
 paper_figures="aortic-annulus aortic-closed aortic-valve-tension aortic-valve-tangent-mod setup-schematic lambda-fit construction"
 : > "$build/figures.tex"; : > "$build/paper_figures.tex"
 for gp in figures/*.gp; do
   name=$(basename "$gp" .gp)
   dest="$build/figures.tex"
+  # the FSI figures are drawn per kept run above; here only while none is kept (their "no data" page)
+  case $name in fsi-trace|fsi-slices) [ -z "$fsi_cases" ] || continue ;; esac
   case " $paper_figures " in *" $name "*) dest="$build/paper_figures.tex" ;; esac
   if gnuplot -e "results='$results'; out='$out'; cases='$cases'; design='$build/design384'" "$gp"; then
     caption=$(sed -n '1s/^# caption: //p' "$gp")

@@ -42,6 +42,7 @@ FILENAME == ARGV[4] {
       ours = sprintf("%.4g-%.4g", lo[c], hi[c]); split(paper, pr, "-")
       st = (lo[c] >= pr[1] && hi[c] <= pr[2]) ? "in range" : "outside"; rel = "-"
     } else if (key ~ /^fig:/) { ours = "not yet run"; st = "not yet run"; rel = "-"; n = "-"; how = "ibvalve fsi (fine grid, 3 beats)" }
+    else if (key ~ /^fsi:/ && beats != "") { ours = "no full beat k >= 1 yet"; st = "not yet run"; rel = "-" }
     else { ours = "not yet run"; st = "not yet run"; rel = "-" }
   } else if (!(key in v)) { ours = "missing"; st = "missing"; rel = "-" }
   else {

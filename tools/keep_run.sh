@@ -18,7 +18,8 @@
 #                            none is full): eight panels, w to 4 digits
 #   PROVENANCE               where it came from: folder, host, date, sizes and sha256 of the
 #                            source files, the time reached and whether the run is done/partial
-# Environment: IBVALVE (default bin/ibvalve), CYCLE (0.8 s).
+# Environment: IBVALVE (default bin/ibvalve), CYCLE (0.8 s), NOTE (a line for PROVENANCE: what
+# the record lacks, e.g. a run by an older binary without PREFIX_run.txt).
 set -u
 [ $# -ge 2 ] && [ $# -le 3 ] || { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 case=$1 run=$2 prefix=${3:-$1}
@@ -101,6 +102,8 @@ grid=$(sed -n 's/^grid: *\([0-9x]*\) cells.*/\1/p' "$run/${prefix}_run.txt" 2>/d
   echo "valve:      N = ${N:-?}; grid ${grid:-?} cells"
   echo "status:     $state, t reached $t_reached s of ${t_end:-?} s ($nfull full beat(s) of $cycle s)"
   cat "$tmp/slices_note"
+  [ -z "${NOTE:-}" ] || echo "note:       $NOTE"
+  [ -f "$run/${prefix}_run.txt" ] || { echo "command (first line of the run's progress, no PREFIX_run.txt):"; head -n 1 "$run/${prefix}.log" 2>/dev/null | sed 's/^/  /'; }
   echo "trace:      $(grep -vc '^#' "$tmp/${prefix}_bc.dat") rows, decimated to $(grep -vc '^#' "$dest/${prefix}_bc.dat") (first, every 10th, last)"
   echo "sources (bytes, sha256 at the time of copying):"
   for f in "$bc" "$run/${prefix}_run.txt" $frames; do
