@@ -110,6 +110,7 @@ test: $(TESTS) $(BIN)/ibvalve
 	@sh tests/cli_analyze.sh $(BIN)/ibvalve
 	@sh tests/cli_restart.sh $(BIN)/ibvalve
 	@sh tests/cli_extreme.sh $(BIN)/ibvalve
+	@sh tests/cli_fsiruns.sh $(BIN)/ibvalve
 
 verify: test $(VERIFY) $(BIN)/ibvalve
 	@SCALE=$(SCALE) sh verify/run_verify.sh $(VERIFY)

@@ -33,10 +33,11 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 # The case table. Columns: case nx N dt t_end load law geometry frame_s field_s ckpt_s hours
 #   hours: the expected wall time on the 2 cores of this machine with --threads 2 and no other
 #   load, from the measured steps: coarse (48x48x96, N = 192) 0.115 s a step on one thread
-#   unloaded (issue 12), ~0.07 s with two (taken as 0.6x; the FFT and the spread scale about
-#   so), 100,000 steps for three beats; fine (96x96x192, N = 384) 0.25 s a step at best,
-#   160,000 steps for 0.8 s. Under the load of other jobs (2 cores shared) expect 2-3x more:
-#   normal1 (1 thread, 2026-12-16) ran 0.37 s a step.
+#   unloaded (issue 12; 3.2 h for three beats on one thread), ~0.07 s with two (an estimate,
+#   0.6x, not measured: both cores were busy when this table was written), 100,000 steps for
+#   three beats; fine (96x96x192, N = 384) 0.25 s a step at best (issue 12), 160,000 steps for
+#   0.8 s. Under the load of other jobs (2 cores shared) expect 2-3x more: normal1 (1 thread,
+#   2026-12-16, other jobs running) ran 0.37 s a step.
 #   Variants run two beats (the second beat's peak flow and closure are what their figures
 #   show); the standard valve three beats at each load; the fine grid 0.8 s (first systole
 #   and closure), extended with --t-end as sessions allow (the paper runs four beats).
@@ -53,7 +54,7 @@ minus2mm_free_edge 48 192 2.4e-5 1.6 normal   standard    minus2mm_free_edge 0.0
 plus2mm_free_edge  48 192 2.4e-5 1.6 normal   standard    plus2mm_free_edge  0.01 0.1 0.02  1.3
 minus2mm_height    48 192 2.4e-5 1.6 normal   standard    minus2mm_height    0.01 0.1 0.02  1.3
 plus2mm_height     48 192 2.4e-5 1.6 normal   standard    plus2mm_height     0.01 0.1 0.02  1.3
-fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 6.7
+fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 11
 small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4
 '
 # small48: the small valve of the teaching scenes (N = 48 on 24x24x48), not the paper's
@@ -88,7 +89,11 @@ if [ -n "$t_end_opt" ]; then
 fi
 case $threads in ''|*[!0-9]*|0) echo "run_case: --threads '$threads': expected a whole number >= 1" >&2; exit 2 ;; esac
 case $runs in /*) ;; *) runs=$(pwd)/$runs ;; esac
-case "$runs/" in "$root"/*) echo "run_case: --runs $runs is inside the work tree; runs go outside it" >&2; exit 2 ;; esac
+# inside the work tree only where git ignores it (build/tmp of the tests): never tracked data
+case "$runs/" in "$root"/*)
+  git -C "$root" check-ignore -q "$runs/x" 2>/dev/null ||
+    { echo "run_case: --runs $runs is inside the work tree; runs go outside it (or under an ignored folder)" >&2; exit 2; } ;;
+esac
 if [ -z "$bin" ]; then
   bin=$root/bin/ibvalve
   [ "$dry" = 1 ] || [ -x "$bin" ] || make -C "$root" -s bin/ibvalve || exit 1

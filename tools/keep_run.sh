@@ -18,7 +18,8 @@
 #                            none is full): eight panels, w to 4 digits
 #   PROVENANCE               where it came from: folder, host, date, sizes and sha256 of the
 #                            source files, the time reached and whether the run is done/partial
-# Environment: IBVALVE (default bin/ibvalve), CYCLE (0.8 s), NOTE (a line for PROVENANCE: what
+# Environment: IBVALVE (default bin/ibvalve), CYCLE (0.8 s), KEEP_DIR (instead of
+# convergence/data: the tests), NOTE (a line for PROVENANCE: what
 # the record lacks, e.g. a run by an older binary without PREFIX_run.txt).
 set -u
 [ $# -ge 2 ] && [ $# -le 3 ] || { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
@@ -29,7 +30,7 @@ case $case in ''|*/*|.*) echo "keep_run: CASE '$case': expected a plain name" >&
 bc=$run/${prefix}_bc.dat
 [ -s "$bc" ] || { echo "keep_run: $bc: no trace (expected the PREFIX_bc.dat of ibvalve fsi)" >&2; exit 2; }
 [ -x "$ib" ] || { echo "keep_run: $ib: no ibvalve program (make bin/ibvalve)" >&2; exit 2; }
-dest=$root/convergence/data/$case
+dest=${KEEP_DIR:-$root/convergence/data}/$case
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 # A snapshot of the trace (the run may be writing it): only whole lines.

@@ -1,0 +1,88 @@
+#!/bin/sh
+# cli_fsiruns.sh IBVALVE : the chain of issue 12's runs on a run of a few steps (seconds):
+#   - convergence/run_case.sh: --list, --dry-run, refusals (status 2); the small48 case for 20
+#     steps, then resumed to 40 from its checkpoint (two segments in _run.txt, 40 trace rows, the
+#     trace bitwise that of one 40-step run), then "already there" (nothing run);
+#   - tools/keep_run.sh: the decimated trace (first row, every 10th, rounded as documented), the
+#     analyze tables, the orifice table, PROVENANCE's sha256 of the source trace;
+#   - ibvalve frames --orifice: one row a frame, the area of frame 0 inside (0, annulus);
+#     --beat-peaks one row for beat 0; refusals;
+#   - tools/fsi_metrics.sh on hand-made tables: the orifice of the frame of largest Q.
+set -u
+ib=$1
+ib_abs=$(cd "$(dirname "$ib")" && pwd)/$(basename "$ib")
+tmp=${IBV_TMP:-build/tmp}/cli_fsiruns
+rm -rf "$tmp"; mkdir -p "$tmp"
+tmp=$(cd "$tmp" && pwd)
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails+1)); }
+ok() { echo "ok:   $*"; }
+status() { want=$1; shift; "$@" > "$tmp/out.txt" 2>&1; got=$?
+  [ "$got" -eq "$want" ] && ok "$* -> $got" || fail "$* -> $got (want $want): $(cat "$tmp/out.txt")"; }
+rc=convergence/run_case.sh
+status 0 sh $rc --list
+grep -q '^fine  *96  *384 5e-6' "$tmp/out.txt" || fail "--list lacks the fine grid row"
+status 0 sh $rc --dry-run --runs "$tmp/runs" normal
+grep -q 'fsi --structure valve.h5 --nx 48 --dt 2.4e-5 --load normal' "$tmp/out.txt" || fail "dry run: $(cat "$tmp/out.txt")"
+[ -e "$tmp/runs" ] && fail "--dry-run created $tmp/runs"
+status 2 sh $rc --dry-run nosuchcase
+status 2 sh $rc --t-end 0 normal
+status 2 sh $rc --threads 0 normal
+status 2 sh $rc --runs . normal
+status 2 sh $rc
+run="--runs $tmp/runs --threads 1 --bin $ib_abs"
+status 0 sh $rc $run --t-end 0.00048 small48
+status 0 sh $rc $run --t-end 0.00096 small48
+grep -q 'resuming from small48_checkpoint.h5' "$tmp/out.txt" || fail "the second call did not resume"
+d=$tmp/runs/small48
+[ "$(grep -c '^== segment' "$d/small48_run.txt")" -eq 2 ] && ok "two segments in small48_run.txt" || fail "segments: $(cat "$d/small48_run.txt")"
+[ "$(grep -vc '^#' "$d/small48_bc.dat")" -eq 40 ] && ok "40 trace rows" || fail "rows: $(grep -vc '^#' "$d/small48_bc.dat")"
+mkdir -p "$tmp/one" && cp "$d/valve.h5" "$tmp/one/" &&
+  (cd "$tmp/one" && "$ib_abs" fsi --structure valve.h5 --nx 24 --dt 2.4e-5 --t-end 0.00096 --threads 1 -q --out one \
+     --fftw-wisdom "$d/wisdom.txt") &&
+  cmp -s "$d/small48_bc.dat" "$tmp/one/one_bc.dat" && ok "resumed trace = one 40-step run, bit for bit" ||
+  fail "resumed trace differs from one run ($(cmp "$d/small48_bc.dat" "$tmp/one/one_bc.dat" 2>&1))"
+status 0 sh $rc $run --t-end 0.00096 small48
+grep -q 'already reaches' "$tmp/out.txt" || fail "a finished run was run again: $(cat "$tmp/out.txt")"
+
+# keep_run
+status 0 env KEEP_DIR="$tmp/data" IBVALVE="$ib_abs" sh tools/keep_run.sh small48 "$d"
+k=$tmp/data/small48
+for f in small48_bc.dat small48_beats.tsv small48_beats_detail.tsv small48_run.txt small48_orifice.tsv \
+         small48_metrics.tsv slices/slices.gp slices/side_0.dat PROVENANCE; do
+  [ -s "$k/$f" ] || fail "keep_run did not write $f"
+done
+ls "$k" | grep -q -e checkpoint -e state -e 'valve.h5' && fail "keep_run kept a checkpoint, state or design: $(ls "$k")"
+want=$(awk '!/^#/ { n++; if (n == 1 || n % 10 == 0) printf "%.8f %.3f %.3f %.3f %.3f\n", $1, $2, $3, $4, $5 }' "$d/small48_bc.dat")
+got=$(grep -v '^#' "$k/small48_bc.dat")
+[ "$want" = "$got" ] && ok "decimated trace: rows 1, 10, 20, 30, 40" || fail "decimated trace: $got"
+sha=$(sha256sum < "$d/small48_bc.dat" | cut -c1-64)
+grep -q "small48_bc.dat $(wc -c < "$d/small48_bc.dat" | tr -d ' ') $sha" "$k/PROVENANCE" && ok "PROVENANCE: size and sha256" ||
+  fail "PROVENANCE: $(cat "$k/PROVENANCE")"
+grep -q '^valve: *N = 48; grid 24x24x48' "$k/PROVENANCE" || fail "PROVENANCE valve line: $(grep valve: "$k/PROVENANCE")"
+
+# frames --orifice
+f=$d/small48_frames.h5
+status 0 "$ib" frames "$f" --orifice
+[ "$(tail -n +2 "$tmp/out.txt" | wc -l)" -eq "$("$ib" frames "$f" --list | grep -vc '^#')" ] && ok "--orifice: a row a frame" ||
+  fail "--orifice rows: $(cat "$tmp/out.txt")"
+awk -F'\t' 'NR == 2 { exit !($5 > 0 && $5 < $6 && $7 == sprintf("%.5f", $5 / $6)) }' "$tmp/out.txt" &&
+  ok "frame 0: 0 < orifice < annulus" || fail "frame 0 orifice: $(sed -n 2p "$tmp/out.txt")"
+status 0 "$ib" frames "$f" --orifice --beat-peaks
+[ "$(tail -n +2 "$tmp/out.txt" | wc -l)" -eq 1 ] && head -n 1 "$tmp/out.txt" | grep -q '^beat' || fail "--beat-peaks: $(cat "$tmp/out.txt")"
+status 2 "$ib" frames "$f" --orifice --layer 3
+status 2 "$ib" frames "$f" --beat-peaks
+status 2 "$ib" frames "$tmp/none_frames.h5" --orifice
+
+# fsi_metrics on hand-made tables: beat 1's orifice is frame 7's (largest Q of the beat)
+m=$tmp/metrics; mkdir -p "$m"
+printf 'beat\tt_start\tt_end\tP_ao_min_mmHg\tP_ao_max_mmHg\tP_ao_mean_mmHg\tP_lv_max_mmHg\tQ_peak_ml_s\tforward_ml\treverse_ml\tnet_ml\tregurgitant_fraction\n0\t0\t0.8\t80\t120\t100\t125\t300\t70\t5\t65\t7.1\n1\t0.8\t1.6\t80\t120\t100\t125\t310\t71\t4\t67\t5.6\n' > "$m/x_beats.tsv"
+printf 'beat\tpartial\tt_open\tt_close\tq_threshold_ml_s\tdp_forward_mmHg\tclosing_ml\tleakage_ml\n0\t0\t0.3\t0.6\t15\t10\t4.5\t0.5\n1\t0\t1.1\t1.4\t15\t11\t3.5\t0.5\n' > "$m/x_beats_detail.tsv"
+printf 'frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\n6\t1\t0.9\t100\t1.0\t4\t0.25\n7\t2\t1.0\t305\t2.5\t4\t0.625\n8\t3\t1.2\t200\t3.0\t4\t0.75\n9\t4\t1.5\t-5\t0.8\t4\t0.2\n' > "$m/x_orifice.tsv"
+got=$(sh tools/fsi_metrics.sh "$m" x | awk -F'\t' '$1 == 1 { print $3, $4, $5, $6, $11, $12, $13, $14 }')
+[ "$got" = "1.4000 4.000 3.500 0.500 1.000 2.5000 0.6250 0.8000" ] && ok "fsi_metrics: beat 1 row" || fail "fsi_metrics beat 1: '$got'"
+got=$(sh tools/fsi_metrics.sh "$m" x | awk -F'\t' '$1 == 0 { print $11, $12 }')
+[ "$got" = "- -" ] && ok "fsi_metrics: no frames in beat 0 -> -" || fail "fsi_metrics beat 0: '$got'"
+
+[ "$fails" -eq 0 ] && echo "cli_fsiruns: all passed" || echo "cli_fsiruns: $fails failed"
+[ "$fails" -eq 0 ]
