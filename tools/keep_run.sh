@@ -34,7 +34,8 @@ dest=${KEEP_DIR:-$root/convergence/data}/$case
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 # A snapshot of the trace (the run may be writing it): only whole lines.
-awk '/^#/ || NF == 5' "$bc" > "$tmp/${prefix}_bc.dat"
+cp "$bc" "$tmp/source_bc.dat" || exit 1
+awk '/^#/ || NF == 5' "$tmp/source_bc.dat" > "$tmp/${prefix}_bc.dat"
 rm -rf "$dest" && mkdir -p "$dest/slices" || exit 1
 awk '/^#/ { print; next }
      { n++; if (n == 1 || n % 10 == 0) { printf "%.8f %.3f %.3f %.3f %.3f\n", $1, $2, $3, $4, $5; last = n } else held = $0 }
@@ -51,10 +52,15 @@ state=partial
   grep -q '^end: *[0-9]' "$run/${prefix}_run.txt" 2>/dev/null && state=done
 
 # frames: every series of the run that holds frames (a restart that ended before its first
-# frame step leaves an empty one), oldest first
+# frame step leaves an empty one), oldest first. Each is read from a copy: HDF5 refuses to open
+# a file that a running ibvalve holds open for writing (the copy is what a reader sees after the
+# frame written last, since the writer flushes after each frame).
 frames=
+mkdir -p "$tmp/h5"
 for f in $(ls "$run/${prefix}_frames.h5" "$run/${prefix}"_r[0-9]*_frames.h5 2>/dev/null); do
-  "$ib" frames "$f" --list > /dev/null 2>&1 && frames="$frames $f"
+  c=$tmp/h5/$(basename "$f")
+  cp "$f" "$c" && "$ib" frames "$c" --list > /dev/null 2>&1 && frames="$frames $c" ||
+    echo "keep_run: $f: no readable frames (skipped)" >&2
 done
 nfull=$(awk -v r="$t_reached" -v c="$cycle" 'BEGIN { printf "%d", (r + 1e-7) / c }')
 beat=$((nfull > 0 ? nfull - 1 : 0))
@@ -83,7 +89,7 @@ if [ -n "$frames" ]; then
     printf 'slices: beat %d of %s (%d frames in the beat)\n' "$beat" "$(basename "$best")" "$bestn" > "$tmp/slices_note"
   fi
 fi
-[ -f "$tmp/slices_note" ] || { rmdir "$dest/slices" 2>/dev/null; echo "slices: none (the run wrote no frames)" > "$tmp/slices_note"; }
+[ -f "$tmp/slices_note" ] || { rmdir "$dest/slices" 2>/dev/null; echo "slices: none (no readable frames file)" > "$tmp/slices_note"; }
 sh "$root/tools/fsi_metrics.sh" "$dest" "$prefix" > "$dest/${prefix}_metrics.tsv" || exit 1
 
 # the valve's N: the frames' leaflet mesh, else a design file in the run folder
@@ -106,8 +112,9 @@ grid=$(sed -n 's/^grid: *\([0-9x]*\) cells.*/\1/p' "$run/${prefix}_run.txt" 2>/d
   [ -z "${NOTE:-}" ] || echo "note:       $NOTE"
   [ -f "$run/${prefix}_run.txt" ] || { echo "command (first line of the run's progress, no PREFIX_run.txt):"; head -n 1 "$run/${prefix}.log" 2>/dev/null | sed 's/^/  /'; }
   echo "trace:      $(grep -vc '^#' "$tmp/${prefix}_bc.dat") rows, decimated to $(grep -vc '^#' "$dest/${prefix}_bc.dat") (first, every 10th, last)"
-  echo "sources (bytes, sha256 at the time of copying):"
-  for f in "$bc" "$run/${prefix}_run.txt" $frames; do
+  echo "sources (bytes, sha256 of the copies read, taken at the time of keeping):"
+  cp "$tmp/source_bc.dat" "$tmp/h5/${prefix}_bc.dat"
+  for f in "$tmp/h5/${prefix}_bc.dat" "$run/${prefix}_run.txt" $frames; do
     [ -f "$f" ] && printf '  %s %s %s\n' "$(basename "$f")" "$(wc -c < "$f" | tr -d ' ')" "$(sha256sum < "$f" | cut -c1-64)"
   done
   echo "not kept:   checkpoints, PREFIX_state.h5, 3-D fields, the design file (re-made by convergence/run_case.sh)"
