@@ -5,6 +5,7 @@
 #   data   the folder `ibvalve frames` wrote; default results.'/fsi_slices'
 #   out    output folder (default '.'); name: file name without extension (default 'fsi-slices')
 #   term   'pdf' (default, as every figure of the paper) or 'png'
+#   title  a line above the panels (make paper: the case, N, grid, how far the run got)
 #   panel  draw only this panel (side over top, one frame: the movie's frames, `make movie`)
 # Without the data (make paper before any run with frames is kept) it draws a page saying
 # so, so the paper still builds.
@@ -40,7 +41,7 @@ set size ratio -1
 first = single ? panel : 0
 last = single ? panel : panels - 1
 n = last - first + 1
-set multiplot
+if (exists("title")) { set multiplot title title noenhanced } else { set multiplot }
 # column width and the two rows (side: 4L x 2L aspect 2; top: square)
 lm = single ? 0.13 : 0.04; rm = single ? 0.76 : 0.93
 cw = (rm - lm) / n

@@ -7,6 +7,7 @@
 #          (default 'fsi-trace')
 #   term   'pdf' (default, as every figure of the paper) or 'png'
 #   cycle  beat length, s (default 0.8)
+#   title  a line above the plots (make paper: the case, N, grid, how far the run got)
 # Without a trace (make paper before any run is kept) it draws a page saying so,
 # so the paper still builds.
 if (!exists("out")) out = '.'
@@ -43,7 +44,8 @@ if (t_hi < T_max) t_hi = T_max
 set xrange [t_lo:t_hi]
 set for [k = 1:int(t_hi / cycle + 0.5) - 1] arrow from k * cycle, graph 0 to k * cycle, graph 1 nohead dt 3 lc rgb '#999999'
 
-set multiplot layout 2,1 margins 0.1, 0.97, 0.09, 0.97 spacing 0, 0.07
+if (exists("title")) { set multiplot layout 2,1 margins 0.1, 0.97, 0.09, 0.93 spacing 0, 0.07 title title noenhanced } else {
+  set multiplot layout 2,1 margins 0.1, 0.97, 0.09, 0.97 spacing 0, 0.07 }
 set grid ytics lc rgb '#dddddd'
 unset xlabel
 set ylabel 'pressure (mmHg)'

@@ -76,12 +76,13 @@ for c in $fsi_cases; do
   note=$(sed -n 's/^note: *//p' "$prov")
   desc=$(printf '%s' "Kept run \\texttt{$c}: $valve; $st. $note" | sed -e 's/_/\\_/g' -e 's/\^/\\^{}/g' -e 's/%/\\%/g')
   bc=$(ls "$d"/*_bc.dat | head -n 1)
-  if gnuplot -e "bc='$bc'; out='$out'; name='fsi-trace-$c'" figures/fsi-trace.gp; then
+  ttl=$(printf '%s' "$c: $valve; $st" | tr -d "'")
+  if gnuplot -e "bc='$bc'; out='$out'; name='fsi-trace-$c'; title='$ttl'" figures/fsi-trace.gp; then
     printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-trace-%s.pdf}\\caption{%s %s}\\label{fig:fsi-trace-%s}\\end{figure}\n' \
       "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-trace.gp)" "$desc" "$c" >> "$build/fsi_runs.tex"
   else echo "make_paper: figure fsi-trace for $c failed"; status=1; fi
   if [ -f "$d/slices/slices.gp" ]; then
-    if gnuplot -e "data='$d/slices'; out='$out'; name='fsi-slices-$c'" figures/fsi-slices.gp; then
+    if gnuplot -e "data='$d/slices'; out='$out'; name='fsi-slices-$c'; title='$ttl'" figures/fsi-slices.gp; then
       printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-slices-%s.pdf}\\caption{%s %s %s}\\label{fig:fsi-slices-%s}\\end{figure}\n' \
         "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-slices.gp)" "$desc" "$(sed -n 's/^slices: *//p' "$prov" | sed 's/_/\\_/g')" "$c" >> "$build/fsi_runs.tex"
     else echo "make_paper: figure fsi-slices for $c failed"; status=1; fi
