@@ -74,7 +74,7 @@ unset key
 beat_text(net, t0, t1) = sprintf("net %.1f ml%s", net, (t1 - t0 < 0.98 * cycle) ? " (partial)" : "")
 if (have_beats) {
   plot bc using 1:3 with lines lw 1.5 lc rgb '#000000' title 'Q', \
-       beats using (($1 + 0.5) * cycle):(y_label):(beat_text($11, $2, $3)) every ::1 with labels font ',13' \
+       beats using (($1 + 0.5) * cycle):($3 - $2 < 0.01 * cycle ? NaN : y_label):(beat_text($11, $2, $3)) every ::1 with labels font ',13' \
              tc rgb '#9467bd' notitle
 } else {
   set label 2 sprintf("(no %s: run ibvalve analyze for the volumes)", beats) at graph 0.98, 0.92 right noenhanced

@@ -6,6 +6,8 @@
 # From DIR/PREFIX_beats.tsv, PREFIX_beats_detail.tsv (ibvalve analyze) and PREFIX_orifice.tsv
 # (ibvalve frames --orifice, optional). Columns:
 #   beat, partial        the beat k ([k T, (k+1) T), T = $CYCLE, default 0.8 s); 1: cut short
+#                        (a beat shorter than T / 100 is left out: the run's last row, at
+#                        n dt = 1.600008 s for 66667 steps, only just past the beat's end)
 #   t_close_s            closure time (analyze: the end of forward flow); NaN/- if it never opened
 #   reverse_ml           reverse volume of the beat = closing_ml + leakage_ml (the back-flow of
 #                        the closing jet, then the leak once closed; beats.h)
@@ -43,6 +45,7 @@ o=$d/${p}_orifice.tsv
 [ -r "$o" ] || o=/dev/null
 awk -F'\t' -v OFS='\t' -v cycle="$cycle" '
   FILENAME == ARGV[1] && FNR == 1 { for (i = 1; i <= NF; i++) cb[$i] = i; next }
+  FILENAME == ARGV[1] && $cb["t_end"] - $cb["t_start"] < 0.01 * cycle { next }  # a sliver: the last row past k T
   FILENAME == ARGV[1] { k = $1; nb[++n] = k; Qp[k] = $cb["Q_peak_ml_s"]; fw[k] = $cb["forward_ml"]
                         rv[k] = $cb["reverse_ml"]; nt[k] = $cb["net_ml"]; next }
   FILENAME == ARGV[2] && FNR == 1 { for (i = 1; i <= NF; i++) cd[$i] = i; next }
