@@ -104,7 +104,8 @@ grid=$(sed -n 's/^grid: *\([0-9x]*\) cells.*/\1/p' "$run/${prefix}_run.txt" 2>/d
 [ -n "$grid" ] || grid=$(sed -n '1s/.*(grid \([0-9x]*\),.*/\1/p' "$tmp/${prefix}_bc.dat")
 {
   echo "case:       $case"
-  echo "source:     $(cd "$run" && pwd) (prefix $prefix) on $(hostname), kept $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+  src_dir=$(cd "$run" && pwd); case "$src_dir" in "$HOME"/*) src_dir="~${src_dir#"$HOME"}" ;; esac  # no machine paths in the repository
+  echo "source:     $src_dir (prefix $prefix), kept $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "by:         tools/keep_run.sh at $(git -C "$root" describe --always --dirty 2>/dev/null); the run: $(sed -n "s/^version: *//p" "$run/${prefix}_run.txt" 2>/dev/null | sort -u | tr "\n" " ")"
   echo "valve:      N = ${N:-?}; grid ${grid:-?} cells"
   echo "status:     $state, t reached $t_reached s of ${t_end:-?} s ($nfull full beat(s) of $cycle s)"
