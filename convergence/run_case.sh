@@ -1,5 +1,5 @@
 #!/bin/sh
-# run_case.sh [options] CASE : run one case of the paper's fluid-structure results (issue 12),
+# run_case.sh [options] CASE : run one case of the paper's fluid-structure results,
 # resumable. Opt-in, hours a case: never part of make test / verify / paper.
 #
 #   sh convergence/run_case.sh normal                 design the valve, start (or resume) the run
@@ -33,9 +33,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 # The case table. Columns: case nx N dt t_end load law geometry frame_s field_s ckpt_s hours
 #   hours: the expected wall time on the 2 cores of this machine with --threads 2 and no other
 #   load, from the measured steps: coarse (48x48x96, N = 192) 0.115 s a step on one thread
-#   unloaded (issue 12; 3.2 h for three beats on one thread), ~0.07 s with two (an estimate,
+#   unloaded (3.2 h for three beats on one thread), ~0.07 s with two (an estimate,
 #   0.6x, not measured: both cores were busy when this table was written), 100,000 steps for
-#   three beats; fine (96x96x192, N = 384) 0.25 s a step at best (issue 12), 160,000 steps for
+#   three beats; fine (96x96x192, N = 384) 0.25 s a step at best, 160,000 steps for
 #   0.8 s. Under the load of other jobs (2 cores shared) expect 2-3x more: normal1 (1 thread,
 #   2026-12-16, other jobs running) ran 0.37 s a step.
 #   Variants run two beats (the second beat's peak flow and closure are what their figures

@@ -1,5 +1,5 @@
 #!/bin/sh
-# cli_fsiruns.sh IBVALVE : the chain of issue 12's runs on a run of a few steps (seconds):
+# cli_fsiruns.sh IBVALVE : the chain of the FSI-results tools on a run of a few steps (seconds):
 #   - convergence/run_case.sh: --list, --dry-run, refusals (status 2); the small48 case for 20
 #     steps, then resumed to 40 from its checkpoint (two segments in _run.txt, 40 trace rows, the
 #     trace bitwise that of one 40-step run), then "already there" (nothing run);

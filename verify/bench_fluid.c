@@ -11,7 +11,7 @@
  * transforms (a forward and a backward one for each velocity component and for the
  * pressure), as FFTW's own threaded 3-D plans take them (ibv_fastsolve_opts.reference; the
  * solver itself uses plane and column plans, fastsolve.c); the ratio is step / FFT-only
- * (target <= 1.3, issue 9).
+ * (target <= 1.3).
  * Memory: the fluid's arrays (ibv_fluid_bytes) and the process's peak resident set
  * (target <= 1 GiB at 96 x 96 x 192). */
 #include <math.h>

@@ -18,7 +18,7 @@
  * before and just after the run (the better of the two, best of 3 blocks): the 8
  * three-dimensional transforms (forward and backward for u, v, w and p), as FFTW's own
  * threaded 3-D plans do them on the same grid with the same thread count
- * (ibv_fastsolve_opts.reference). Targets (issue 9): the whole step <= 4x at the coarse
+ * (ibv_fastsolve_opts.reference). Targets: the whole step <= 4x at the coarse
  * grid and <= 2.5x at the fine one; the fluid part <= 1.3x; the IB part <= the fluid part;
  * peak resident memory <= 300 MiB coarse and <= 2 GiB fine (each run is its own child
  * process, so the peak is that run's alone; the design is made in another one).

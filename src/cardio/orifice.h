@@ -1,5 +1,5 @@
 /* orifice.h -- the geometric orifice area of the valve: the open area inside the free edges,
- * seen along the axis (issue 12's opening metric, model.md §S12; the leaflet mesh: §C1, §C8, §C13).
+ * seen along the axis (the opening metric of the FSI results, model.md §S12; the leaflet mesh: §C1, §C8, §C13).
  *
  * Definition. The leaflet mesh of one layer has N columns around the valve (j periodic, the
  * commissures at j = 0, N/3, 2N/3) and K rows from the annulus (k = 0) to the free edge
