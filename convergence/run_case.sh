@@ -38,13 +38,17 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 #   three beats; fine (96x96x192, N = 384) 0.25 s a step at best, 160,000 steps for
 #   0.8 s. Under the load of other jobs (2 cores shared) expect 2-3x more: normal1 (1 thread,
 #   2026-12-16, other jobs running) ran 0.37 s a step.
+#   hypertensive runs at half the coarse dt: at 2.4e-5 it blew up at step 601 (t = 0.0144 s,
+#   just after the start-up clamp, while the closing jet ran to -740 ml/s against 240 mmHg:
+#   CFL 583, largest spring strain 0.83); at 1.2e-5 the same start closes and seals
+#   (convergence/README.md, "The hypertensive time step").
 #   Variants run two beats (the second beat's peak flow and closure are what their figures
 #   show); the standard valve three beats at each load; the fine grid 0.8 s (first systole
 #   and closure), extended with --t-end as sessions allow (the paper runs four beats).
 cases='
 normal        48  192 2.4e-5 2.4 normal       standard    standard          0.01 0.1  0.02  2.0
 hypotensive   48  192 2.4e-5 2.4 hypotensive  standard    standard          0.01 0.1  0.02  2.0
-hypertensive  48  192 2.4e-5 2.4 hypertensive standard    standard          0.01 0.1  0.02  2.0
+hypertensive  48  192 1.2e-5 2.4 hypertensive standard    standard          0.01 0.1  0.01  4.0
 low_strain    48  192 2.4e-5 1.6 normal       low_strain  standard          0.01 0.1  0.02  1.3
 high_strain   48  192 2.4e-5 1.6 normal       high_strain standard          0.01 0.1  0.02  1.3
 linear        48  192 2.4e-5 1.6 normal       linear      standard          0.01 0.1  0.02  1.3

@@ -56,7 +56,11 @@ FILENAME == ARGV[4] {
 END {
   print "\\begin{longtable}{@{}p{4.6cm}llrlp{5.2cm}@{}}\\toprule" > tex
   print "\\caption{The paper'"'"'s numbers (as printed) and ours, $N = " N "$.}\\label{tab:numbers}\\\\" > tex
-  print "quantity & paper & ibvalve & rel.\\ diff. & status & why it differs / note\\\\ \\midrule\\endhead" > tex
+  hdr = "quantity & paper & ibvalve & rel.\\ diff. & status & why it differs / note\\\\ \\midrule"
+  print hdr "\\endfirsthead" > tex
+  # the label only in the first head: \endhead repeats on every page (a label there is defined twice)
+  print "\\caption[]{The paper'"'"'s numbers and ours (continued).}\\\\" > tex
+  print hdr "\\endhead" > tex
   for (i = 1; i <= nr; i++) print rows[i] > tex
   print "\\bottomrule\\end{longtable}" > tex
 }' "$numbers" "$inputs" "${beats:-/dev/null}" "$values"
