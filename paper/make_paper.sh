@@ -88,6 +88,19 @@ for c in $fsi_cases; do
     else echo "make_paper: figure fsi-slices for $c failed"; status=1; fi
   fi
 done
+# the runs side by side (figures/fsi-compare.gp): the loads, the grids, the laws, the shapes;
+# a group is drawn once two of its runs are kept
+for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
+             "laws:normal linear half_rate double_rate low_strain high_strain" \
+             "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height"; do
+  g=${group%%:*} members=${group#*:} n=0
+  for c in $members; do [ -f "$fsi_data/$c/PROVENANCE" ] && n=$((n + 1)); done
+  [ "$n" -ge 2 ] || continue
+  if gnuplot -e "data='$fsi_data'; cases='$members'; out='$out'; name='fsi-compare-$g'; title='$g: $members'" figures/fsi-compare.gp; then
+    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-compare-%s.pdf}\\caption{%s (%s: %s.)}\\label{fig:fsi-compare-%s}\\end{figure}\n' \
+      "$out" "$g" "$(sed -n '1s/^# caption: //p' figures/fsi-compare.gp)" "$g" "$(printf '%s' "$members" | sed 's/_/\\_/g')" "$g" >> "$build/fsi_runs.tex"
+  else echo "make_paper: figure fsi-compare for $g failed"; status=1; fi
+done
 if [ -n "$fsi_cases" ]; then
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
   {
@@ -108,7 +121,7 @@ for gp in figures/*.gp; do
   name=$(basename "$gp" .gp)
   dest="$build/figures.tex"
   # the FSI figures are drawn per kept run above; here only while none is kept (their "no data" page)
-  case $name in fsi-trace|fsi-slices) [ -z "$fsi_cases" ] || continue ;; esac
+  case $name in fsi-trace|fsi-slices) [ -z "$fsi_cases" ] || continue ;; fsi-compare) continue ;; esac
   case " $paper_figures " in *" $name "*) dest="$build/paper_figures.tex" ;; esac
   if gnuplot -e "results='$results'; out='$out'; cases='$cases'; design='$build/design384'" "$gp"; then
     caption=$(sed -n '1s/^# caption: //p' "$gp")
