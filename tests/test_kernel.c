@@ -4,7 +4,8 @@
  * satisfy sum w = 1 and sum d w = 0 (d = s - j), and, where kernel.h says so,
  * sum d^2 w = m2, sum d^3 w = m3, sum w^2 = sumsq and the even/odd sums 1/2,
  * all to round-off. phi must be even, vanish outside |r| < w/2, be
- * continuous at the piece boundaries, and agree with ibv_kernel_weights. */
+ * continuous at the piece boundaries, and agree with ibv_kernel_weights; the
+ * two-point ibv_kernel_weights2 must give bitwise two ibv_kernel_weights calls. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -145,12 +146,43 @@ START_TEST(test_ib5_values) {
 }
 END_TEST
 
+/* ibv_kernel_weights2 gives bitwise two ibv_kernel_weights calls (its IB_5 form runs the
+ * two points through SSE lanes): random shifts over a wide range, and the shifts where the
+ * rounding of the first index changes (half-integers, integers, their neighbours). */
+START_TEST(test_weights2) {
+  ibv_kernel k;
+  ibv_kernel_from_id(_i, &k, NULL);
+  unsigned seed = 991u;
+  enum { NS = 40000 };
+  for (int t = 0; t < NS; t++) {
+    double s[2];
+    for (int l = 0; l < 2; l++) {
+      if (t < 2000) { /* near the break points j/2, one ulp either side or on them */
+        double b = 0.5 * (double)((int)(urand(&seed) * 200.0) - 100);
+        int e = (int)(urand(&seed) * 3.0) - 1;
+        s[l] = e < 0 ? nextafter(b, -1e9) : e > 0 ? nextafter(b, 1e9) : b;
+      } else
+        s[l] = -60.0 + 120.0 * urand(&seed);
+    }
+    int f2[2], f1;
+    double w0[IBV_KERNEL_MAXW], w1[IBV_KERNEL_MAXW], w[IBV_KERNEL_MAXW];
+    ibv_kernel_weights2(&k, s, f2, w0, w1);
+    for (int l = 0; l < 2; l++) {
+      ibv_kernel_weights(&k, s[l], &f1, w);
+      ck_assert_int_eq(f1, f2[l]);
+      ck_assert_mem_eq(w, l ? w1 : w0, (size_t)k.width * sizeof(double));
+    }
+  }
+}
+END_TEST
+
 static Suite *kernel_suite(void) {
   Suite *s = suite_create("kernel");
   TCase *tc = tcase_create("kernel");
   tcase_add_loop_test(tc, test_moments, 0, IBV_KERNEL_COUNT);
   tcase_add_loop_test(tc, test_shape, 0, IBV_KERNEL_COUNT);
   tcase_add_test(tc, test_ib5_values);
+  tcase_add_loop_test(tc, test_weights2, 0, IBV_KERNEL_COUNT);
   tcase_add_test(tc, test_reference_forms);
   suite_add_tcase(s, tc);
   return s;

@@ -12,9 +12,11 @@
  * 5. Threads: with enough markers for the parallel paths, 1 and 3 threads give
  *    bitwise the same spread field (each thread owns whole y rows and visits
  *    the markers in order) and the same interpolated velocities.
- * 6. The stencil workspace (weights computed once) gives bitwise the one-shot
- *    operators' results, on 1 and 3 threads, for every kernel, on a grid with
- *    walls, the periodic seam and a z slab narrower than the support. */
+ * 6. The stencil workspace (weights computed once, an axis's two staggerings
+ *    together, indices kept as a first index where consecutive) gives bitwise
+ *    the one-shot operators' results, on 1 and 3 threads, for every kernel, on
+ *    a grid with walls and a z slab narrower than the support, and on one with
+ *    periodic x and z seams and mostly interior markers. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -220,11 +222,16 @@ START_TEST(test_threads) {
 }
 END_TEST
 
-START_TEST(test_stencil_same) {
-  ibv_kernel k;
-  ibv_kernel_from_id(_i, &k, NULL);
+/* Grid 0: walls in x and y, a z slab narrower than the support (every z stencil wraps);
+ * grid 1: periodic x, walls in y, periodic z, mostly interior markers, so the
+ * consecutive-index fast paths and the wraps at the x and z seams both occur. */
+static void stencil_same(const ibv_kernel *k, int which) {
   ibv_grid g;
-  make_grid(&g, 12, 11, 3, 0, 0, 1);
+  if (which == 0)
+    make_grid(&g, 12, 11, 3, 0, 0, 1);
+  else
+    make_grid(&g, 20, 13, 17, 1, 0, 1);
+  const ibv_kernel kk = *k;
   enum { NM = 6000 };
   double *X = malloc(3 * NM * sizeof(double)), *F = malloc(3 * NM * sizeof(double));
   double *U1 = malloc(3 * NM * sizeof(double)), *U2 = malloc(3 * NM * sizeof(double));
@@ -234,17 +241,18 @@ START_TEST(test_stencil_same) {
       X[3 * m + d] = g.lo[d] + g.n[d] * g.h * urand(&seed);
       F[3 * m + d] = urand(&seed) - 0.5;
     }
-  X[0] = g.lo[0]; /* on a wall */
+  X[0] = g.lo[0]; /* on a wall (grid 0), on the seam (grid 1) */
   X[4] = g.lo[1] + g.n[1] * g.h;
+  X[5] = g.lo[2] - 3.5 * g.h; /* periodic z: below the box, taken modulo the period */
   field3 u = field_alloc(&g), f1 = field_alloc(&g), f2 = field_alloc(&g);
   for (int c = 0; c < 3; c++)
     for (size_t q = 0; q < ibv_grid_size(&g, c); q++) u.u[c][q] = urand(&seed);
   int saved = omp_get_max_threads();
   omp_set_num_threads(1);
-  ck_assert_int_eq(ibv_spread_force(&g, &k, NM, X, F, f1.u, NULL), IBV_OK);
-  ck_assert_int_eq(ibv_interp_velocity(&g, &k, (const double *const *)u.u, NM, X, U1, NULL), IBV_OK);
+  ck_assert_int_eq(ibv_spread_force(&g, &kk, NM, X, F, f1.u, NULL), IBV_OK);
+  ck_assert_int_eq(ibv_interp_velocity(&g, &kk, (const double *const *)u.u, NM, X, U1, NULL), IBV_OK);
   ibv_stencil *st;
-  ck_assert_int_eq(ibv_stencil_create(&st, &g, &k, NM, NULL), IBV_OK);
+  ck_assert_int_eq(ibv_stencil_create(&st, &g, &kk, NM, NULL), IBV_OK);
   for (int th = 1; th <= 3; th += 2) {
     omp_set_num_threads(th);
     ibv_stencil_set_threads(st, th); /* the workspace keeps its own count (spread.h) */
@@ -268,6 +276,13 @@ START_TEST(test_stencil_same) {
   free(F);
   free(U1);
   free(U2);
+}
+
+START_TEST(test_stencil_same) {
+  ibv_kernel k;
+  ibv_kernel_from_id(_i, &k, NULL);
+  stencil_same(&k, 0);
+  stencil_same(&k, 1);
 }
 END_TEST
 

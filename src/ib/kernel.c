@@ -230,6 +230,58 @@ void ibv_kernel_weights(const ibv_kernel *k, double s, int *first, double *w) {
   for (int m = 0; m < W; m++) w[m] = v[W - 1 - m];
 }
 
+/* Two-lane IB_5 (ibv_kernel_weights2): ib5_phi0 and ib5_weights written again on
+ * __m128d values, expression by expression, with GCC's vector operators (a
+ * scalar operand is broadcast, and the scalar sub-expressions such as 2.0 * K
+ * stay scalar and fold as they do above). IEEE addition, multiplication,
+ * division, square root and floor are exact per lane, so each lane is bitwise
+ * the scalar result; test_kernel checks it over many shifts. */
+#if defined(__SSE4_1__) && defined(__GNUC__)
+#include <smmintrin.h>
+#define IBV_KERNEL_PAIR 1
+/* sqrt0 per lane: max(x, 0) is 0 for x <= 0 and for NaN (as sqrt0), and no lane takes
+ * the root of a negative number. */
+static __m128d sqrt0_pair(__m128d x) { return _mm_sqrt_pd(_mm_max_pd(x, _mm_setzero_pd())); }
+static __m128d ib5_phi0_pair(__m128d r) {
+  double K = ib5_K();
+  __m128d r2 = r * r, r4 = r2 * r2, r6 = r4 * r2;
+  __m128d disc = 3123.0 - 6840.0 * K + 3600.0 * K * K - 12440.0 * r2 + 25680.0 * K * r2 - 12600.0 * K * K * r2 +
+                 8080.0 * r4 - 8400.0 * K * r4 - 1400.0 * r6;
+  return (136.0 - 40.0 * K - 40.0 * r2 + sqrt(2.0) * sqrt0_pair(disc)) / 280.0;
+}
+static void ib5_weights_pair(__m128d s, int first[2], double *w0, double *w1) {
+  __m128d rn = _mm_floor_pd(s + 0.5);
+  __m128i fi = _mm_cvttpd_epi32(rn); /* rn is an integer: (int)rn */
+  first[0] = _mm_cvtsi128_si32(fi) - 2;
+  first[1] = _mm_cvtsi128_si32(_mm_shuffle_epi32(fi, 1)) - 2;
+  __m128d r = s - rn;
+  double K = ib5_K();
+  __m128d p = ib5_phi0_pair(r), r2 = r * r, r3 = r2 * r;
+  __m128d a = -r, a2 = r2, a3 = -r3;
+  __m128d w[5];
+  w[0] = (-2.0 + 2.0 * p + 2.0 * K + r - 3.0 * K * r + 2.0 * r2 - r3) / 12.0;
+  w[1] = (4.0 - 4.0 * p - K - 4.0 * r + 3.0 * K * r - r2 + r3) / 6.0;
+  w[2] = p;
+  w[3] = (4.0 - 4.0 * p - K - 4.0 * a + 3.0 * K * a - a2 + a3) / 6.0;
+  w[4] = (-2.0 + 2.0 * p + 2.0 * K + a - 3.0 * K * a + 2.0 * a2 - a3) / 12.0;
+  for (int m = 0; m < 5; m++) {
+    _mm_storel_pd(w0 + m, w[m]);
+    _mm_storeh_pd(w1 + m, w[m]);
+  }
+}
+#endif
+
+void ibv_kernel_weights2(const ibv_kernel *k, const double s[2], int first[2], double *w0, double *w1) {
+#ifdef IBV_KERNEL_PAIR
+  if (k->id == IBV_KERNEL_IB5) {
+    ib5_weights_pair(_mm_loadu_pd(s), first, w0, w1);
+    return;
+  }
+#endif
+  ibv_kernel_weights(k, s[0], &first[0], w0);
+  ibv_kernel_weights(k, s[1], &first[1], w1);
+}
+
 double ibv_kernel_phi(const ibv_kernel *k, double r) {
   if (fabs(r) >= 0.5 * k->width) return 0.0;
   double w[IBV_KERNEL_MAXW];

@@ -72,6 +72,15 @@ ibv_kernel_info ibv_kernel_get_info(const ibv_kernel *k);
  * and interpolation use (one call per axis and marker). */
 void ibv_kernel_weights(const ibv_kernel *k, double s, int *first, double *w);
 
+/* The weights of two points s[0] and s[1] at once: on return w0 and w1 hold
+ * what ibv_kernel_weights gives for s[0] and for s[1], bit for bit, and
+ * first[0], first[1] their first indices. For IB_5 (built with SSE4.1) the two
+ * points go through the two lanes of one SSE register, the same operations
+ * in the same order, at about the cost of one point (spread.c evaluates an
+ * axis's cell-centred and face stencils together); other kernels call
+ * ibv_kernel_weights twice. */
+void ibv_kernel_weights2(const ibv_kernel *k, const double s[2], int first[2], double *w0, double *w1);
+
 /* phi(r) itself (0 outside the support). */
 double ibv_kernel_phi(const ibv_kernel *k, double r);
 #endif

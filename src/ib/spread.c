@@ -225,12 +225,21 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
 /* ---- The stencil workspace (spread.h). -------------------------------
  *
  * Per marker m and per axis a and staggering nrm (slot 2a + nrm) the W signed
- * weights and stored indices of axis_stencil, in one block of 6 W doubles
- * and one of 6 W ints. The sums are the ones of gather and scatter above,
- * term by term and in the same order, so the stored path and the one-shot
- * path agree bitwise; what changes is that the weights are computed once
- * per position set, no thread computes them twice, and the hot loops are
- * written so that two rows go through the SIMD unit at once. */
+ * weights of axis_stencil, in one block of 6 W doubles, and the stored indices
+ * in their compact form: away from the walls and the periodic seam (most
+ * markers) the W indices of a slot are consecutive, base[slot], base[slot] +
+ * 1, ..., and only that first index is kept; a slot whose indices are not
+ * consecutive (a wrap, a reflection) is flagged and keeps its W indices in
+ * the side table idx. A marker is 6 W doubles and 8 ints (272 B for IB_5;
+ * 360 B with all indices stored), written by ibv_stencil_set and read by
+ * every interpolation and spreading.
+ *
+ * The sums are the ones of gather and scatter above, term by term and in the
+ * same order, so the stored path and the one-shot path agree bitwise; what
+ * changes is that the weights are computed once per position set (an axis's
+ * two staggerings together, ibv_kernel_weights2), no thread computes them
+ * twice, and the hot loops put two independent sums in the two lanes of an
+ * SSE2 register. */
 #include <stdlib.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -248,12 +257,15 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
 #define IBV_INLINE static inline
 #endif
 
+enum { IBV_ST_NB = 8, IBV_ST_MASK = 6 }; /* ints per marker in base; base[6]: the flagged slots */
+
 struct ibv_stencil {
   ibv_grid g;
   ibv_kernel k;
   size_t cap, nm;
   double *w;   /* cap x 6 x W signed weights */
-  int *idx;    /* cap x 6 x W stored indices */
+  int *base;   /* cap x 8: first stored index of each slot; [6] bit s: slot s not consecutive */
+  int *idx;    /* cap x 6 x W stored indices, written for the flagged slots only */
   int threads; /* OpenMP threads of the operators (ibv_stencil_set_threads) */
 };
 
@@ -273,6 +285,7 @@ void ibv_stencil_set_threads(ibv_stencil *st, int threads) { st->threads = threa
 void ibv_stencil_free(ibv_stencil *st) {
   if (!st) return;
   free(st->w);
+  free(st->base);
   free(st->idx);
   free(st);
 }
@@ -290,15 +303,47 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
 #else
   st->threads = 1;
 #endif
-  size_t per = 6 * (size_t)k->width * (capacity > 0 ? capacity : 1);
+  size_t cap = capacity > 0 ? capacity : 1, per = 6 * (size_t)k->width * cap;
   st->w = malloc(per * sizeof(double));
   st->idx = malloc(per * sizeof(int));
-  if (!st->w || !st->idx) {
+  st->base = malloc(IBV_ST_NB * cap * sizeof(int));
+  if (!st->w || !st->idx || !st->base) {
     ibv_stencil_free(st);
     return ibv_fail(err, IBV_ENOMEM, "stencil: out of memory for %zu markers", capacity);
   }
   *out = st;
   return IBV_OK;
+}
+
+/* The six slots of one marker at x: axis_stencil's weights and indices, the
+ * two staggerings of an axis from one ibv_kernel_weights2 call. */
+static void set_marker(const ibv_grid *g, const ibv_kernel *k, int W, const double *x, double *w, int *base, int *idx) {
+  int mask = 0;
+  for (int a = 0; a < 3; a++) {
+    const double q = (x[a] - g->lo[a]) / g->h;
+    double s[2] = {q - 0.5, q - 0.0}; /* cell-centred (nrm 0) and faces (nrm 1), as axis_stencil */
+    const int n = g->n[a], per = g->periodic[a];
+    if (per)
+      for (int nrm = 0; nrm < 2; nrm++) s[nrm] -= n * floor(s[nrm] / n);
+    int first[2];
+    ibv_kernel_weights2(k, s, first, w + 2 * a * W, w + (2 * a + 1) * W);
+    for (int nrm = 0; nrm < 2; nrm++) {
+      const int slot = 2 * a + nrm, lo = nrm && !per ? 1 : 0;
+      base[slot] = first[nrm];
+      if (first[nrm] >= lo && first[nrm] + W - 1 <= n - 1) continue; /* stored points, sign +1 */
+      double *ws = w + slot * W;
+      int *is = idx + slot * W, consecutive = 1;
+      for (int o = 0; o < W; o++) {
+        int sg;
+        is[o] = map_index(first[nrm] + o, n, per, nrm, &sg);
+        ws[o] = sg * ws[o];
+        consecutive &= is[o] == is[0] + o;
+      }
+      base[slot] = is[0];
+      if (!consecutive) mask |= 1 << slot;
+    }
+  }
+  base[IBV_ST_MASK] = mask;
 }
 
 int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
@@ -307,33 +352,38 @@ int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
   if (rc) return rc;
   const ibv_grid *g = &st->g;
   const ibv_kernel *k = &st->k;
-  const int W = k->width;
-  double *w = st->w;
-  int *idx = st->idx;
+  const size_t W = (size_t)k->width;
 #pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
   for (size_t m = 0; m < nm; m++)
-    for (int a = 0; a < 3; a++)
-      for (int nrm = 0; nrm < 2; nrm++) {
-        axis_st as;
-        axis_stencil(g, k, a, nrm, X[3 * m + a], &as);
-        size_t b = (6 * m + 2 * (size_t)a + (size_t)nrm) * (size_t)W;
-        for (int o = 0; o < W; o++) {
-          w[b + (size_t)o] = as.w[o];
-          idx[b + (size_t)o] = as.idx[o];
-        }
-      }
+    set_marker(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
   st->nm = nm;
   return IBV_OK;
 }
 
-/* gather() with the weights of slots sx, sy, sz: rows p and p+1 of a plane
- * go through the two lanes of one SSE2 register, each lane summing over x
- * in the order gather() does, so the result is bitwise gather()'s. */
-IBV_INLINE double gather_st(size_t n0, size_t n01, int W, const double *u, const double *wx, const int *ix,
+/* The W stored indices of one slot: consecutive from base, or the side table's. */
+IBV_INLINE void slot_indices(int W, const int *base, const int *idx, int slot, int *out) {
+  if (base[IBV_ST_MASK] >> slot & 1) {
+    for (int o = 0; o < W; o++) out[o] = idx[slot * W + o];
+  } else {
+    IBV_UNROLL
+    for (int o = 0; o < W; o++) out[o] = base[slot] + o;
+  }
+}
+
+/* gather() with the stored weights: for each pair of z planes q, q+1 the two
+ * planes' sums go through the two lanes of one SSE2 register (a lane sums
+ * over x for each row p, then over y, in gather()'s order), and the planes
+ * are added over z as gather() does, skipping a plane of weight 0; so the
+ * result is bitwise gather()'s. Where the x indices are consecutive (cx) the
+ * two rows' values are read two at a time and transposed into the lanes. */
+IBV_INLINE double gather_st(size_t n0, size_t n01, int W, const double *u, const double *wx, const int *ix, int cx,
                             const double *wy, const int *iy, const double *wz, const int *iz) {
   double sum = 0.0;
-  int cx = 1;
-  for (int o = 1; o < W; o++) cx &= ix[o] == ix[0] + o;
+#if defined(__SSE2__)
+  __m128d vwx[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int o = 0; o < W; o++) vwx[o] = _mm_set1_pd(wx[o]);
+#endif
   IBV_UNROLL
   for (int q = 0; q < W; q++) {
     if (wz[q] == 0.0) continue;
@@ -343,34 +393,40 @@ IBV_INLINE double gather_st(size_t n0, size_t n01, int W, const double *u, const
 #if defined(__SSE2__)
     IBV_UNROLL
     for (; p + 1 < W; p += 2) {
-      const double *r0 = plane + n0 * (size_t)iy[p], *r1 = plane + n0 * (size_t)iy[p + 1];
+      const double *ra = plane + n0 * (size_t)iy[p], *rb = plane + n0 * (size_t)iy[p + 1];
       __m128d s1 = _mm_setzero_pd();
-      if (cx) { /* consecutive x indices: fixed offsets from the first */
-        r0 += ix[0];
-        r1 += ix[0];
+      if (cx) {
+        ra += ix[0];
+        rb += ix[0];
+        int o = 0;
         IBV_UNROLL
-        for (int o = 0; o < W; o++) {
-          __m128d v = _mm_loadh_pd(_mm_load_sd(r0 + o), r1 + o);
-          s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_set1_pd(wx[o]), v));
+        for (; o + 1 < W; o += 2) { /* [ra[o], ra[o+1]], [rb[o], rb[o+1]] -> [ra[o], rb[o]], [ra[o+1], rb[o+1]] */
+          __m128d va = _mm_loadu_pd(ra + o), vb = _mm_loadu_pd(rb + o);
+          s1 = _mm_add_pd(s1, _mm_mul_pd(vwx[o], _mm_unpacklo_pd(va, vb)));
+          s1 = _mm_add_pd(s1, _mm_mul_pd(vwx[o + 1], _mm_unpackhi_pd(va, vb)));
         }
+        if (o < W) s1 = _mm_add_pd(s1, _mm_mul_pd(vwx[o], _mm_loadh_pd(_mm_load_sd(ra + o), rb + o)));
       } else {
         IBV_UNROLL
-        for (int o = 0; o < W; o++) {
-          __m128d v = _mm_loadh_pd(_mm_load_sd(r0 + ix[o]), r1 + ix[o]);
-          s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_set1_pd(wx[o]), v));
-        }
+        for (int o = 0; o < W; o++)
+          s1 = _mm_add_pd(s1, _mm_mul_pd(vwx[o], _mm_loadh_pd(_mm_load_sd(ra + ix[o]), rb + ix[o])));
       }
-      double lo = _mm_cvtsd_f64(s1), hi = _mm_cvtsd_f64(_mm_unpackhi_pd(s1, s1));
-      s2 += wy[p] * lo;
-      s2 += wy[p + 1] * hi;
+      s2 += wy[p] * _mm_cvtsd_f64(s1);
+      s2 += wy[p + 1] * _mm_cvtsd_f64(_mm_unpackhi_pd(s1, s1));
     }
 #endif
     IBV_UNROLL
     for (; p < W; p++) {
       const double *row = plane + n0 * (size_t)iy[p];
       double s1 = 0.0;
-      IBV_UNROLL
-      for (int o = 0; o < W; o++) s1 += wx[o] * row[ix[o]];
+      if (cx) {
+        row += ix[0];
+        IBV_UNROLL
+        for (int o = 0; o < W; o++) s1 += wx[o] * row[o];
+      } else {
+        IBV_UNROLL
+        for (int o = 0; o < W; o++) s1 += wx[o] * row[ix[o]];
+      }
       s2 += wy[p] * s1;
     }
     sum += wz[q] * s2;
@@ -378,13 +434,21 @@ IBV_INLINE double gather_st(size_t n0, size_t n01, int W, const double *u, const
   return sum;
 }
 
+/* Slots of component c: x, y, z each cell-centred except along c's own axis. */
+#define SLOT(c, a) (2 * (a) + ((c) == (a)))
+
 IBV_INLINE void interp_marker(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
                               const double *const u[3], size_t m, double *U) {
   const double *w = st->w + 6 * (size_t)W * m;
-  const int *ix = st->idx + 6 * (size_t)W * m;
+  const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
   for (int c = 0; c < 3; c++) {
-    size_t bx = (size_t)(0 + (c == 0)) * W, by = (size_t)(2 + (c == 1)) * W, bz = (size_t)(4 + (c == 2)) * W;
-    U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + bx, ix + bx, w + by, ix + by, w + bz, ix + bz);
+    int ix[IBV_KERNEL_MAXW], iy[IBV_KERNEL_MAXW], iz[IBV_KERNEL_MAXW];
+    const int sx = SLOT(c, 0), sy = SLOT(c, 1), sz = SLOT(c, 2);
+    slot_indices(W, base, idx, sx, ix);
+    slot_indices(W, base, idx, sy, iy);
+    slot_indices(W, base, idx, sz, iz);
+    int cx = !(base[IBV_ST_MASK] >> sx & 1);
+    U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + sx * W, ix, cx, w + sy * W, iy, w + sz * W, iz);
   }
 }
 
@@ -403,21 +467,20 @@ void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double 
       case 5: interp_marker(st, 5, n0, n01, u, m, U); break;
       case 4: interp_marker(st, 4, n0, n01, u, m, U); break;
       case 6: interp_marker(st, 6, n0, n01, u, m, U); break;
-      default: interp_marker(st, W, n0, n01, u, m, U); break;
+      default: interp_marker(st, 3, n0, n01, u, m, U); break; /* widths are 3 .. 6 (kernel.h) */
     }
   }
 }
 
-/* scatter() with stored weights; where the x indices are consecutive (a
- * marker away from the x walls) two neighbouring points are updated by one
- * SSE2 operation. Every point still receives one addition per marker, so the
- * sums are bitwise scatter()'s. */
+/* scatter() with stored weights, in scatter()'s loop order (y rows, z planes,
+ * x); where the x indices are consecutive two neighbouring points are updated
+ * by one SSE2 operation. Every point receives the same additions in the same
+ * order as in scatter(), so the sums are bitwise scatter()'s. */
 IBV_INLINE void scatter_st(size_t n0, size_t n01, int W, double *f, double val, const double *swx, const int *ix,
-                           const double *wy, const int *iy, const double *wz, const int *iz, int jlo, int jhi) {
+                           int cx, const double *wy, const int *iy, const double *wz, const int *iz, int jlo, int jhi) {
   double wx[IBV_KERNEL_MAXW];
+  IBV_UNROLL
   for (int o = 0; o < W; o++) wx[o] = swx[o] * val;
-  int contig = 1;
-  for (int o = 1; o < W; o++) contig &= ix[o] == ix[0] + o;
   IBV_UNROLL
   for (int p = 0; p < W; p++) {
     if (wy[p] == 0.0 || iy[p] < jlo || iy[p] >= jhi) continue;
@@ -427,32 +490,48 @@ IBV_INLINE void scatter_st(size_t n0, size_t n01, int W, double *f, double val, 
       double wyz = wy[p] * wz[q];
       if (wyz == 0.0) continue;
       double *row = line + n01 * (size_t)iz[q];
-      int o = 0;
-#if defined(__SSE2__)
-      if (contig) {
+      if (cx) {
         double *r = row + ix[0];
+        int o = 0;
+#if defined(__SSE2__)
         __m128d vw = _mm_set1_pd(wyz);
         IBV_UNROLL
         for (; o + 1 < W; o += 2) {
           __m128d t = _mm_mul_pd(_mm_loadu_pd(wx + o), vw);
           _mm_storeu_pd(r + o, _mm_add_pd(_mm_loadu_pd(r + o), t));
         }
-      }
 #endif
-      IBV_UNROLL
-      for (; o < W; o++) row[ix[o]] += wx[o] * wyz;
+        IBV_UNROLL
+        for (; o < W; o++) r[o] += wx[o] * wyz;
+      } else {
+        IBV_UNROLL
+        for (int o = 0; o < W; o++) row[ix[o]] += wx[o] * wyz;
+      }
     }
   }
+}
+
+/* No y row of the stencil among this thread's rows [jlo, jhi). */
+IBV_INLINE int rows_miss(int W, const int *iy, int jlo, int jhi) {
+  for (int p = 0; p < W; p++)
+    if (iy[p] >= jlo && iy[p] < jhi) return 0;
+  return 1;
 }
 
 IBV_INLINE void spread_marker(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3], const double *F,
                               double inv_h3, const int jlo[3], const int jhi[3], size_t m, double *const f[3]) {
   const double *w = st->w + 6 * (size_t)W * m;
-  const int *ix = st->idx + 6 * (size_t)W * m;
+  const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
   for (int c = 0; c < 3; c++) {
-    size_t bx = (size_t)(0 + (c == 0)) * W, by = (size_t)(2 + (c == 1)) * W, bz = (size_t)(4 + (c == 2)) * W;
-    scatter_st(n0[c], n01[c], W, f[c], F[3 * m + (size_t)c] * inv_h3, w + bx, ix + bx, w + by, ix + by, w + bz, ix + bz,
-               jlo[c], jhi[c]);
+    int ix[IBV_KERNEL_MAXW], iy[IBV_KERNEL_MAXW], iz[IBV_KERNEL_MAXW];
+    const int sx = SLOT(c, 0), sy = SLOT(c, 1), sz = SLOT(c, 2);
+    slot_indices(W, base, idx, sy, iy);
+    if (rows_miss(W, iy, jlo[c], jhi[c])) continue;
+    slot_indices(W, base, idx, sx, ix);
+    slot_indices(W, base, idx, sz, iz);
+    int cx = !(base[IBV_ST_MASK] >> sx & 1);
+    scatter_st(n0[c], n01[c], W, f[c], F[3 * m + (size_t)c] * inv_h3, w + sx * W, ix, cx, w + sy * W, iy, w + sz * W,
+               iz, jlo[c], jhi[c]);
   }
 }
 
@@ -485,7 +564,7 @@ void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[
         case 5: spread_marker(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
         case 4: spread_marker(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
         case 6: spread_marker(st, 6, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
-        default: spread_marker(st, W, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+        default: spread_marker(st, 3, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
       }
     }
   }
