@@ -19,6 +19,10 @@
 
 #include <math.h>
 #include <string.h>
+#if defined(__SSE4_1__) && defined(__GNUC__)
+#include <smmintrin.h> /* the two-lane IB_5 of ibv_kernel_weights2 (floor per lane: SSE4.1) */
+#define IBV_KERNEL_PAIR 1
+#endif
 
 static const char *const kernel_names[IBV_KERNEL_COUNT] = {"IB_3",      "IB_4",      "IB_5",      "IB_6",
                                                            "BSPLINE_3", "BSPLINE_4", "BSPLINE_5", "BSPLINE_6"};
@@ -236,9 +240,7 @@ void ibv_kernel_weights(const ibv_kernel *k, double s, int *first, double *w) {
  * stay scalar and fold as they do above). IEEE addition, multiplication,
  * division, square root and floor are exact per lane, so each lane is bitwise
  * the scalar result; test_kernel checks it over many shifts. */
-#if defined(__SSE4_1__) && defined(__GNUC__)
-#include <smmintrin.h>
-#define IBV_KERNEL_PAIR 1
+#ifdef IBV_KERNEL_PAIR
 /* sqrt0 per lane: max(x, 0) is 0 for x <= 0 and for NaN (as sqrt0), and no lane takes
  * the root of a negative number. */
 static __m128d sqrt0_pair(__m128d x) { return _mm_sqrt_pd(_mm_max_pd(x, _mm_setzero_pd())); }

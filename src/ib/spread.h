@@ -58,8 +58,10 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
  * marker positions, computed once and used by any number of interpolations
  * and spreadings at those positions (the midpoint step spreads and
  * interpolates at X^{n+1/2}). Allocated once for up to `capacity` markers;
- * ibv_stencil_set allocates nothing. Memory: 6 w (8 + 4) bytes per marker
- * (w the kernel width; 360 B for IB_5).
+ * ibv_stencil_set allocates nothing. Memory: 6 w (8 + 4) + 32 bytes per
+ * marker (w the kernel width; 392 B for IB_5), of which a sweep reads 6 w 8
+ * + 32 (272 B): a slot whose w indices are consecutive keeps only the first
+ * (spread.c).
  *
  * The results are bitwise those of ibv_interp_velocity and ibv_spread_force
  * at the same positions (the same weights, the same order of every sum:
