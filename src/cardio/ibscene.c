@@ -1,92 +1,16 @@
 /* ibscene.c -- reading and checking general IB scene files with libconfig (see ibscene.h). */
 #include "cardio/ibscene.h"
 
-#include <errno.h>
-#include <libconfig.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "cardio/sceneconf.h"
 #include "fluid/fluid.h"
 #include "ib/kernel.h"
 
-enum { K_NUM, K_INT, K_STR, K_PATH, K_RAW };
-
-typedef struct key {
-  const char *name;
-  int type;
-  void *dst; /* double, int, char[32], char[512], or config_setting_t * (K_RAW) */
-} key;
-
-static int read_keys(config_setting_t *group, const char *gname, const key *keys, size_t nkeys, const char *src,
-                     ibv_err *err) {
-  int n = config_setting_length(group);
-  for (int i = 0; i < n; i++) {
-    config_setting_t *s = config_setting_get_elem(group, (unsigned)i);
-    const char *name = config_setting_name(s);
-    int line = config_setting_source_line(s);
-    const key *k = NULL;
-    for (size_t q = 0; q < nkeys; q++)
-      if (name && strcmp(name, keys[q].name) == 0) k = &keys[q];
-    if (!k) {
-      char known[512] = "";
-      for (size_t q = 0; q < nkeys; q++) {
-        strncat(known, keys[q].name, sizeof known - strlen(known) - 3);
-        if (q + 1 < nkeys) strncat(known, ", ", sizeof known - strlen(known) - 1);
-      }
-      return ibv_fail(err, IBV_EINPUT, "%s:%d: unknown key '%s' in %s (expected one of: %s)", src, line,
-                      name ? name : "?", gname, known);
-    }
-    int type = config_setting_type(s);
-    switch (k->type) {
-      case K_RAW: *(config_setting_t **)k->dst = s; break;
-      case K_STR:
-      case K_PATH: {
-        if (type != CONFIG_TYPE_STRING)
-          return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects a string", src, line, name);
-        const char *str = config_setting_get_string(s);
-        if (strlen(str) >= (k->type == K_STR ? 32u : 512u))
-          return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s': string too long", src, line, name);
-        strcpy((char *)k->dst, str);
-        break;
-      }
-      case K_INT:
-        if (type != CONFIG_TYPE_INT)
-          return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects an integer", src, line, name);
-        *(int *)k->dst = config_setting_get_int(s);
-        break;
-      default:
-        if (type == CONFIG_TYPE_INT)
-          *(double *)k->dst = config_setting_get_int(s);
-        else if (type == CONFIG_TYPE_FLOAT)
-          *(double *)k->dst = config_setting_get_float(s);
-        else
-          return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects a number", src, line, name);
-    }
-  }
-  return IBV_OK;
-}
-
-/* A vector of `len` numbers (an array or list); the rest of v is left as it is. */
-static int read_vec(config_setting_t *s, int len, double *v, const char *src, ibv_err *err) {
-  int line = config_setting_source_line(s);
-  const char *name = config_setting_name(s);
-  int t = config_setting_type(s);
-  if ((t != CONFIG_TYPE_ARRAY && t != CONFIG_TYPE_LIST) || config_setting_length(s) != len)
-    return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects %d numbers [a, b%s]", src, line, name, len,
-                    len == 3 ? ", c" : "");
-  for (int i = 0; i < len; i++) {
-    config_setting_t *e = config_setting_get_elem(s, (unsigned)i);
-    int et = config_setting_type(e);
-    if (et == CONFIG_TYPE_INT)
-      v[i] = config_setting_get_int(e);
-    else if (et == CONFIG_TYPE_FLOAT)
-      v[i] = config_setting_get_float(e);
-    else
-      return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects numbers", src, line, name);
-  }
-  return IBV_OK;
-}
+/* The key types of sceneconf.h, shortened for the tables below. */
+enum { K_NUM = IBV_CONF_NUM, K_INT = IBV_CONF_INT, K_STR = IBV_CONF_STR, K_PATH = IBV_CONF_PATH, K_RAW = IBV_CONF_RAW };
 
 static int axis_from_name(const char *s) {
   if (!strcmp(s, "x")) return 0;
@@ -97,8 +21,9 @@ static int axis_from_name(const char *s) {
 
 static int read_box(ibv_ibscene *sc, config_setting_t *g, const char *src, ibv_err *err) {
   config_setting_t *cells = NULL, *size = NULL, *lo = NULL, *bnd = NULL;
-  const key keys[] = {{"cells", K_RAW, &cells}, {"size", K_RAW, &size}, {"lo", K_RAW, &lo}, {"boundary", K_RAW, &bnd}};
-  int rc = read_keys(g, "group 'box'", keys, sizeof keys / sizeof keys[0], src, err);
+  const ibv_conf_key keys[] = {
+      {"cells", K_RAW, &cells}, {"size", K_RAW, &size}, {"lo", K_RAW, &lo}, {"boundary", K_RAW, &bnd}};
+  int rc = ibv_conf_keys(g, "group 'box'", keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
   int line = config_setting_source_line(g);
   if (!cells || !size) return ibv_fail(err, IBV_EINPUT, "%s:%d: box: 'cells' and 'size' are required", src, line);
@@ -113,8 +38,8 @@ static int read_box(ibv_ibscene *sc, config_setting_t *g, const char *src, ibv_e
       return ibv_fail(err, IBV_EINPUT, "%s:%d: box: cells expects integers >= 1", src, cl);
     sc->cells[a] = config_setting_get_int(e);
   }
-  if ((rc = read_vec(size, dim, sc->size, src, err))) return rc;
-  if (lo && (rc = read_vec(lo, dim, sc->lo, src, err))) return rc;
+  if ((rc = ibv_conf_vec(size, dim, sc->size, src, err))) return rc;
+  if (lo && (rc = ibv_conf_vec(lo, dim, sc->lo, src, err))) return rc;
   double h = sc->size[0] / sc->cells[0];
   for (int a = 0; a < dim; a++) {
     if (!(sc->size[a] > 0))
@@ -153,9 +78,9 @@ static int read_box(ibv_ibscene *sc, config_setting_t *g, const char *src, ibv_e
 
 static int read_fluid(ibv_ibscene *sc, config_setting_t *g, const char *src, ibv_err *err) {
   char conv[32] = "upwind3";
-  const key keys[] = {
+  const ibv_conf_key keys[] = {
       {"rho", K_NUM, &sc->rho}, {"mu", K_NUM, &sc->mu}, {"convection", K_STR, conv}, {"threads", K_INT, &sc->threads}};
-  int rc = read_keys(g, "group 'fluid'", keys, sizeof keys / sizeof keys[0], src, err);
+  int rc = ibv_conf_keys(g, "group 'fluid'", keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
   int line = config_setting_source_line(g);
   if (!strcmp(conv, "upwind3"))
@@ -183,7 +108,7 @@ static int read_shape(ibv_ibscene *sc, config_setting_t *g, ibv_ibshape *p, cons
   p->layer_spacing = 0.5;
   p->level = 3;
   p->line = config_setting_source_line(g);
-  const key keys[] = {
+  const ibv_conf_key keys[] = {
       {"shape", K_STR, kind},
       {"centre", K_RAW, &centre},
       {"a", K_NUM, &p->a},
@@ -205,12 +130,12 @@ static int read_shape(ibv_ibscene *sc, config_setting_t *g, ibv_ibshape *p, cons
       {"level", K_INT, &p->level},
       {"path", K_PATH, p->path},
   };
-  int rc = read_keys(g, "a structure entry", keys, sizeof keys / sizeof keys[0], src, err);
+  int rc = ibv_conf_keys(g, "a structure entry", keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
   int line = p->line, d = sc->dim;
-  if (centre && (rc = read_vec(centre, d, p->centre, src, err))) return rc;
-  if (from && (rc = read_vec(from, d, p->from, src, err))) return rc;
-  if (to && (rc = read_vec(to, d, p->to, src, err))) return rc;
+  if (centre && (rc = ibv_conf_vec(centre, d, p->centre, src, err))) return rc;
+  if (from && (rc = ibv_conf_vec(from, d, p->from, src, err))) return rc;
+  if (to && (rc = ibv_conf_vec(to, d, p->to, src, err))) return rc;
   if (d == 2) p->centre[2] = p->from[2] = p->to[2] = sc->lo[2] + 0.5 * sc->h;
   if (p->n < 0 || !(p->spacing > 0) || p->tension < 0 || p->modulus < 0 || p->stiffness < 0 || p->bend < 0 ||
       p->target_stiffness < 0)
@@ -275,11 +200,12 @@ static int read_structure(ibv_ibscene *sc, config_setting_t *l, const char *src,
 static int read_drive(ibv_ibscene *sc, config_setting_t *g, const char *src, ibv_err *err) {
   config_setting_t *body = NULL;
   char axis[32] = "";
-  const key keys[] = {{"body_force", K_RAW, &body}, {"pressure_jump", K_NUM, &sc->pjump}, {"axis", K_STR, axis}};
-  int rc = read_keys(g, "group 'drive'", keys, sizeof keys / sizeof keys[0], src, err);
+  const ibv_conf_key keys[] = {
+      {"body_force", K_RAW, &body}, {"pressure_jump", K_NUM, &sc->pjump}, {"axis", K_STR, axis}};
+  int rc = ibv_conf_keys(g, "group 'drive'", keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
   int line = config_setting_source_line(g);
-  if (body && (rc = read_vec(body, sc->dim, sc->body, src, err))) return rc;
+  if (body && (rc = ibv_conf_vec(body, sc->dim, sc->body, src, err))) return rc;
   if (sc->pjump != 0) {
     if (body) return ibv_fail(err, IBV_EINPUT, "%s:%d: drive: body_force or pressure_jump, not both", src, line);
     sc->pjump_axis = axis_from_name(axis);
@@ -294,13 +220,13 @@ static int read_drive(ibv_ibscene *sc, config_setting_t *g, const char *src, ibv
 static int read_output(ibv_ibscene *sc, config_setting_t *g, const char *src, ibv_err *err) {
   config_setting_t *trace = NULL;
   char profile[32] = "", flux[32] = "";
-  const key keys[] = {{"prefix", K_PATH, sc->prefix},
-                      {"trace", K_RAW, &trace},
-                      {"trace_every", K_INT, &sc->trace_every},
-                      {"markers_interval", K_NUM, &sc->markers_interval},
-                      {"profile", K_STR, profile},
-                      {"flux_axis", K_STR, flux}};
-  int rc = read_keys(g, "group 'output'", keys, sizeof keys / sizeof keys[0], src, err);
+  const ibv_conf_key keys[] = {{"prefix", K_PATH, sc->prefix},
+                               {"trace", K_RAW, &trace},
+                               {"trace_every", K_INT, &sc->trace_every},
+                               {"markers_interval", K_NUM, &sc->markers_interval},
+                               {"profile", K_STR, profile},
+                               {"flux_axis", K_STR, flux}};
+  int rc = ibv_conf_keys(g, "group 'output'", keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
   int line = config_setting_source_line(g);
   if (sc->trace_every < 1 || !(sc->markers_interval >= 0))
@@ -333,14 +259,12 @@ static int read_output(ibv_ibscene *sc, config_setting_t *g, const char *src, ib
 
 static int read_config(ibv_ibscene *sc, config_t *cfg, const char *src, ibv_err *err) {
   config_setting_t *root = config_root_setting(cfg);
-  config_setting_t *v = config_setting_get_member(root, "version");
-  if (!v) return ibv_fail(err, IBV_EINPUT, "%s:1: missing 'version = 1;'", src);
-  if (config_setting_type(v) != CONFIG_TYPE_INT || config_setting_get_int(v) != 1)
-    return ibv_fail(err, IBV_EINPUT, "%s:%d: version: expected the integer 1", src, config_setting_source_line(v));
+  int rc = ibv_conf_version(root, src, "", err);
+  if (rc) return rc;
   config_setting_t *box = config_setting_get_member(root, "box");
   if (!box || config_setting_type(box) != CONFIG_TYPE_GROUP)
     return ibv_fail(err, IBV_EINPUT, "%s:1: missing group 'box = { cells = [...]; size = [...]; };'", src);
-  int rc = read_box(sc, box, src, err); /* first: the dimension shapes the other groups */
+  rc = read_box(sc, box, src, err); /* first: the dimension shapes the other groups */
   if (rc) return rc;
   int n = config_setting_length(root);
   for (int i = 0; i < n; i++) {
@@ -357,11 +281,11 @@ static int read_config(ibv_ibscene *sc, config_t *cfg, const char *src, ibv_err 
     if (!strcmp(name, "fluid"))
       rc = read_fluid(sc, s, src, err);
     else if (!strcmp(name, "time")) {
-      const key keys[] = {{"dt", K_NUM, &sc->dt}, {"t_end", K_NUM, &sc->t_end}};
-      rc = read_keys(s, "group 'time'", keys, 2, src, err);
+      const ibv_conf_key keys[] = {{"dt", K_NUM, &sc->dt}, {"t_end", K_NUM, &sc->t_end}};
+      rc = ibv_conf_keys(s, "group 'time'", keys, 2, src, err);
     } else if (!strcmp(name, "ib")) {
-      const key keys[] = {{"kernel", K_STR, sc->kernel}};
-      rc = read_keys(s, "group 'ib'", keys, 1, src, err);
+      const ibv_conf_key keys[] = {{"kernel", K_STR, sc->kernel}};
+      rc = ibv_conf_keys(s, "group 'ib'", keys, 1, src, err);
     } else if (!strcmp(name, "drive"))
       rc = read_drive(sc, s, src, err);
     else if (!strcmp(name, "output"))
@@ -413,31 +337,18 @@ static void defaults(ibv_ibscene *sc, const char *name) {
   sc->stiffness_factor = 1;
 }
 
-int ibv_ibscene_read_string(ibv_ibscene *sc, const char *text, const char *name, ibv_err *err) {
+static int read_scene(ibv_ibscene *sc, const char *text, const char *name, ibv_err *err) {
   defaults(sc, name);
   config_t cfg;
   config_init(&cfg);
-  int rc;
-  if (config_read_string(&cfg, text) != CONFIG_TRUE)
-    rc = ibv_fail(err, IBV_EINPUT, "%s:%d: %s", name, config_error_line(&cfg), config_error_text(&cfg));
-  else
-    rc = read_config(sc, &cfg, name, err);
+  int rc = ibv_conf_parse(&cfg, text, name, err);
+  if (!rc) rc = read_config(sc, &cfg, name, err);
   config_destroy(&cfg);
   return rc;
 }
 
-int ibv_ibscene_read_file(ibv_ibscene *sc, const char *path, ibv_err *err) {
-  defaults(sc, path);
-  FILE *f = fopen(path, "r");
-  if (!f) return ibv_fail(err, IBV_EINPUT, "%s: cannot open scene file: %s", path, strerror(errno));
-  config_t cfg;
-  config_init(&cfg);
-  int rc;
-  if (config_read(&cfg, f) != CONFIG_TRUE)
-    rc = ibv_fail(err, IBV_EINPUT, "%s:%d: %s", path, config_error_line(&cfg), config_error_text(&cfg));
-  else
-    rc = read_config(sc, &cfg, path, err);
-  config_destroy(&cfg);
-  fclose(f);
-  return rc;
+int ibv_ibscene_read_string(ibv_ibscene *sc, const char *text, const char *name, ibv_err *err) {
+  return read_scene(sc, text, name, err);
 }
+
+int ibv_ibscene_read_file(ibv_ibscene *sc, const char *path, ibv_err *err) { return read_scene(sc, NULL, path, err); }

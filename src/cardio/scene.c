@@ -1,10 +1,9 @@
 /* scene.c -- reading and checking scene files with libconfig (see scene.h). */
 #include "cardio/scene.h"
 
+#include "cardio/sceneconf.h"
 #include "valve/variants.h"
 
-#include <errno.h>
-#include <libconfig.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -25,53 +24,13 @@ static const char default_scene[] =
 
 const char *ibv_scene_default_text(void) { return default_scene; }
 
-/* One key of a group: its name, and where its value goes. */
-typedef struct key {
-  const char *name;
-  int is_int; /* 0 number, 1 integer, 2 string (dst is char[32]), 3 path (char[512]) */
-  void *dst;
-} key;
+/* The key types of sceneconf.h, shortened for the tables below. */
+enum { NUM = IBV_CONF_NUM, INT = IBV_CONF_INT, STR = IBV_CONF_STR, PATH = IBV_CONF_PATH };
 
-static int read_group(config_setting_t *group, const key *keys, size_t nkeys, const char *src, ibv_err *err) {
-  int n = config_setting_length(group);
-  for (int i = 0; i < n; i++) {
-    config_setting_t *s = config_setting_get_elem(group, (unsigned)i);
-    const char *name = config_setting_name(s);
-    int line = config_setting_source_line(s);
-    const key *k = NULL;
-    for (size_t q = 0; q < nkeys; q++)
-      if (name && strcmp(name, keys[q].name) == 0) k = &keys[q];
-    if (!k) {
-      char known[512] = "";
-      for (size_t q = 0; q < nkeys; q++) {
-        strncat(known, keys[q].name, sizeof known - strlen(known) - 3);
-        if (q + 1 < nkeys) strncat(known, ", ", sizeof known - strlen(known) - 1);
-      }
-      return ibv_fail(err, IBV_EINPUT, "%s:%d: unknown key '%s' in group '%s' (expected one of: %s)", src, line,
-                      name ? name : "?", config_setting_name(group), known);
-    }
-    int type = config_setting_type(s);
-    if (k->is_int >= 2) {
-      if (type != CONFIG_TYPE_STRING)
-        return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects a string", src, line, name);
-      const char *str = config_setting_get_string(s);
-      size_t cap = k->is_int == 2 ? 32 : 512;
-      if (strlen(str) >= cap) return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s': string too long", src, line, name);
-      strcpy((char *)k->dst, str);
-    } else if (k->is_int) {
-      if (type != CONFIG_TYPE_INT)
-        return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects an integer", src, line, name);
-      *(int *)k->dst = config_setting_get_int(s);
-    } else {
-      if (type == CONFIG_TYPE_INT)
-        *(double *)k->dst = config_setting_get_int(s);
-      else if (type == CONFIG_TYPE_FLOAT)
-        *(double *)k->dst = config_setting_get_float(s);
-      else
-        return ibv_fail(err, IBV_EINPUT, "%s:%d: key '%s' expects a number", src, line, name);
-    }
-  }
-  return IBV_OK;
+static int read_group(config_setting_t *group, const ibv_conf_key *keys, size_t nkeys, const char *src, ibv_err *err) {
+  char where[64];
+  snprintf(where, sizeof where, "group '%s'", config_setting_name(group));
+  return ibv_conf_keys(group, where, keys, nkeys, src, err);
 }
 
 /* A variant named in the group is applied before the other keys are read. */
@@ -93,30 +52,30 @@ static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_
   ibv_constitutive_params *lp = &sc->constitutive;
   int rc0 = apply_variants(sc, g, src, err);
   if (rc0) return rc0;
-  const key keys[] = {
-      {"N", 1, &p->N},
-      {"radius", 0, &p->radius},
-      {"h1_factor", 0, &p->h1_factor},
-      {"tip_factor", 0, &p->tip_factor},
-      {"pressure_mmHg", 0, &p->pressure_mmHg},
-      {"tension_ratio", 0, &p->tension_ratio},
-      {"alpha_factor", 0, &p->alpha_factor},
-      {"beta_factor", 0, &p->beta_factor},
-      {"a_annulus", 0, &p->a_annulus},
-      {"a_free_edge", 0, &p->a_free_edge},
-      {"b", 0, &p->b},
-      {"tol", 0, &p->tol},
-      {"extra_iterations", 1, &p->extra_iterations},
-      {"geometry", 2, sc->geometry},
-      {"law", 2, sc->law_variant},
-      {"strain_circ", 0, &lp->strain_circ},
-      {"strain_radial", 0, &lp->strain_radial},
-      {"lambda_circ", 0, &lp->lambda_circ},
-      {"lambda_radial", 0, &lp->lambda_radial},
-      {"linear_law", 1, &lp->linear},
-      {"thickness", 0, &lp->thickness},
-      {"tune_free_edge", 0, &sc->tune_free_edge},
-      {"tune_height", 0, &sc->tune_height},
+  const ibv_conf_key keys[] = {
+      {"N", INT, &p->N},
+      {"radius", NUM, &p->radius},
+      {"h1_factor", NUM, &p->h1_factor},
+      {"tip_factor", NUM, &p->tip_factor},
+      {"pressure_mmHg", NUM, &p->pressure_mmHg},
+      {"tension_ratio", NUM, &p->tension_ratio},
+      {"alpha_factor", NUM, &p->alpha_factor},
+      {"beta_factor", NUM, &p->beta_factor},
+      {"a_annulus", NUM, &p->a_annulus},
+      {"a_free_edge", NUM, &p->a_free_edge},
+      {"b", NUM, &p->b},
+      {"tol", NUM, &p->tol},
+      {"extra_iterations", INT, &p->extra_iterations},
+      {"geometry", STR, sc->geometry},
+      {"law", STR, sc->law_variant},
+      {"strain_circ", NUM, &lp->strain_circ},
+      {"strain_radial", NUM, &lp->strain_radial},
+      {"lambda_circ", NUM, &lp->lambda_circ},
+      {"lambda_radial", NUM, &lp->lambda_radial},
+      {"linear_law", INT, &lp->linear},
+      {"thickness", NUM, &lp->thickness},
+      {"tune_free_edge", NUM, &sc->tune_free_edge},
+      {"tune_height", NUM, &sc->tune_height},
   };
   int rc = read_group(g, keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
@@ -134,19 +93,19 @@ static int read_design(ibv_scene *sc, config_setting_t *g, const char *src, ibv_
 
 static int read_fsi(ibv_scene *sc, config_setting_t *g, const char *src, ibv_err *err) {
   ibv_fsi_params *p = &sc->fsi;
-  const key keys[] = {
-      {"structure", 3, sc->fsi_structure},
-      {"nx", 1, &p->nx},
-      {"z_lo", 0, &p->z_lo},
-      {"dt", 0, &p->dt},
-      {"t_end", 0, &sc->fsi_t_end},
-      {"load", 2, sc->fsi_load},
-      {"kernel", 2, p->kernel},
-      {"straightener", 1, &p->straightener},
-      {"threads", 1, &p->threads},
-      {"output", 3, sc->fsi_output},
-      {"output_interval", 0, &sc->fsi_output_interval},
-      {"checkpoint_interval", 0, &sc->fsi_checkpoint_interval},
+  const ibv_conf_key keys[] = {
+      {"structure", PATH, sc->fsi_structure},
+      {"nx", INT, &p->nx},
+      {"z_lo", NUM, &p->z_lo},
+      {"dt", NUM, &p->dt},
+      {"t_end", NUM, &sc->fsi_t_end},
+      {"load", STR, sc->fsi_load},
+      {"kernel", STR, p->kernel},
+      {"straightener", INT, &p->straightener},
+      {"threads", INT, &p->threads},
+      {"output", PATH, sc->fsi_output},
+      {"output_interval", NUM, &sc->fsi_output_interval},
+      {"checkpoint_interval", NUM, &sc->fsi_checkpoint_interval},
   };
   int rc = read_group(g, keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
@@ -173,11 +132,8 @@ int ibv_scene_fsi_check(const ibv_scene *sc, ibv_err *err) {
 
 static int read_config(ibv_scene *sc, config_t *cfg, const char *src, ibv_err *err) {
   config_setting_t *root = config_root_setting(cfg);
-  config_setting_t *v = config_setting_get_member(root, "version");
-  if (!v) return ibv_fail(err, IBV_EINPUT, "%s:1: missing 'version = 1;'", src);
-  if (config_setting_type(v) != CONFIG_TYPE_INT || config_setting_get_int(v) != 1)
-    return ibv_fail(err, IBV_EINPUT, "%s:%d: version: expected the integer 1 (the only scene version)", src,
-                    config_setting_source_line(v));
+  int rc0 = ibv_conf_version(root, src, " (the only scene version)", err);
+  if (rc0) return rc0;
   sc->version = 1;
   int n = config_setting_length(root);
   for (int i = 0; i < n; i++) {
@@ -220,31 +176,18 @@ static void scene_defaults(ibv_scene *sc, const char *name) {
   snprintf(sc->source, sizeof sc->source, "%s", name);
 }
 
-int ibv_scene_read_string(ibv_scene *sc, const char *text, const char *name, ibv_err *err) {
+static int read_scene(ibv_scene *sc, const char *text, const char *name, ibv_err *err) {
   scene_defaults(sc, name);
   config_t cfg;
   config_init(&cfg);
-  int rc = IBV_OK;
-  if (config_read_string(&cfg, text) != CONFIG_TRUE)
-    rc = ibv_fail(err, IBV_EINPUT, "%s:%d: %s", name, config_error_line(&cfg), config_error_text(&cfg));
-  else
-    rc = read_config(sc, &cfg, name, err);
+  int rc = ibv_conf_parse(&cfg, text, name, err);
+  if (!rc) rc = read_config(sc, &cfg, name, err);
   config_destroy(&cfg);
   return rc;
 }
 
-int ibv_scene_read_file(ibv_scene *sc, const char *path, ibv_err *err) {
-  scene_defaults(sc, path);
-  FILE *f = fopen(path, "r");
-  if (!f) return ibv_fail(err, IBV_EINPUT, "%s: cannot open scene file: %s", path, strerror(errno));
-  config_t cfg;
-  config_init(&cfg);
-  int rc = IBV_OK;
-  if (config_read(&cfg, f) != CONFIG_TRUE)
-    rc = ibv_fail(err, IBV_EINPUT, "%s:%d: %s", path, config_error_line(&cfg), config_error_text(&cfg));
-  else
-    rc = read_config(sc, &cfg, path, err);
-  config_destroy(&cfg);
-  fclose(f);
-  return rc;
+int ibv_scene_read_string(ibv_scene *sc, const char *text, const char *name, ibv_err *err) {
+  return read_scene(sc, text, name, err);
 }
+
+int ibv_scene_read_file(ibv_scene *sc, const char *path, ibv_err *err) { return read_scene(sc, NULL, path, err); }
