@@ -257,8 +257,7 @@ static int read_output(ibv_ibscene *sc, config_setting_t *g, const char *src, ib
   return IBV_OK;
 }
 
-static int read_config(ibv_ibscene *sc, config_t *cfg, const char *src, ibv_err *err) {
-  config_setting_t *root = config_root_setting(cfg);
+static int read_config(ibv_ibscene *sc, config_setting_t *root, const char *src, ibv_err *err) {
   int rc = ibv_conf_version(root, src, "", err);
   if (rc) return rc;
   config_setting_t *box = config_setting_get_member(root, "box");
@@ -337,14 +336,13 @@ static void defaults(ibv_ibscene *sc, const char *name) {
   sc->stiffness_factor = 1;
 }
 
+static int read_root(void *ctx, config_setting_t *root, const char *src, ibv_err *err) {
+  return read_config(ctx, root, src, err);
+}
+
 static int read_scene(ibv_ibscene *sc, const char *text, const char *name, ibv_err *err) {
   defaults(sc, name);
-  config_t cfg;
-  config_init(&cfg);
-  int rc = ibv_conf_parse(&cfg, text, name, err);
-  if (!rc) rc = read_config(sc, &cfg, name, err);
-  config_destroy(&cfg);
-  return rc;
+  return ibv_conf_read(text, name, read_root, sc, err);
 }
 
 int ibv_ibscene_read_string(ibv_ibscene *sc, const char *text, const char *name, ibv_err *err) {

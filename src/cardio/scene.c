@@ -130,8 +130,7 @@ int ibv_scene_fsi_check(const ibv_scene *sc, ibv_err *err) {
   return IBV_OK;
 }
 
-static int read_config(ibv_scene *sc, config_t *cfg, const char *src, ibv_err *err) {
-  config_setting_t *root = config_root_setting(cfg);
+static int read_config(ibv_scene *sc, config_setting_t *root, const char *src, ibv_err *err) {
   int rc0 = ibv_conf_version(root, src, " (the only scene version)", err);
   if (rc0) return rc0;
   sc->version = 1;
@@ -176,14 +175,13 @@ static void scene_defaults(ibv_scene *sc, const char *name) {
   snprintf(sc->source, sizeof sc->source, "%s", name);
 }
 
+static int read_root(void *ctx, config_setting_t *root, const char *src, ibv_err *err) {
+  return read_config(ctx, root, src, err);
+}
+
 static int read_scene(ibv_scene *sc, const char *text, const char *name, ibv_err *err) {
   scene_defaults(sc, name);
-  config_t cfg;
-  config_init(&cfg);
-  int rc = ibv_conf_parse(&cfg, text, name, err);
-  if (!rc) rc = read_config(sc, &cfg, name, err);
-  config_destroy(&cfg);
-  return rc;
+  return ibv_conf_read(text, name, read_root, sc, err);
 }
 
 int ibv_scene_read_string(ibv_scene *sc, const char *text, const char *name, ibv_err *err) {

@@ -89,6 +89,17 @@ int ibv_conf_parse(config_t *cfg, const char *text, const char *name, ibv_err *e
   return rc;
 }
 
+int ibv_conf_read(const char *text, const char *name,
+                  int (*read)(void *ctx, config_setting_t *root, const char *src, ibv_err *err), void *ctx,
+                  ibv_err *err) {
+  config_t cfg;
+  config_init(&cfg);
+  int rc = ibv_conf_parse(&cfg, text, name, err);
+  if (!rc) rc = read(ctx, config_root_setting(&cfg), name, err);
+  config_destroy(&cfg);
+  return rc;
+}
+
 int ibv_conf_version(config_setting_t *root, const char *src, const char *note, ibv_err *err) {
   config_setting_t *v = config_setting_get_member(root, "version");
   if (!v) return ibv_fail(err, IBV_EINPUT, "%s:1: missing 'version = 1;'", src);

@@ -48,6 +48,12 @@ int ibv_conf_vec(config_setting_t *s, int len, double *v, const char *src, ibv_e
  * `name` when text is NULL, else the string text, named `name` in messages. */
 int ibv_conf_parse(config_t *cfg, const char *text, const char *name, ibv_err *err);
 
+/* ibv_conf_parse, then read(ctx, root, name, err) on the parsed file, then config_destroy:
+ * a reader's whole file-or-string entry point. */
+int ibv_conf_read(const char *text, const char *name,
+                  int (*read)(void *ctx, config_setting_t *root, const char *src, ibv_err *err), void *ctx,
+                  ibv_err *err);
+
 /* The root's `version = 1;`: "FILE:1: missing 'version = 1;'" or "FILE:LINE: version:
  * expected the integer 1" followed by `note` (may be ""). */
 int ibv_conf_version(config_setting_t *root, const char *src, const char *note, ibv_err *err);
