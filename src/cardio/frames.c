@@ -23,7 +23,21 @@ struct ibv_frames {
   char h5_path[600], xdmf_path[600], h5_name[600]; /* h5_name: as the XDMF names it */
   hid_t file;
   ibv_grid g;
+  double dt;
+  char program[32];          /* who wrote the file, for the XDMF comment */
   long per_frame, per_field; /* steps; per_field 0: no fields */
+  int nslices;
+  int slice_axis[IBV_FRAMES_MAXSLICES];
+  double slice_at[IBV_FRAMES_MAXSLICES];
+  char slice_name[IBV_FRAMES_MAXSLICES][IBV_FRAMES_NAMELEN];
+  int nattr;
+  char attr_name[IBV_FRAMES_MAXATTR][IBV_FRAMES_NAMELEN];
+  /* general markers (nm = 0: none, or the valve's leaflet mesh instead) */
+  size_t nm, nseg, ntri;
+  double *mX0; /* nm x 3 */
+  int *seg;    /* nseg x 2 */
+  int *tri;    /* ntri x 3 */
+  int *mshape; /* nm, or NULL */
   /* leaflet mesh (nv = 0: no structure) */
   int N, K;
   size_t nv, nq, nscaf;
@@ -60,6 +74,10 @@ void ibv_frames_free(ibv_frames *fr) {
   free(fr->buf);
   free(fr->fbuf);
   free(fr->rec);
+  free(fr->mX0);
+  free(fr->seg);
+  free(fr->tri);
+  free(fr->mshape);
   ibv_structure_free(&fr->s);
   free(fr);
 }
@@ -187,9 +205,9 @@ static int write_ints(hid_t g, const char *name, int rank, hsize_t d0, hsize_t d
   return ibv_h5_write_dataset(g, name, H5T_NATIVE_INT, rank, dims, v);
 }
 
-/* The cell corners and quadrilaterals of the plane slicing axis a at 0: the two other
- * axes b0 < b1, n1 outer. */
-static int write_slice_mesh(hid_t m, const char *name, const ibv_grid *g, int a) {
+/* The cell corners and quadrilaterals of the plane slicing axis a at coordinate at: the two
+ * other axes b0 < b1, n1 outer. */
+static int write_slice_mesh(hid_t m, const char *name, const ibv_grid *g, int a, double at) {
   int b0 = a == 0 ? 1 : 0, b1 = a == 2 ? 1 : 2;
   int n0 = g->n[b0], n1 = g->n[b1];
   size_t np = (size_t)(n0 + 1) * (size_t)(n1 + 1), nc = (size_t)n0 * (size_t)n1;
@@ -200,7 +218,7 @@ static int write_slice_mesh(hid_t m, const char *name, const ibv_grid *g, int a)
     for (int q = 0; q <= n1; q++)
       for (int p = 0; p <= n0; p++) {
         double *x = xyz + 3 * ((size_t)q * (size_t)(n0 + 1) + (size_t)p);
-        x[a] = 0;
+        x[a] = at;
         x[b0] = g->lo[b0] + p * g->h;
         x[b1] = g->lo[b1] + q * g->h;
       }
@@ -229,7 +247,25 @@ static int write_slice_mesh(hid_t m, const char *name, const ibv_grid *g, int a)
 static int write_mesh(ibv_frames *fr) {
   hid_t m = H5Gcreate2(fr->file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (m < 0) return -1;
-  int fail = write_slice_mesh(m, "slice_x0", &fr->g, 0) || write_slice_mesh(m, "slice_z0", &fr->g, 2);
+  int fail = 0;
+  for (int q = 0; q < fr->nslices && !fail; q++)
+    fail = write_slice_mesh(m, fr->slice_name[q], &fr->g, fr->slice_axis[q], fr->slice_at[q]);
+  if (!fail && fr->nm) {
+    hid_t l = H5Gcreate2(m, "markers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    int *pts = malloc(fr->nm * sizeof *pts);
+    fail = l < 0 || !pts;
+    if (!fail) {
+      for (size_t v = 0; v < fr->nm; v++) pts[v] = (int)v;
+      hsize_t d[2] = {fr->nm, 3};
+      fail |= ibv_h5_write_dataset(l, "X0", H5T_NATIVE_DOUBLE, 2, d, fr->mX0);
+      fail |= write_ints(l, "points", 1, fr->nm, 0, pts);
+      if (fr->mshape) fail |= write_ints(l, "shape", 1, fr->nm, 0, fr->mshape);
+      if (fr->nseg) fail |= write_ints(l, "segments", 2, fr->nseg, 2, fr->seg);
+      if (fr->ntri) fail |= write_ints(l, "triangles", 2, fr->ntri, 3, fr->tri);
+    }
+    free(pts);
+    if (l >= 0) H5Gclose(l);
+  }
   if (!fail && fr->nv) {
     hid_t l = H5Gcreate2(m, "leaflet", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     int *iv = malloc(4 * fr->nq * sizeof *iv + fr->nv * sizeof *iv);
@@ -291,23 +327,45 @@ static void attr(FILE *o, const char *h5, const char *name, const char *kind, co
   fprintf(o, "        </Attribute>\n");
 }
 
-/* One temporal collection per part: part 0 leaflets, 1 slice_x0, 2 slice_z0, 3 scaffold,
- * 4 field (field frames only). */
-static void xdmf_part(FILE *o, const ibv_frames *fr, int part) {
-  static const char *names[5] = {"leaflets", "slice_x0", "slice_z0", "scaffold", "field"};
+/* The parts of the file, one temporal collection each, in this order: the leaflets, the
+ * slices, the scaffold, the markers, their springs, their surface, the 3-D field (field
+ * frames only). */
+enum { PART_LEAFLETS, PART_SLICE, PART_SCAFFOLD, PART_MARKERS, PART_SPRINGS, PART_SURFACE, PART_FIELD };
+
+/* The markers' geometry and displacement of frame group fg (markers, springs, surface). */
+static void xdmf_markers(FILE *o, const ibv_frames *fr, const char *fg) {
   const char *h5 = fr->h5_name;
+  char d[128], path[200];
+  fprintf(o, "        <Geometry GeometryType=\"XYZ\">\n");
+  snprintf(d, sizeof d, "%zu 3", fr->nm);
+  snprintf(path, sizeof path, "%s/markers/X", fg);
+  item(o, h5, d, "Float", 8, path);
+  fprintf(o, "        </Geometry>\n");
+  snprintf(path, sizeof path, "%s/markers/displacement", fg);
+  attr(o, h5, "displacement", "Vector", "Node", d, 8, path);
+  if (fr->mshape) {
+    snprintf(d, sizeof d, "%zu", fr->nm);
+    fprintf(o, "        <Attribute Name=\"shape\" AttributeType=\"Scalar\" Center=\"Node\">\n");
+    item(o, h5, d, "Int", 4, "/mesh/markers/shape");
+    fprintf(o, "        </Attribute>\n");
+  }
+}
+
+static void xdmf_part(FILE *o, const ibv_frames *fr, int part, int q) {
+  static const char *names[7] = {"leaflets", "", "scaffold", "markers", "springs", "surface", "field"};
+  const char *h5 = fr->h5_name, *pname = part == PART_SLICE ? fr->slice_name[q] : names[part];
   const ibv_grid *g = &fr->g;
   int nx = g->n[0], ny = g->n[1], nz = g->n[2];
   char d[128], path[200];
-  fprintf(o, "    <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", names[part]);
+  fprintf(o, "    <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n", pname);
   for (long r = 0; r < fr->nrec; r++) {
     const frame_rec *fm = &fr->rec[r];
-    if (part == 4 && !fm->field) continue;
+    if (part == PART_FIELD && !fm->field) continue;
     char fg[64];
     snprintf(fg, sizeof fg, "/frames/%06ld", r);
-    fprintf(o, "      <Grid Name=\"%s_%06ld\" GridType=\"Uniform\">\n", names[part], r);
+    fprintf(o, "      <Grid Name=\"%s_%06ld\" GridType=\"Uniform\">\n", pname, r);
     fprintf(o, "        <Time Value=\"%.9g\"/>\n", fm->t);
-    if (part == 0) {
+    if (part == PART_LEAFLETS) {
       fprintf(o, "        <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%zu\">\n", fr->nq);
       snprintf(d, sizeof d, "%zu 4", fr->nq);
       item(o, h5, d, "Int", 4, "/mesh/leaflet/quads");
@@ -327,9 +385,10 @@ static void xdmf_part(FILE *o, const ibv_frames *fr, int part) {
       fprintf(o, "        <Attribute Name=\"layer\" AttributeType=\"Scalar\" Center=\"Node\">\n");
       item(o, h5, d, "Int", 4, "/mesh/leaflet/layer");
       fprintf(o, "        </Attribute>\n");
-    } else if (part == 1 || part == 2) {
-      const char *sl = part == 1 ? "slice_x0" : "slice_z0";
-      int n0 = part == 1 ? ny : nx, n1 = part == 1 ? nz : ny;
+    } else if (part == PART_SLICE) {
+      const char *sl = fr->slice_name[q];
+      int a = fr->slice_axis[q], b0 = a == 0 ? 1 : 0, b1 = a == 2 ? 1 : 2;
+      int n0 = g->n[b0], n1 = g->n[b1];
       size_t nc = (size_t)n0 * (size_t)n1, np = (size_t)(n0 + 1) * (size_t)(n1 + 1);
       fprintf(o, "        <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"%zu\">\n", nc);
       snprintf(d, sizeof d, "%zu 4", nc);
@@ -346,7 +405,7 @@ static void xdmf_part(FILE *o, const ibv_frames *fr, int part) {
       snprintf(d, sizeof d, "%d %d", n1, n0);
       snprintf(path, sizeof path, "%s/%s/pressure", fg, sl);
       attr(o, h5, "pressure", "Scalar", "Cell", d, 8, path);
-    } else if (part == 3) {
+    } else if (part == PART_SCAFFOLD) {
       fprintf(o, "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\" NodesPerElement=\"1\">\n",
               fr->nscaf);
       snprintf(d, sizeof d, "%zu", fr->nscaf);
@@ -356,6 +415,22 @@ static void xdmf_part(FILE *o, const ibv_frames *fr, int part) {
       snprintf(path, sizeof path, "%s/scaffold/X", fg);
       item(o, h5, d, "Float", 8, path);
       fprintf(o, "        </Geometry>\n");
+    } else if (part == PART_MARKERS) {
+      fprintf(o, "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\" NodesPerElement=\"1\">\n",
+              fr->nm);
+      snprintf(d, sizeof d, "%zu", fr->nm);
+      item(o, h5, d, "Int", 4, "/mesh/markers/points");
+      fprintf(o, "        </Topology>\n");
+      xdmf_markers(o, fr, fg);
+    } else if (part == PART_SPRINGS || part == PART_SURFACE) {
+      int tri = part == PART_SURFACE;
+      size_t ne = tri ? fr->ntri : fr->nseg;
+      fprintf(o, "        <Topology TopologyType=\"%s\" NumberOfElements=\"%zu\"%s>\n", tri ? "Triangle" : "Polyline",
+              ne, tri ? "" : " NodesPerElement=\"2\"");
+      snprintf(d, sizeof d, "%zu %d", ne, tri ? 3 : 2);
+      item(o, h5, d, "Int", 4, tri ? "/mesh/markers/triangles" : "/mesh/markers/segments");
+      fprintf(o, "        </Topology>\n");
+      xdmf_markers(o, fr, fg);
     } else {
       /* nodes at the cell corners, data on the cells; XDMF orders z, y, x */
       fprintf(o, "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"%d %d %d\"/>\n", nz + 1, ny + 1, nx + 1);
@@ -387,13 +462,16 @@ static int write_xdmf(const ibv_frames *fr, ibv_err *err) {
   FILE *o = fopen(tmp, "w");
   if (!o) return ibv_fail(err, IBV_EIO, "frames: cannot write %s: %s", tmp, strerror(errno));
   fprintf(o, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n");
-  fprintf(o, "<!-- ibvalve fsi frames: the data are in %s (layout: src/cardio/frames.h, README) -->\n", fr->h5_name);
+  fprintf(o, "<!-- %s frames: the data are in %s (layout: src/cardio/frames.h, README) -->\n", fr->program,
+          fr->h5_name);
   fprintf(o, "<Xdmf Version=\"2.0\">\n  <Domain>\n");
-  if (fr->nv) xdmf_part(o, fr, 0);
-  xdmf_part(o, fr, 1);
-  xdmf_part(o, fr, 2);
-  if (fr->nscaf) xdmf_part(o, fr, 3);
-  if (fr->per_field) xdmf_part(o, fr, 4);
+  if (fr->nv) xdmf_part(o, fr, PART_LEAFLETS, 0);
+  for (int q = 0; q < fr->nslices; q++) xdmf_part(o, fr, PART_SLICE, q);
+  if (fr->nscaf) xdmf_part(o, fr, PART_SCAFFOLD, 0);
+  if (fr->nm) xdmf_part(o, fr, PART_MARKERS, 0);
+  if (fr->nseg) xdmf_part(o, fr, PART_SPRINGS, 0);
+  if (fr->ntri) xdmf_part(o, fr, PART_SURFACE, 0);
+  if (fr->per_field) xdmf_part(o, fr, PART_FIELD, 0);
   fprintf(o, "  </Domain>\n</Xdmf>\n");
   int bad = ferror(o);
   bad |= fclose(o) != 0;
@@ -406,44 +484,94 @@ static int write_xdmf(const ibv_frames *fr, ibv_err *err) {
 
 /* ---- create ------------------------------------------------------------------------- */
 
-int ibv_frames_create(ibv_frames **out, const char *prefix, const ibv_frames_params *p, const ibv_fsi *f,
-                      ibv_err *err) {
+static int copy_ints(int **dst, const int *src, size_t n) {
+  if (!n) return 0;
+  *dst = malloc(n * sizeof **dst);
+  if (!*dst) return -1;
+  memcpy(*dst, src, n * sizeof **dst);
+  return 0;
+}
+
+int ibv_frames_open(ibv_frames **out, const char *prefix, const ibv_frames_params *p, const ibv_frames_source *src,
+                    ibv_err *err) {
   *out = NULL;
-  const ibv_fsi_params *fp = ibv_fsi_params_get(f);
   if (!(p->frame_interval > 0) || !isfinite(p->frame_interval))
     return ibv_fail(err, IBV_EINPUT, "frames: frame_interval = %g, expected > 0 (s)", p->frame_interval);
   if (!(p->field_interval >= 0) || !isfinite(p->field_interval))
     return ibv_fail(err, IBV_EINPUT, "frames: field_interval = %g, expected >= 0 (s; 0: none)", p->field_interval);
-  long per_frame = (long)fmax(1, floor(p->frame_interval / fp->dt + 0.5));
+  if (!(src->dt > 0)) return ibv_fail(err, IBV_EINPUT, "frames: dt = %g, expected > 0 (s)", src->dt);
+  long per_frame = (long)fmax(1, floor(p->frame_interval / src->dt + 0.5));
   /* a field every r frames, r = round(field_interval / frame_interval) */
   double ratio = p->field_interval / p->frame_interval;
   if (p->field_interval > 0 && ratio < 1 - 1e-9)
     return ibv_fail(err, IBV_EINPUT, "frames: field_interval = %g s, expected >= frame_interval = %g s (or 0: none)",
                     p->field_interval, p->frame_interval);
   long per_field = p->field_interval > 0 ? per_frame * (long)floor(ratio + 0.5) : 0;
-  if (!p->design_path && ibv_fsi_markers(f))
+  if (!p->design_path && src->n && !src->X0)
     return ibv_fail(err, IBV_EINPUT, "frames: the run has a structure: give its design file");
+  if (src->nslices < 0 || src->nslices > IBV_FRAMES_MAXSLICES || src->nattr < 0 || src->nattr > IBV_FRAMES_MAXATTR)
+    return ibv_fail(err, IBV_EINPUT, "frames: %d slices and %d frame attributes, expected at most %d and %d",
+                    src->nslices, src->nattr, IBV_FRAMES_MAXSLICES, IBV_FRAMES_MAXATTR);
+  const ibv_grid *g = ibv_fluid_grid(src->fluid);
+  for (int q = 0; q < src->nslices; q++) {
+    int a = src->slice_axis[q];
+    if (a < 0 || a > 2 || !(src->slice_at[q] >= g->lo[a] && src->slice_at[q] <= g->lo[a] + g->n[a] * g->h))
+      return ibv_fail(err, IBV_EINPUT,
+                      "frames: slice %d: axis %d at %g cm, expected an axis 0..2 and a plane in the box", q, a,
+                      src->slice_at[q]);
+  }
+  for (size_t e = 0; e < 2 * src->nseg + 3 * src->ntri; e++) {
+    int v = e < 2 * src->nseg ? src->segments[e] : src->triangles[e - 2 * src->nseg];
+    if (v < 0 || (size_t)v >= src->n)
+      return ibv_fail(err, IBV_EINPUT, "frames: a segment or triangle names marker %d of %zu", v, src->n);
+  }
   ibv_frames *fr = calloc(1, sizeof *fr);
   if (!fr) return ibv_fail(err, IBV_ENOMEM, "frames: out of memory");
   fr->file = -1;
   fr->p = *p;
   fr->per_frame = per_frame;
   fr->per_field = per_field;
-  fr->g = *ibv_fluid_grid(ibv_fsi_fluid(f));
+  fr->g = *g;
+  fr->dt = src->dt;
+  snprintf(fr->program, sizeof fr->program, "%s", src->program ? src->program : "ibvalve");
+  fr->nslices = src->nslices;
+  for (int q = 0; q < src->nslices; q++) {
+    fr->slice_axis[q] = src->slice_axis[q];
+    fr->slice_at[q] = src->slice_at[q];
+    snprintf(fr->slice_name[q], sizeof fr->slice_name[q], "%s", src->slice_name[q]);
+  }
+  fr->nattr = src->nattr;
+  for (int q = 0; q < src->nattr; q++) snprintf(fr->attr_name[q], sizeof fr->attr_name[q], "%s", src->attr_name[q]);
   snprintf(fr->h5_path, sizeof fr->h5_path, "%s_frames.h5", prefix);
   snprintf(fr->xdmf_path, sizeof fr->xdmf_path, "%s.xdmf", prefix);
   const char *slash = strrchr(fr->h5_path, '/'); /* the XDMF sits beside the HDF5 file */
   snprintf(fr->h5_name, sizeof fr->h5_name, "%s", slash ? slash + 1 : fr->h5_path);
-  int rc = p->design_path ? read_design(fr, ibv_fsi_markers(f), err) : IBV_OK;
+  int rc = p->design_path ? read_design(fr, src->n, err) : IBV_OK;
   if (rc) {
     ibv_frames_free(fr);
     return rc;
   }
+  if (!p->design_path && src->n) {
+    fr->nm = src->n;
+    fr->nseg = src->nseg;
+    fr->ntri = src->ntri;
+    fr->mX0 = malloc(3 * fr->nm * sizeof *fr->mX0);
+    int bad = !fr->mX0 || copy_ints(&fr->seg, src->segments, 2 * fr->nseg) ||
+              copy_ints(&fr->tri, src->triangles, 3 * fr->ntri) ||
+              (src->shape && copy_ints(&fr->mshape, src->shape, fr->nm));
+    if (bad) {
+      ibv_frames_free(fr);
+      return ibv_fail(err, IBV_ENOMEM, "frames: out of memory");
+    }
+    memcpy(fr->mX0, src->X0, 3 * fr->nm * sizeof *fr->mX0);
+  }
   size_t nx = (size_t)fr->g.n[0], ny = (size_t)fr->g.n[1], nz = (size_t)fr->g.n[2];
   size_t big = 3 * nz * ny;
   if (3 * ny * nx > big) big = 3 * ny * nx;
+  if (3 * nz * nx > big) big = 3 * nz * nx;
   if (3 * fr->nv > big) big = 3 * fr->nv;
   if (3 * fr->nscaf > big) big = 3 * fr->nscaf;
+  if (3 * fr->nm > big) big = 3 * fr->nm;
   fr->buf = malloc(big * sizeof *fr->buf);
   fr->fbuf = per_field ? malloc(3 * nx * ny * nz * sizeof *fr->fbuf) : NULL;
   if (!fr->buf || (per_field && !fr->fbuf)) {
@@ -460,15 +588,15 @@ int ibv_frames_create(ibv_frames **out, const char *prefix, const ibv_frames_par
     fail |= ibv_h5_write_attr(fr->file, "n_cells", H5T_NATIVE_INT, 3, n);
     fail |= ibv_h5_write_attr(fr->file, "h_cm", H5T_NATIVE_DOUBLE, 1, &fr->g.h);
     fail |= ibv_h5_write_attr(fr->file, "lo_cm", H5T_NATIVE_DOUBLE, 3, fr->g.lo);
-    fail |= ibv_h5_write_attr(fr->file, "dt_s", H5T_NATIVE_DOUBLE, 1, &fp->dt);
+    fail |= ibv_h5_write_attr(fr->file, "dt_s", H5T_NATIVE_DOUBLE, 1, &fr->dt);
     fail |= ibv_h5_write_attr(fr->file, "frame_interval_s", H5T_NATIVE_DOUBLE, 1, &p->frame_interval);
     fail |= ibv_h5_write_attr(fr->file, "field_interval_s", H5T_NATIVE_DOUBLE, 1, &p->field_interval);
     fail |= ibv_h5_write_attr(fr->file, "steps_per_frame", H5T_NATIVE_INT, 1, &spf);
     fail |= write_mesh(fr);
     if (!fail) {
-      hid_t g = H5Gcreate2(fr->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      fail = g < 0;
-      if (g >= 0) H5Gclose(g);
+      hid_t gr = H5Gcreate2(fr->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      fail = gr < 0;
+      if (gr >= 0) H5Gclose(gr);
     }
     fail |= H5Fflush(fr->file, H5F_SCOPE_GLOBAL) < 0;
   }
@@ -485,6 +613,27 @@ int ibv_frames_create(ibv_frames **out, const char *prefix, const ibv_frames_par
   }
   *out = fr;
   return IBV_OK;
+}
+
+/* The valve run's frames: the planes x = 0 and z = 0 and the _bc.dat values of the step. */
+static const char *fsi_attr[4] = {"P_lv_mmHg", "P_ao_mmHg", "P_wk_mmHg", "Q_ml_s"};
+
+int ibv_frames_create(ibv_frames **out, const char *prefix, const ibv_frames_params *p, const ibv_fsi *f,
+                      ibv_err *err) {
+  ibv_frames_source src;
+  memset(&src, 0, sizeof src);
+  src.fluid = ibv_fsi_fluid(f);
+  src.dt = ibv_fsi_params_get(f)->dt;
+  src.n = ibv_fsi_markers(f);
+  src.nslices = 2;
+  src.slice_axis[0] = 0;
+  src.slice_axis[1] = 2;
+  snprintf(src.slice_name[0], sizeof src.slice_name[0], "slice_x0");
+  snprintf(src.slice_name[1], sizeof src.slice_name[1], "slice_z0");
+  src.nattr = 4;
+  for (int q = 0; q < 4; q++) snprintf(src.attr_name[q], sizeof src.attr_name[q], "%s", fsi_attr[q]);
+  src.program = "ibvalve fsi";
+  return ibv_frames_open(out, prefix, p, &src, err);
 }
 
 /* ---- one frame ---------------------------------------------------------------------- */
@@ -546,12 +695,14 @@ static int write_leaflet(ibv_frames *fr, hid_t fg, const double *X) {
   return fail ? -1 : 0;
 }
 
-/* The slice on the plane normal to axis a at 0: n1 outer, n0 inner (the other axes). */
-static int write_slice(ibv_frames *fr, hid_t fg, const char *name, const ibv_fluid *fl, int a) {
-  int b0 = a == 0 ? 1 : 0, b1 = a == 2 ? 1 : 2;
+/* Slice s of the frame: the plane normal to its axis a at its coordinate, n1 outer, n0 inner
+ * (the other axes). */
+static int write_slice(ibv_frames *fr, hid_t fg, int s, const ibv_fluid *fl) {
+  int a = fr->slice_axis[s], b0 = a == 0 ? 1 : 0, b1 = a == 2 ? 1 : 2;
+  double at_ = fr->slice_at[s];
   int n0 = fr->g.n[b0], n1 = fr->g.n[b1];
-  hid_t s = H5Gcreate2(fg, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (s < 0) return -1;
+  hid_t sg = H5Gcreate2(fg, fr->slice_name[s], H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (sg < 0) return -1;
   double *b = fr->buf;
   int fail = 0;
   for (int q = 0; q < n1; q++)
@@ -560,19 +711,19 @@ static int write_slice(ibv_frames *fr, hid_t fg, const char *name, const ibv_flu
       idx[b0] = p;
       idx[b1] = q;
       for (int c = 0; c < 3; c++)
-        b[3 * ((size_t)q * (size_t)n0 + (size_t)p) + (size_t)c] = ibv_frames_sample(fl, c, a, 0, idx);
+        b[3 * ((size_t)q * (size_t)n0 + (size_t)p) + (size_t)c] = ibv_frames_sample(fl, c, a, at_, idx);
     }
   hsize_t d3[3] = {(hsize_t)n1, (hsize_t)n0, 3};
-  fail |= ibv_h5_write_dataset(s, "velocity", H5T_NATIVE_DOUBLE, 3, d3, b);
+  fail |= ibv_h5_write_dataset(sg, "velocity", H5T_NATIVE_DOUBLE, 3, d3, b);
   for (int q = 0; q < n1; q++)
     for (int p = 0; p < n0; p++) {
       int idx[3] = {0, 0, 0};
       idx[b0] = p;
       idx[b1] = q;
-      b[(size_t)q * (size_t)n0 + (size_t)p] = ibv_frames_sample(fl, IBV_CELL, a, 0, idx);
+      b[(size_t)q * (size_t)n0 + (size_t)p] = ibv_frames_sample(fl, IBV_CELL, a, at_, idx);
     }
-  fail |= ibv_h5_write_dataset(s, "pressure", H5T_NATIVE_DOUBLE, 2, d3, b);
-  H5Gclose(s);
+  fail |= ibv_h5_write_dataset(sg, "pressure", H5T_NATIVE_DOUBLE, 2, d3, b);
+  H5Gclose(sg);
   return fail ? -1 : 0;
 }
 
@@ -599,11 +750,12 @@ static int write_field(ibv_frames *fr, hid_t fg, const ibv_fluid *fl) {
   return fail ? -1 : 0;
 }
 
-int ibv_frames_write(ibv_frames *fr, const ibv_fsi *f, ibv_err *err) {
-  ibv_fsi_state st;
-  ibv_fsi_state_get(f, &st);
-  if (st.step % fr->per_frame) return IBV_OK;
-  if (fr->nrec && fr->rec[fr->nrec - 1].step >= st.step) return IBV_OK; /* written already */
+int ibv_frames_due(const ibv_frames *fr, long step) {
+  return step % fr->per_frame == 0 && !(fr->nrec && fr->rec[fr->nrec - 1].step >= step);
+}
+
+int ibv_frames_put(ibv_frames *fr, const ibv_frames_now *now, ibv_err *err) {
+  if (!ibv_frames_due(fr, now->step)) return IBV_OK;
   if (fr->nrec == fr->caprec) {
     long cap = fr->caprec ? 2 * fr->caprec : 64;
     frame_rec *r = realloc(fr->rec, (size_t)cap * sizeof *r);
@@ -611,8 +763,9 @@ int ibv_frames_write(ibv_frames *fr, const ibv_fsi *f, ibv_err *err) {
     fr->rec = r;
     fr->caprec = cap;
   }
-  int field = fr->per_field && st.step % fr->per_field == 0;
-  const ibv_fluid *fl = ibv_fsi_fluid(f);
+  int field = fr->per_field && now->step % fr->per_field == 0;
+  const ibv_fluid *fl = now->fluid;
+  const double *X = now->X;
   char name[64];
   snprintf(name, sizeof name, "frames/%06ld", fr->nrec);
   ibv_h5_quiet q;
@@ -620,12 +773,12 @@ int ibv_frames_write(ibv_frames *fr, const ibv_fsi *f, ibv_err *err) {
   hid_t g = H5Gcreate2(fr->file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   int fail = g < 0;
   if (!fail) {
-    double stepd = (double)st.step, v[5] = {st.t, st.P_lv / IBV_MMHG, st.P_ao / IBV_MMHG, st.P_wk / IBV_MMHG, st.Q};
-    static const char *an[5] = {"t_s", "P_lv_mmHg", "P_ao_mmHg", "P_wk_mmHg", "Q_ml_s"};
+    double stepd = (double)now->step;
     fail |= ibv_h5_write_attr(g, "step", H5T_NATIVE_DOUBLE, 1, &stepd);
-    for (int a = 0; a < 5; a++) fail |= ibv_h5_write_attr(g, an[a], H5T_NATIVE_DOUBLE, 1, &v[a]);
+    fail |= ibv_h5_write_attr(g, "t_s", H5T_NATIVE_DOUBLE, 1, &now->t);
+    for (int a = 0; a < fr->nattr; a++)
+      fail |= ibv_h5_write_attr(g, fr->attr_name[a], H5T_NATIVE_DOUBLE, 1, &now->attr[a]);
     fail |= ibv_h5_write_attr(g, "field", H5T_NATIVE_INT, 1, &field);
-    const double *X = ibv_fsi_positions(f);
     if (fr->nv && X) fail |= write_leaflet(fr, g, X);
     if (fr->nscaf && X) {
       hid_t sc = H5Gcreate2(g, "scaffold", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -638,18 +791,40 @@ int ibv_frames_write(ibv_frames *fr, const ibv_fsi *f, ibv_err *err) {
         H5Gclose(sc);
       }
     }
-    fail |= write_slice(fr, g, "slice_x0", fl, 0);
-    fail |= write_slice(fr, g, "slice_z0", fl, 2);
+    if (fr->nm && X) {
+      hid_t mk = H5Gcreate2(g, "markers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      fail |= mk < 0;
+      if (mk >= 0) {
+        hsize_t d2[2] = {fr->nm, 3};
+        fail |= ibv_h5_write_dataset(mk, "X", H5T_NATIVE_DOUBLE, 2, d2, X);
+        for (size_t k = 0; k < 3 * fr->nm; k++) fr->buf[k] = X[k] - fr->mX0[k];
+        fail |= ibv_h5_write_dataset(mk, "displacement", H5T_NATIVE_DOUBLE, 2, d2, fr->buf);
+        H5Gclose(mk);
+      }
+    }
+    for (int s = 0; s < fr->nslices; s++) fail |= write_slice(fr, g, s, fl);
     if (field) fail |= write_field(fr, g, fl);
     H5Gclose(g);
     fail |= H5Fflush(fr->file, H5F_SCOPE_GLOBAL) < 0;
   }
   ibv_h5_quiet_end(&q);
   if (fail)
-    return ibv_fail(err, IBV_EIO, "frames: %s: cannot write frame %ld (step %ld)", fr->h5_path, fr->nrec, st.step);
-  fr->rec[fr->nrec].step = st.step;
-  fr->rec[fr->nrec].t = st.t;
+    return ibv_fail(err, IBV_EIO, "frames: %s: cannot write frame %ld (step %ld)", fr->h5_path, fr->nrec, now->step);
+  fr->rec[fr->nrec].step = now->step;
+  fr->rec[fr->nrec].t = now->t;
   fr->rec[fr->nrec].field = field;
   fr->nrec++;
   return write_xdmf(fr, err);
+}
+
+int ibv_frames_write(ibv_frames *fr, const ibv_fsi *f, ibv_err *err) {
+  ibv_fsi_state st;
+  ibv_fsi_state_get(f, &st);
+  if (!ibv_frames_due(fr, st.step)) return IBV_OK;
+  ibv_frames_now now = {st.step, st.t, ibv_fsi_fluid(f), ibv_fsi_positions(f), {0}};
+  now.attr[0] = st.P_lv / IBV_MMHG;
+  now.attr[1] = st.P_ao / IBV_MMHG;
+  now.attr[2] = st.P_wk / IBV_MMHG;
+  now.attr[3] = st.Q;
+  return ibv_frames_put(fr, &now, err);
 }
