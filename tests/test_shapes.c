@@ -10,6 +10,15 @@
  *    purely radial, and summing to zero;
  *  - modulus: with rest_fraction 1 the initial shape is stress-free; dilated by (1 + e) every
  *    spring carries K D e, the same T/R load with T = K e;
+ *  - bad input is refused.
+ * The cylinder sheet (ibv_shape_cylinder), against its definition:
+ *  - n nz markers, n nz ring springs and n (nz - 1) axial ones, 2 n (nz - 1) triangles;
+ *  - every marker on the circle of radius R about the axis (to the rounding of cos, sin:
+ *    1e-15 R), ring l at exactly z_0 + l dz, marker (l, i) above (0, i);
+ *  - ring springs: tension law with depth dz, kappa L = T dz for each; axial springs join
+ *    (l, i)-(l + 1, i) at rest length dz (stress-free: their length is dz), and kappa dz
+ *    summed over one ring is K_a times the ring's polygon perimeter;
+ *  - the triangles' normals point away from the axis (outward);
  *  - bad input is refused. */
 #include <math.h>
 #include <stdlib.h>
@@ -133,6 +142,72 @@ START_TEST(test_curve_bad_input) {
 }
 END_TEST
 
+START_TEST(test_cylinder) {
+  ibv_err err;
+  ibv_structure s;
+  const int n = 24, nz = 5;
+  const double R = 0.25, dz = 0.03, T = 2.0, Ka = 3.0, z0 = -0.1;
+  ibv_cylinder_params p = {{{0.4, 0.6, z0}, R, R, n, 0, T, 0, 1}, nz, dz, Ka};
+  int *faces = NULL;
+  size_t nf = 0;
+  ck_assert_msg(ibv_shape_cylinder(&s, &p, &faces, &nf, &err) == IBV_OK, "%s", err.msg);
+  ck_assert_uint_eq(s.n, (size_t)(n * nz));
+  ck_assert_uint_eq(s.ns, (size_t)(n * nz + n * (nz - 1)));
+  ck_assert_uint_eq(s.nt, 0);
+  ck_assert_uint_eq(nf, (size_t)(2 * n * (nz - 1)));
+  for (int l = 0; l < nz; l++)
+    for (int i = 0; i < n; i++) {
+      const double *x = s.X + 3 * (l * n + i);
+      ck_assert_double_eq_tol(hypot(x[0] - 0.4, x[1] - 0.6), R, 1e-15 * R);
+      ck_assert(x[2] == z0 + l * dz);
+      ck_assert(x[0] == s.X[3 * i] && x[1] == s.X[3 * i + 1]);
+    }
+  for (int e = 0; e < n * nz; e++) {
+    int a = s.ends[2 * e], b = s.ends[2 * e + 1];
+    ck_assert_int_eq(a, e);
+    ck_assert_int_eq(b, (e / n) * n + (e % n + 1) % n);
+    double L = ibv_dist3(s.X + 3 * a, s.X + 3 * b);
+    ck_assert(s.rest[e] == 0);
+    ck_assert_double_eq_tol(s.kappa[e] * L, T * dz, 1e-14 * T * dz);
+  }
+  double sum = 0;
+  for (int q = 0; q < n * (nz - 1); q++) {
+    int e = n * nz + q, a = s.ends[2 * e], b = s.ends[2 * e + 1];
+    ck_assert_int_eq(a, q);
+    ck_assert_int_eq(b, q + n);
+    ck_assert(s.rest[e] == dz);
+    ck_assert_double_eq_tol(ibv_dist3(s.X + 3 * a, s.X + 3 * b), dz, 1e-15);
+    if (q < n) sum += s.kappa[e] * dz;
+  }
+  ck_assert_double_eq_tol(sum, Ka * ibv_shape_perimeter(s.X, n), 1e-14 * sum);
+  for (size_t f = 0; f < nf; f++) {
+    const double *A = s.X + 3 * faces[3 * f], *B = s.X + 3 * faces[3 * f + 1], *C = s.X + 3 * faces[3 * f + 2];
+    double u[3], v[3], N[3], m[3];
+    for (int d = 0; d < 3; d++) u[d] = B[d] - A[d], v[d] = C[d] - A[d], m[d] = (A[d] + B[d] + C[d]) / 3;
+    N[0] = u[1] * v[2] - u[2] * v[1];
+    N[1] = u[2] * v[0] - u[0] * v[2];
+    N[2] = u[0] * v[1] - u[1] * v[0];
+    ck_assert_msg(N[0] * (m[0] - 0.4) + N[1] * (m[1] - 0.6) > 0, "face %zu points inward", f);
+  }
+  free(faces);
+  ibv_structure_free(&s);
+  /* without axial springs or faces */
+  p.axial_modulus = 0;
+  ck_assert_int_eq(ibv_shape_cylinder(&s, &p, NULL, NULL, &err), IBV_OK);
+  ck_assert_uint_eq(s.ns, (size_t)(n * nz));
+  ibv_structure_free(&s);
+  ibv_cylinder_params bad = p;
+  bad.nz = 0;
+  ck_assert_int_eq(ibv_shape_cylinder(&s, &bad, NULL, NULL, &err), IBV_EINPUT);
+  bad = p, bad.dz = 0;
+  ck_assert_int_eq(ibv_shape_cylinder(&s, &bad, NULL, NULL, &err), IBV_EINPUT);
+  bad = p, bad.axial_modulus = -1;
+  ck_assert_int_eq(ibv_shape_cylinder(&s, &bad, NULL, NULL, &err), IBV_EINPUT);
+  bad = p, bad.ring.n = 2;
+  ck_assert_int_eq(ibv_shape_cylinder(&s, &bad, NULL, NULL, &err), IBV_EINPUT);
+}
+END_TEST
+
 static Suite *shapes_suite(void) {
   Suite *s = suite_create("shapes");
   TCase *tc = tcase_create("curve");
@@ -140,6 +215,7 @@ static Suite *shapes_suite(void) {
   tcase_add_test(tc, test_curve_tension_load);
   tcase_add_test(tc, test_curve_modulus);
   tcase_add_test(tc, test_curve_bad_input);
+  tcase_add_test(tc, test_cylinder);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -65,6 +65,68 @@ int ibv_shape_curve(ibv_structure *s, const ibv_curve_params *p, ibv_err *err) {
   return IBV_OK;
 }
 
+int ibv_shape_cylinder(ibv_structure *s, const ibv_cylinder_params *p, int **faces, size_t *nf, ibv_err *err) {
+  if (faces) *faces = NULL;
+  if (nf) *nf = 0;
+  if (p->nz < 1 || !(p->dz > 0) || !isfinite(p->dz))
+    return ibv_fail(err, IBV_EINPUT, "cylinder: nz = %d rings, dz = %g cm, expected nz >= 1 and dz > 0", p->nz, p->dz);
+  if (!(p->axial_modulus >= 0) || !isfinite(p->axial_modulus))
+    return ibv_fail(err, IBV_EINPUT, "cylinder: axial_modulus = %g, expected >= 0 (dyn/cm)", p->axial_modulus);
+  ibv_curve_params cp = p->ring;
+  cp.depth = p->dz;
+  ibv_structure ring;
+  int st = ibv_shape_curve(&ring, &cp, err); /* ring 0: its checks are the cylinder's */
+  if (st) return st;
+  const size_t n = (size_t)cp.n, nz = (size_t)p->nz, nax = p->axial_modulus > 0 ? n * (nz - 1) : 0;
+  st = ibv_structure_alloc(s, n * nz, n * nz + nax, 0, err);
+  if (st) {
+    ibv_structure_free(&ring);
+    return st;
+  }
+  for (size_t l = 0; l < nz; l++)
+    for (size_t i = 0; i < n; i++) {
+      size_t v = l * n + i;
+      s->X[3 * v] = ring.X[3 * i];
+      s->X[3 * v + 1] = ring.X[3 * i + 1];
+      s->X[3 * v + 2] = cp.centre[2] + (double)l * p->dz;
+      s->ends[2 * v] = (int)(l * n + (size_t)ring.ends[2 * i]);
+      s->ends[2 * v + 1] = (int)(l * n + (size_t)ring.ends[2 * i + 1]);
+      s->kappa[v] = ring.kappa[i];
+      s->rest[v] = ring.rest[i];
+      s->law[v] = ring.law[i];
+    }
+  for (size_t q = 0; q < nax; q++) {
+    size_t i = q % n, e = n * nz + q;
+    double Lm =
+        hypot(ring.X[3 * i] - ring.X[3 * ((i + n - 1) % n)], ring.X[3 * i + 1] - ring.X[3 * ((i + n - 1) % n) + 1]);
+    double Lp = hypot(ring.X[3 * ((i + 1) % n)] - ring.X[3 * i], ring.X[3 * ((i + 1) % n) + 1] - ring.X[3 * i + 1]);
+    s->ends[2 * e] = (int)q;
+    s->ends[2 * e + 1] = (int)(q + n);
+    s->rest[e] = p->dz;
+    s->kappa[e] = p->axial_modulus * 0.5 * (Lm + Lp) / p->dz;
+    s->law[e] = IBV_SPRING_LINEAR;
+  }
+  ibv_structure_free(&ring);
+  if (faces && nz >= 2) {
+    size_t m = 2 * n * (nz - 1);
+    int *f = malloc(3 * m * sizeof *f);
+    if (!f) {
+      ibv_structure_free(s);
+      return ibv_fail(err, IBV_ENOMEM, "cylinder: out of memory");
+    }
+    for (size_t l = 0; l + 1 < nz; l++)
+      for (size_t i = 0; i < n; i++) {
+        int a = (int)(l * n + i), b = (int)(l * n + (i + 1) % n), c = b + (int)n, d = a + (int)n;
+        int *t = f + 6 * (l * n + i);
+        t[0] = a, t[1] = b, t[2] = c;
+        t[3] = a, t[4] = c, t[5] = d;
+      }
+    *faces = f;
+    *nf = m;
+  }
+  return IBV_OK;
+}
+
 double ibv_shape_perimeter(const double *X, int n) {
   double P = 0.0;
   for (int i = 0; i < n; i++) {

@@ -14,6 +14,8 @@
  *               const: a 2-D membrane (an elastic string) for a one-cell or
  *               few-cell z-periodic slab, with its stiffness or tension given
  *               per unit depth (see the slab convention in ibstep.h).
+ *   cylinder    a cylinder sheet: the curve's rings stacked along z, joined by
+ *               axial springs; a tube (its triangles for output).
  * Membrane springs are linear (law 0) with rest length `rest` (0: a
  * membrane under tension kappa L per spring) and stiffness kappa (dyn/cm). */
 #ifndef IBV_SHAPES_H
@@ -84,6 +86,30 @@ typedef struct ibv_line_params {
 } ibv_line_params;
 
 int ibv_shape_line(ibv_structure *s, const ibv_line_params *p, ibv_err *err);
+
+/* A cylinder sheet with its axis along z: nz rings, ring l the closed curve of `ring` (its
+ * centre, semi-axes, n markers, tension or modulus and rest_fraction; ring.depth is ignored)
+ * in the plane z_l = ring.centre[2] + l dz, so marker (l, i) = l n + i lies at
+ * (x_c + a cos t_i, y_c + b sin t_i, z_l), t_i = 2 pi i / n. Ring springs are those of
+ * ibv_shape_curve with depth dz: each ring stands for dz of tube, and the curve's law is
+ * per unit length of tube (dyn/cm), so spring (l, i) is (l, i)-(l, i + 1 mod n), index l n + i.
+ * When axial_modulus K_a > 0 (tension per unit axial strain per unit length around the
+ * tube, dyn/cm), axial springs (l, i)-(l + 1, i) for l < nz - 1 (index n nz + l n + i), law 0
+ * at rest length dz (the initial tube is stress-free axially), kappa = K_a w_i / dz with
+ * w_i = (L_{i-1} + L_i) / 2 the arc around the ring that marker i stands for (L_i the ring's
+ * initial spring lengths). The last ring is not joined to the first: forces take no
+ * periodic images, so a tube spanning a z-periodic box (nz dz = the box's length) has an
+ * unjoined seam, which carries no load while the motion is the same on every ring.
+ * faces (optional, may be NULL): 2 n (nz - 1) triangles (l, i) (l, i+1) (l+1, i+1) and
+ * (l, i) (l+1, i+1) (l+1, i), outward for a counter-clockwise ring (caller frees). */
+typedef struct ibv_cylinder_params {
+  ibv_curve_params ring; /* the cross-section; ring.centre[2] is the first ring's z */
+  int nz;                /* rings (>= 1; >= 2 for faces or axial springs to exist) */
+  double dz;             /* cm between rings (> 0) */
+  double axial_modulus;  /* K_a, dyn/cm (>= 0; 0: no axial springs) */
+} ibv_cylinder_params;
+
+int ibv_shape_cylinder(ibv_structure *s, const ibv_cylinder_params *p, int **faces, size_t *nf, ibv_err *err);
 
 /* Perimeter of the closed polygon of n markers X (n x 3) in their order. */
 double ibv_shape_perimeter(const double *X, int n);
