@@ -9,6 +9,7 @@
 #   make paper      figures, tables and the PDF
 #   make movies     run the teaching scenes of scenes/ and render each as build/movies/NAME.mp4 (opt-in)
 #   make check-paraview  (opt-in) a short run with frames opened by ParaView's pvbatch
+#                   (a valve run and the ellipse, cylinder and sphere scenes)
 #   make movie RUN=PREFIX  (opt-in) a movie of a run's frames (gnuplot + ffmpeg)
 #   make fsi-case CASE=NAME  (opt-in, hours) run or resume one case of convergence/run_case.sh
 #                   (--list for the cases) in $(RUNS)/NAME, then keep its data in convergence/data/NAME
@@ -145,7 +146,10 @@ check-paraview: $(BIN)/ibvalve
 	$(BIN)/ibvalve frames $(PV_DIR)/pv_frames.h5 --list > $(PV_DIR)/frames.tsv
 	xvfb-run -a -s "-screen 0 1280x1024x24 +extension GLX" pvbatch tools/check_paraview.py $(PV_DIR)/pv.xdmf $(PV_DIR)/frames.tsv $(PV_DIR)/pv_bc.dat \
 	  $(PV_DIR)/paraview.png
-	@echo "check-paraview: passed; rendered $(PV_DIR)/paraview.png"
+	for sc in ellipse cylinder sphere; do $(BIN)/ibvalve run scenes/$$sc.cfg --t-end 0.04 --frames 0.01 --out $(PV_DIR)/$$sc \
+	  > $(PV_DIR)/$$sc.log && xvfb-run -a -s "-screen 0 1280x1024x24 +extension GLX" pvbatch tools/check_paraview_run.py \
+	  $(PV_DIR)/$$sc.xdmf $(PV_DIR)/$${sc}_trace.tsv $(PV_DIR)/$$sc.log $(PV_DIR)/$$sc.png || exit 1; done
+	@echo "check-paraview: passed; rendered $(PV_DIR)/paraview.png and the scenes' $(PV_DIR)/SCENE.png"
 
 # Opt-in: every frame of RUN_frames.h5 drawn by figures/fsi-slices.gp (side over top), joined
 # by ffmpeg into RUN_movie.mp4 (10 frames per second).

@@ -20,7 +20,8 @@ struct ibv_ibrun {
   size_t first[IBV_IBSCENE_MAXSHAPES], count[IBV_IBSCENE_MAXSHAPES];
   int *faces[IBV_IBSCENE_MAXSHAPES]; /* sphere triangles, relative to the shape's first marker */
   size_t nf[IBV_IBSCENE_MAXSHAPES];
-  double depth; /* D = h in 2-D, 1 in 3-D: what per-unit-depth quantities divide by */
+  int rings[IBV_IBSCENE_MAXSHAPES]; /* cylinder rings */
+  double depth;                     /* D = h in 2-D, 1 in 3-D: what per-unit-depth quantities divide by */
   long step;
   int ncols;
   char names[MAXCOLS][16];
@@ -107,6 +108,26 @@ static int build_shape(ibv_ibrun *r, int k, ibv_structure *out, ibv_err *err) {
       rc = ibv_shape_line(out, &lp, err);
       break;
     }
+    case IBV_IBSHAPE_CYLINDER: {
+      double a = p->a, b = p->b, hh = (a - b) * (a - b) / ((a + b) * (a + b));
+      double per = IBV_PI * (a + b) * (1 + 3 * hh / (10 + sqrt(4 - 3 * hh)));
+      int nz = p->rings > 0 ? p->rings : (int)fmax(1, floor(p->length / (p->spacing * h) + 0.5));
+      double dz = p->length / nz;
+      ibv_cylinder_params cp = {{{p->centre[0], p->centre[1], p->centre[2] - 0.5 * p->length + 0.5 * dz},
+                                 a,
+                                 b,
+                                 markers_for(per, p, h, 1),
+                                 dz,
+                                 p->tension,
+                                 p->modulus,
+                                 p->rest_fraction},
+                                nz,
+                                dz,
+                                p->axial_modulus};
+      rc = ibv_shape_cylinder(out, &cp, &r->faces[k], &r->nf[k], err);
+      if (!rc) r->rings[k] = nz;
+      break;
+    }
     case IBV_IBSHAPE_SPHERE:
       rc = ibv_shape_icosphere(out, p->centre, p->radius, p->level, p->stiffness, 0.0, &r->faces[k], &r->nf[k], err);
       break;
@@ -128,9 +149,9 @@ static void make_columns(ibv_ibrun *r) {
   add_col(r, "t", 0);
   for (int k = 0; k < r->sc.nshapes; k++) {
     int kind = r->sc.shape[k].kind;
-    if ((t & IBV_TRACE_AREA) && kind == IBV_IBSHAPE_ELLIPSE) add_col(r, "area_%d", k);
+    if ((t & IBV_TRACE_AREA) && (kind == IBV_IBSHAPE_ELLIPSE || kind == IBV_IBSHAPE_CYLINDER)) add_col(r, "area_%d", k);
     if ((t & IBV_TRACE_AREA) && kind == IBV_IBSHAPE_SPHERE) add_col(r, "volume_%d", k);
-    if ((t & IBV_TRACE_EXTENT) && kind == IBV_IBSHAPE_ELLIPSE) {
+    if ((t & IBV_TRACE_EXTENT) && (kind == IBV_IBSHAPE_ELLIPSE || kind == IBV_IBSHAPE_CYLINDER)) {
       add_col(r, "ax_%d", k);
       add_col(r, "ay_%d", k);
     }
@@ -271,12 +292,12 @@ static double umax(const ibv_fluid *fl) {
   return m;
 }
 
-/* Mean p inside r < R/2 minus mean outside r > 3R/2 about the centroid of markers X[0..n). */
-static double pressure_jump(const ibv_ibrun *r, const double *X, size_t n) {
+/* Mean p inside r < R/2 minus mean outside r > 3R/2 about the centroid of markers X[0..n),
+ * r over the first dim axes. */
+static double pressure_jump(const ibv_ibrun *r, const double *X, size_t n, int dim) {
   double c[3] = {0, 0, 0}, R = 0;
   for (size_t m = 0; m < n; m++)
     for (int a = 0; a < 3; a++) c[a] += X[3 * m + a] / (double)n;
-  int dim = r->sc.dim;
   for (size_t m = 0; m < n; m++) {
     double d2 = 0;
     for (int a = 0; a < dim; a++) d2 += (X[3 * m + a] - c[a]) * (X[3 * m + a] - c[a]);
@@ -324,8 +345,14 @@ void ibv_ibrun_trace(ibv_ibrun *r, double *row) {
       }
       row[q++] = A;
     }
+    if ((t & IBV_TRACE_AREA) && kind == IBV_IBSHAPE_CYLINDER) {
+      int nz = r->rings[k], nt = (int)(n / (size_t)nz);
+      double A = 0;
+      for (int l = 0; l < nz; l++) A += ibv_shape_ring_area(Y, nt, l) / nz;
+      row[q++] = A;
+    }
     if ((t & IBV_TRACE_AREA) && kind == IBV_IBSHAPE_SPHERE) row[q++] = ibv_shape_volume(Y, r->faces[k], r->nf[k]);
-    if ((t & IBV_TRACE_EXTENT) && kind == IBV_IBSHAPE_ELLIPSE) {
+    if ((t & IBV_TRACE_EXTENT) && (kind == IBV_IBSHAPE_ELLIPSE || kind == IBV_IBSHAPE_CYLINDER)) {
       for (int a = 0; a < 2; a++) {
         double lo = INFINITY, hi = -INFINITY;
         for (size_t m = 0; m < n; m++) {
@@ -373,11 +400,13 @@ void ibv_ibrun_trace(ibv_ibrun *r, double *row) {
   }
   if (t & IBV_TRACE_PJUMP) {
     double dp = 0;
-    for (int k = 0; k < r->sc.nshapes; k++)
-      if (r->sc.shape[k].kind == IBV_IBSHAPE_ELLIPSE || r->sc.shape[k].kind == IBV_IBSHAPE_SPHERE) {
-        dp = pressure_jump(r, X + 3 * r->first[k], r->count[k]);
+    for (int k = 0; k < r->sc.nshapes; k++) {
+      int kind = r->sc.shape[k].kind;
+      if (kind == IBV_IBSHAPE_ELLIPSE || kind == IBV_IBSHAPE_SPHERE || kind == IBV_IBSHAPE_CYLINDER) {
+        dp = pressure_jump(r, X + 3 * r->first[k], r->count[k], kind == IBV_IBSHAPE_CYLINDER ? 2 : r->sc.dim);
         break;
       }
+    }
     row[q++] = dp;
   }
 }
@@ -414,6 +443,77 @@ const ibv_structure *ibv_ibrun_structure(const ibv_ibrun *r) { return &r->s; }
 const double *ibv_ibrun_positions(ibv_ibrun *r) { return r->ib ? ibv_ib_positions(r->ib) : NULL; }
 size_t ibv_ibrun_shape_first(const ibv_ibrun *r, int k) { return k >= 0 && k < r->sc.nshapes ? r->first[k] : 0; }
 size_t ibv_ibrun_shape_count(const ibv_ibrun *r, int k) { return k >= 0 && k < r->sc.nshapes ? r->count[k] : 0; }
+
+int ibv_ibrun_frames_open(ibv_ibrun *r, ibv_frames **out, const char *prefix, const ibv_frames_params *p,
+                          ibv_err *err) {
+  *out = NULL;
+  ibv_frames_source src;
+  memset(&src, 0, sizeof src);
+  src.fluid = r->fl;
+  src.dt = r->sc.dt;
+  src.program = "ibvalve run";
+  const ibv_grid *g = &r->g;
+  if (r->sc.dim == 2) {
+    src.nslices = 1;
+    src.slice_axis[0] = 2;
+    src.slice_at[0] = g->lo[2] + 0.5 * g->h;
+    snprintf(src.slice_name[0], sizeof src.slice_name[0], "slice_z");
+  } else {
+    src.nslices = 3;
+    for (int a = 0; a < 3; a++) {
+      src.slice_axis[a] = a;
+      src.slice_at[a] = g->lo[a] + 0.5 * g->n[a] * g->h;
+      snprintf(src.slice_name[a], sizeof src.slice_name[a], "slice_%c", "xyz"[a]);
+    }
+  }
+  for (int c = 1; c < r->ncols && src.nattr < IBV_FRAMES_MAXATTR; c++)
+    snprintf(src.attr_name[src.nattr++], sizeof src.attr_name[0], "%s", r->names[c]);
+  size_t ntri = 0;
+  for (int k = 0; k < r->sc.nshapes; k++) ntri += r->nf[k];
+  int *tri = ntri ? malloc(3 * ntri * sizeof *tri) : NULL;
+  int *shape = r->s.n ? malloc(r->s.n * sizeof *shape) : NULL;
+  if ((ntri && !tri) || (r->s.n && !shape)) {
+    free(tri);
+    free(shape);
+    return ibv_fail(err, IBV_ENOMEM, "run: out of memory");
+  }
+  size_t t = 0;
+  for (int k = 0; k < r->sc.nshapes; k++) {
+    for (size_t q = 0; q < 3 * r->nf[k]; q++) tri[t++] = r->faces[k][q] + (int)r->first[k];
+    for (size_t m = 0; m < r->count[k]; m++) shape[r->first[k] + m] = k;
+  }
+  src.n = r->s.n;
+  src.X0 = r->s.X;
+  src.segments = r->s.ends;
+  src.nseg = r->s.ns;
+  src.triangles = tri;
+  src.ntri = ntri;
+  src.shape = shape;
+  int rc = ibv_frames_open(out, prefix, p, &src, err);
+  free(tri);
+  free(shape);
+  return rc;
+}
+
+int ibv_ibrun_frames_write(ibv_ibrun *r, ibv_frames *fr, ibv_err *err) {
+  if (!ibv_frames_due(fr, r->step)) return IBV_OK;
+  ibv_frames_now now;
+  memset(&now, 0, sizeof now);
+  now.step = r->step;
+  now.t = ibv_fluid_time(r->fl);
+  now.fluid = r->fl;
+  now.X = ibv_ibrun_positions(r);
+  double row[MAXCOLS];
+  ibv_ibrun_trace(r, row);
+  for (int c = 1; c < r->ncols && c - 1 < IBV_FRAMES_MAXATTR; c++) now.attr[c - 1] = row[c];
+  return ibv_frames_put(fr, &now, err);
+}
+
+size_t ibv_ibrun_triangle_count(const ibv_ibrun *r) {
+  size_t n = 0;
+  for (int k = 0; k < r->sc.nshapes; k++) n += r->nf[k];
+  return n;
+}
 
 void ibv_ibrun_free(ibv_ibrun *r) {
   if (!r) return;

@@ -28,6 +28,7 @@
 #define IBV_IBRUN_H
 #include <stddef.h>
 
+#include "cardio/frames.h"
 #include "cardio/ibscene.h"
 #include "fluid/fluid.h"
 #include "ib/ibstep.h"
@@ -63,6 +64,18 @@ const ibv_structure *ibv_ibrun_structure(const ibv_ibrun *r);
 const double *ibv_ibrun_positions(ibv_ibrun *r);
 size_t ibv_ibrun_shape_first(const ibv_ibrun *r, int k);
 size_t ibv_ibrun_shape_count(const ibv_ibrun *r, int k);
+/* Triangles of the run's surfaces (the spheres' and cylinders'), as the frames show them. */
+size_t ibv_ibrun_triangle_count(const ibv_ibrun *r);
+
+/* Frames of the run (cardio/frames.h, one format with `ibvalve fsi`): the markers as points,
+ * the structure's springs as line segments and the sphere's and cylinder's triangles as a
+ * surface, with positions, displacement and the shape of each marker; the flow on the slab's
+ * plane "slice_z" (z at the slab's middle: in 2-D the one plane is the whole field) or, in
+ * 3-D, on the planes "slice_x", "slice_y", "slice_z" through the box's centre (and the 3-D
+ * field every p->field_interval); as frame scalars the trace columns after t (the first
+ * IBV_FRAMES_MAXATTR). Call ibv_ibrun_frames_write at t = 0 and after every step. */
+int ibv_ibrun_frames_open(ibv_ibrun *r, ibv_frames **out, const char *prefix, const ibv_frames_params *p, ibv_err *err);
+int ibv_ibrun_frames_write(ibv_ibrun *r, ibv_frames *fr, ibv_err *err);
 
 void ibv_ibrun_free(ibv_ibrun *r);
 #endif

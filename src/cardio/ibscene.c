@@ -128,6 +128,9 @@ static int read_shape(ibv_ibscene *sc, config_setting_t *g, ibv_ibshape *p, cons
       {"layers", K_INT, &p->layers},
       {"layer_spacing", K_NUM, &p->layer_spacing},
       {"level", K_INT, &p->level},
+      {"length", K_NUM, &p->length},
+      {"rings", K_INT, &p->rings},
+      {"axial_modulus", K_NUM, &p->axial_modulus},
       {"path", K_PATH, p->path},
   };
   int rc = ibv_conf_keys(g, "a structure entry", keys, sizeof keys / sizeof keys[0], src, err);
@@ -163,6 +166,24 @@ static int read_shape(ibv_ibscene *sc, config_setting_t *g, ibv_ibshape *p, cons
                       line);
     if (p->clamp != 0 && !(p->target_stiffness > 0))
       return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: a clamped line needs target_stiffness > 0", src, line);
+  } else if (!strcmp(kind, "cylinder")) {
+    p->kind = IBV_IBSHAPE_CYLINDER;
+    if (d != 3) return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: a cylinder needs a 3-D box", src, line);
+    if (p->radius > 0 && p->a == 0 && p->b == 0) p->a = p->b = p->radius;
+    if (!(p->a > 0) || !(p->b > 0))
+      return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: cylinder needs a > 0 and b > 0 (or radius > 0), cm", src,
+                      line);
+    if (p->tension == 0 && p->modulus == 0)
+      return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: cylinder needs tension > 0 or modulus > 0 (dyn/cm)", src,
+                      line);
+    if (!(p->rest_fraction > 0 && p->rest_fraction <= 1))
+      return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: rest_fraction = %g, expected in (0, 1]", src, line,
+                      p->rest_fraction);
+    if (p->length == 0) p->length = sc->size[2];
+    if (!(p->length > 0) || p->rings < 0 || !(p->axial_modulus >= 0))
+      return ibv_fail(err, IBV_EINPUT,
+                      "%s:%d: structure: cylinder needs length > 0 (cm), rings >= 0, axial_modulus >= 0 (dyn/cm)", src,
+                      line);
   } else if (!strcmp(kind, "sphere")) {
     p->kind = IBV_IBSHAPE_SPHERE;
     if (d != 3) return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: a sphere needs a 3-D box", src, line);
@@ -174,8 +195,8 @@ static int read_shape(ibv_ibscene *sc, config_setting_t *g, ibv_ibshape *p, cons
     p->kind = IBV_IBSHAPE_FILE;
     if (!p->path[0]) return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: shape \"file\" needs a path", src, line);
   } else
-    return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: shape '%s', expected ellipse, line, sphere or file", src, line,
-                    kind);
+    return ibv_fail(err, IBV_EINPUT, "%s:%d: structure: shape '%s', expected ellipse, line, cylinder, sphere or file",
+                    src, line, kind);
   return IBV_OK;
 }
 
@@ -225,12 +246,19 @@ static int read_output(ibv_ibscene *sc, config_setting_t *g, const char *src, ib
                                {"trace_every", K_INT, &sc->trace_every},
                                {"markers_interval", K_NUM, &sc->markers_interval},
                                {"profile", K_STR, profile},
-                               {"flux_axis", K_STR, flux}};
+                               {"flux_axis", K_STR, flux},
+                               {"frames", K_NUM, &sc->frames_interval},
+                               {"fields", K_NUM, &sc->fields_interval}};
   int rc = ibv_conf_keys(g, "group 'output'", keys, sizeof keys / sizeof keys[0], src, err);
   if (rc) return rc;
   int line = config_setting_source_line(g);
   if (sc->trace_every < 1 || !(sc->markers_interval >= 0))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: output: expected trace_every >= 1, markers_interval >= 0 (s)", src, line);
+  if (!(sc->frames_interval >= 0) || !(sc->fields_interval >= 0) ||
+      (sc->fields_interval > 0 && !(sc->frames_interval > 0)))
+    return ibv_fail(err, IBV_EINPUT,
+                    "%s:%d: output: expected frames >= 0 (s; 0: none) and fields >= 0 (s; fields need frames)", src,
+                    line);
   if (profile[0] && ((sc->profile_axis = axis_from_name(profile)) < 0 || sc->profile_axis >= sc->dim))
     return ibv_fail(err, IBV_EINPUT, "%s:%d: output: profile '%s', expected an axis of the box (x, y%s)", src, line,
                     profile, sc->dim == 3 ? ", z" : "");

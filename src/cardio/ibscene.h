@@ -30,6 +30,10 @@
  *     markers_interval = 0.05;          # s between marker snapshots (0: none)
  *     profile = "x";                    # "": none; an axis: cross-section means at t_end
  *     flux_axis = "y";                  # the axis whose face plane at index 0 "flux" measures
+ *     frames = 0.02;                    # s between frames (0: none, the default):
+ *                                       # PREFIX_frames.h5 + PREFIX.xdmf (cardio/frames.h;
+ *                                       # what a run shows: ibrun.h)
+ *     fields = 0.0;                     # s between 3-D fields in the frames (0: none)
  *   };
  *
  * Shapes (2-D scenes take 2-vectors for points; a 2-D shape's forces are given per unit depth):
@@ -45,19 +49,29 @@
  *              marker (a wall or a membrane held by targets); layers (1 or more copies offset
  *              along the line's normal by layer_spacing cells, each with 1/layers of every
  *              stiffness, model.md §C8); 2-D only.
+ *   "cylinder" a cylinder sheet along z (shapes.h ibv_shape_cylinder): centre (x, y, z: the
+ *              middle of the tube), a, b (or radius), n or spacing around each ring as for the
+ *              ellipse, tension or modulus with rest_fraction (per unit length of tube),
+ *              length (cm; default the box's z length: a tube through a z-periodic box),
+ *              rings (default round(length / (spacing h)), at least 1) at z = centre_z -
+ *              length/2 + (l + 1/2) length/rings, axial_modulus (dyn/cm; 0: no axial
+ *              springs); 3-D only.
  *   "sphere"   icosphere (shapes.h): centre, radius, level, stiffness (dyn/cm, zero rest
  *              length: a membrane under tension); 3-D only.
  *   "file"     path: an HDF5 structure file (structure.h); positions in cm as stored.
  *
  * Trace quantities (output.trace):
- *   area           enclosed area of each ellipse (2-D), volume of each sphere (3-D): area_k
- *   extent         half the x and y extents of each ellipse: ax_k, ay_k (its semi-axes)
+ *   area           enclosed area of each ellipse (2-D), the mean enclosed area of the rings of
+ *                  each cylinder (area_k), volume of each sphere (volume_k)
+ *   extent         half the x and y extents of each ellipse or cylinder: ax_k, ay_k (its
+ *                  semi-axes)
  *   energy         elastic energy (per unit depth in 2-D) and fluid kinetic energy: E_el, E_kin
  *   umax           max |u| over the faces, and the step's CFL: umax, cfl
  *   flux           volume flux through the face plane index 0 of flux_axis (per unit depth in
  *                  2-D): flux
- *   pressure_jump  mean p inside r < R/2 of the first ellipse or sphere minus the mean outside
- *                  r > 3R/2 (R its mean radius about its centroid): dp
+ *   pressure_jump  mean p inside r < R/2 of the first ellipse, cylinder or sphere minus the
+ *                  mean outside r > 3R/2 (R its mean radius about its centroid; r in the x-y
+ *                  plane for the cylinder): dp
  *   tip            the last marker of each line: tipx_k, tipy_k
  *   displacement   mean displacement of each line's markers along its normal: disp_k
  * Column 1 is always t (s). Units CGS. */
@@ -67,7 +81,13 @@
 
 #define IBV_IBSCENE_MAXSHAPES 16
 
-enum ibv_ibshape_kind { IBV_IBSHAPE_ELLIPSE, IBV_IBSHAPE_LINE, IBV_IBSHAPE_SPHERE, IBV_IBSHAPE_FILE };
+enum ibv_ibshape_kind {
+  IBV_IBSHAPE_ELLIPSE,
+  IBV_IBSHAPE_LINE,
+  IBV_IBSHAPE_SPHERE,
+  IBV_IBSHAPE_FILE,
+  IBV_IBSHAPE_CYLINDER
+};
 
 enum {
   IBV_TRACE_AREA = 1,
@@ -96,6 +116,9 @@ typedef struct ibv_ibshape {
   int layers;              /* line copies (1) */
   double layer_spacing;    /* cells between layers (0.5) */
   int level;               /* sphere subdivisions */
+  double length;           /* cylinder length, cm (0: the box's z length) */
+  int rings;               /* cylinder rings (0: from spacing) */
+  double axial_modulus;    /* cylinder axial springs, dyn/cm (0: none) */
   char path[512];          /* file */
 } ibv_ibshape;
 
@@ -118,6 +141,8 @@ typedef struct ibv_ibscene {
   unsigned trace; /* IBV_TRACE_* flags */
   int trace_every;
   double markers_interval; /* s (0: none) */
+  double frames_interval;  /* s between frames (0: none) */
+  double fields_interval;  /* s between 3-D fields in the frames (0: none) */
   int profile_axis;        /* -1: none */
   int flux_axis;           /* -1: unset */
   double stiffness_factor; /* multiplies every spring and target stiffness and tension (1;

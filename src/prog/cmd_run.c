@@ -8,8 +8,9 @@
  *                       two blank lines: gnuplot's `index`), for the page figures and movies;
  *   PREFIX_profile.tsv  at the end, when output.profile names an axis: cell-centre
  *                       coordinate, cross-section mean pressure and velocity components.
- * Frames/XDMF of the fields: attach the frames module (src/cardio/frames.h, when it lands) in
- * the marked place of the step loop; the run exposes its fluid and positions for it.
+ *   PREFIX_frames.h5 and PREFIX.xdmf  when output.frames (or --frames) is set: the frames of
+ *                       `ibvalve fsi`, one format (cardio/frames.h; what a run shows:
+ *                       ibv_ibrun_frames_open in cardio/ibrun.h), for ParaView and VisIt.
  * A run stopped by the blow-up guard (ib/ibstep.h) keeps what it wrote, prints the guard's
  * message and exits with status 6. */
 #include <errno.h>
@@ -39,11 +40,16 @@ static void usage_run(FILE *out) {
           "  --t-end T          end time, s\n"
           "  --kernel NAME      IB_3, IB_4, IB_5, IB_6, BSPLINE_3 ... BSPLINE_6\n"
           "  --stiffness F      multiply every spring and target stiffness by F\n"
+          "  --frames T         write a frame every T s (default: the scene's output.frames;\n"
+          "                     0: none): PREFIX_frames.h5 and PREFIX.xdmf (ParaView, VisIt)\n"
           "  -q, --quiet        no progress lines\n"
           "  -h, --help         this text\n"
           "\n"
-          "Writes PREFIX_trace.tsv, PREFIX_markers.tsv (if markers_interval > 0) and\n"
-          "PREFIX_profile.tsv (if output.profile is set).\n"
+          "Writes PREFIX_trace.tsv, PREFIX_markers.tsv (if markers_interval > 0),\n"
+          "PREFIX_profile.tsv (if output.profile is set) and the frames (if output.frames > 0:\n"
+          "markers, springs and surfaces with displacement; velocity and pressure on the 2-D\n"
+          "plane, or on the planes x, y, z through a 3-D box's centre, and the 3-D field every\n"
+          "output.fields s; layout in src/cardio/frames.h).\n"
           "Exit status: 0 done, 1 run-time failure, 2 bad input, 6 the run blew up (the\n"
           "blow-up guard fired: the message names the step, the velocity and the spring).\n");
 }
@@ -65,12 +71,12 @@ static void write_row(FILE *f, ibv_ibrun *r, double *row) {
 
 int cmd_run(int argc, char **argv) {
   const char *scene_path = NULL, *opt_out = NULL, *opt_kernel = NULL;
-  double opt_dt = 0, opt_t_end = -1, opt_stiff = 0;
+  double opt_dt = 0, opt_t_end = -1, opt_stiff = 0, opt_frames = -1;
   int quiet = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
     int takes = !strcmp(a, "--out") || !strcmp(a, "--dt") || !strcmp(a, "--t-end") || !strcmp(a, "--kernel") ||
-                !strcmp(a, "--stiffness");
+                !strcmp(a, "--stiffness") || !strcmp(a, "--frames");
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
       usage_run(stdout);
       return 0;
@@ -94,6 +100,12 @@ int cmd_run(int argc, char **argv) {
       if (arg_number("run", a, val, &opt_t_end)) return 2;
     } else if (!strcmp(a, "--stiffness")) {
       if (arg_number("run", a, val, &opt_stiff)) return 2;
+    } else if (!strcmp(a, "--frames")) {
+      if (arg_number("run", a, val, &opt_frames)) return 2;
+      if (!(opt_frames >= 0)) {
+        fprintf(stderr, "ibvalve run: command line: --frames %s, expected T >= 0 (s; 0: none)\n", val);
+        return 2;
+      }
     } else if (a[0] == '-') {
       fprintf(stderr, "ibvalve run: command line: unknown option '%s' (see ibvalve run --help)\n", a);
       return 2;
@@ -119,6 +131,8 @@ int cmd_run(int argc, char **argv) {
   if (opt_dt != 0) sc.dt = opt_dt;
   if (opt_t_end >= 0) sc.t_end = opt_t_end;
   if (opt_stiff != 0) sc.stiffness_factor = opt_stiff;
+  if (opt_frames >= 0) sc.frames_interval = opt_frames;
+  if (sc.frames_interval == 0) sc.fields_interval = 0;
   if (ibv_ibscene_check(&sc, &err)) {
     fprintf(stderr, "ibvalve run: command line: %s\n", err.msg);
     return 2;
@@ -143,12 +157,23 @@ int cmd_run(int argc, char **argv) {
   }
   int ncol = ibv_ibrun_trace_count(r);
   double *row = malloc((size_t)ncol * sizeof *row);
-  if (!row) {
-    fprintf(stderr, "ibvalve run: out of memory\n");
+  ibv_frames *fr = NULL;
+  if (row && sc.frames_interval > 0) {
+    ibv_frames_params fp;
+    ibv_frames_params_default(&fp);
+    fp.frame_interval = sc.frames_interval;
+    fp.field_interval = sc.fields_interval;
+    if ((rc = ibv_ibrun_frames_open(r, &fr, sc.prefix, &fp, &err)) || (rc = ibv_ibrun_frames_write(r, fr, &err)))
+      fprintf(stderr, "ibvalve run: %s\n", err.msg);
+  }
+  if (!row || rc) {
+    if (!row) fprintf(stderr, "ibvalve run: out of memory\n");
+    free(row);
+    ibv_frames_free(fr);
     fclose(tr);
     if (mk) fclose(mk);
     ibv_ibrun_free(r);
-    return 1;
+    return rc == IBV_EINPUT ? 2 : 1;
   }
   fprintf(tr, "# %s: ibvalve run, h = %g cm, dt = %g s, kernel %s, stiffness x %g\n#", scene_path, sc.h, sc.dt,
           sc.kernel, sc.stiffness_factor);
@@ -161,8 +186,9 @@ int cmd_run(int argc, char **argv) {
   double t0 = ibv_wall();
   int status = 0;
   if (!quiet)
-    printf("ibvalve run: %s: %ld steps of %g s, %zu markers, %d x %d x %d cells\n", scene_path, nsteps, sc.dt,
-           ibv_ibrun_structure(r)->n, sc.cells[0], sc.cells[1], sc.cells[2]);
+    printf("ibvalve run: %s: %ld steps of %g s, %zu markers, %zu springs, %zu triangles, %d x %d x %d cells\n",
+           scene_path, nsteps, sc.dt, ibv_ibrun_structure(r)->n, ibv_ibrun_structure(r)->ns,
+           ibv_ibrun_triangle_count(r), sc.cells[0], sc.cells[1], sc.cells[2]);
   for (long n = 1; n <= nsteps; n++) {
     if ((rc = ibv_ibrun_step(r, &err))) {
       fprintf(stderr, "ibvalve run: %s\n", err.msg);
@@ -171,8 +197,11 @@ int cmd_run(int argc, char **argv) {
     }
     if (n % sc.trace_every == 0 || n == nsteps) write_row(tr, r, row);
     if (mk && (n % every_m == 0 || n == nsteps)) write_markers(mk, r);
-    /* frames: when src/cardio/frames.h lands, write a frame of ibv_ibrun_fluid(r) and
-     * ibv_ibrun_positions(r) here every output interval */
+    if (fr && (rc = ibv_ibrun_frames_write(r, fr, &err))) {
+      fprintf(stderr, "ibvalve run: %s\n", err.msg);
+      status = 1;
+      break;
+    }
     if (!quiet && nsteps >= 10 && n % (nsteps / 10) == 0)
       printf("  t = %-10.6g  %3ld%%  %.1f s\n", ibv_ibrun_time(r), 100 * n / nsteps, ibv_wall() - t0);
   }
@@ -201,6 +230,10 @@ int cmd_run(int argc, char **argv) {
   if (!quiet)
     printf("ibvalve run: %s at t = %g s after %.2f s wall; wrote %s%s%s\n", status ? "stopped" : "done",
            ibv_ibrun_time(r), ibv_wall() - t0, path[0], mk ? ", " : "", mk ? path[1] : "");
+  if (!quiet && fr)
+    printf("ibvalve run: %ld frames in %s_frames.h5, described by %s.xdmf\n", ibv_frames_count(fr), sc.prefix,
+           sc.prefix);
+  ibv_frames_free(fr);
   free(row);
   ibv_ibrun_free(r);
   return status;
