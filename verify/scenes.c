@@ -10,6 +10,12 @@
  *              over the ellipse's); the inviscid estimate is a lower bound (viscosity and the
  *              kernel's width slow the mode), so the measured P / P_est must lie in [1, 1.3];
  *              the oscillation decays: |a - b| at t_end <= 0.5 |a0 - b0|.
+ *   cylinder   the relaxing tube of cylinder.cfg moves as the 2-D ellipse: its rings, h/2 apart
+ *              through the z-periodic box, spread a z-uniform force (the kernel's partition of
+ *              unity), so the 3-D run is the slab's computation repeated along z and its
+ *              semi-axes equal the ellipse scene's at every step to round-off: max |ax - ax_2D|,
+ *              |ay - ay_2D| <= 1e-12 cm (CI: to t = 0.3 s); its mean ring area is conserved as
+ *              the ellipse's, |A/A0 - 1| <= 2e-3;
  *   circle     the 2-D Laplace law: |dp - T/R| <= 1e-3 T/R after 0.2 s (the tension law holds the
  *              polygon in equilibrium; spurious currents are reported);
  *   sphere     3-D: |dp - 2T/R| <= 5% of 2T/R, T = sum tau L / (2 area) of the initial icosphere
@@ -128,6 +134,50 @@ static int ellipse(int full) {
   row("ellipse", "period_measured", Pm, wall);
   row("ellipse", "period_estimate", Pest, wall);
   row("ellipse", "area_drift_max", e.amax_drift, wall);
+  return ok;
+}
+
+typedef struct axes {
+  double ax[4096], ay[4096], A0, drift;
+  int n, cax, cay, ca;
+} axes;
+static void axes_each(void *ctx, ibv_ibrun *r, const double *v) {
+  (void)r;
+  axes *x = ctx;
+  if (x->n == 0) x->A0 = v[x->ca];
+  x->drift = vh_max(x->drift, fabs(v[x->ca] / x->A0 - 1));
+  if (x->n < 4096) {
+    x->ax[x->n] = v[x->cax];
+    x->ay[x->n++] = v[x->cay];
+  }
+}
+
+static int col(const ibv_ibscene *sc, const char *name);
+
+static int cylinder(int full) {
+  double t0 = vh_now();
+  static axes x[2];
+  const char *name[2] = {"ellipse", "cylinder"};
+  for (int i = 0; i < 2; i++) {
+    ibv_ibscene sc;
+    char msg[1024];
+    if (load(name[i], &sc)) return 0;
+    if (!full) sc.t_end = 0.3;
+    memset(&x[i], 0, sizeof x[i]);
+    x[i].ca = col(&sc, "area_0"), x[i].cax = col(&sc, "ax_0"), x[i].cay = col(&sc, "ay_0");
+    if (x[i].ca < 0 || x[i].cax < 0 || x[i].cay < 0 || run(&sc, axes_each, &x[i], msg)) {
+      fprintf(stderr, "cylinder: %s: %s\n", name[i], x[i].ca < 0 ? "no area_0, ax_0, ay_0 in the trace" : msg);
+      return 0;
+    }
+  }
+  double d = x[0].n == x[1].n && x[0].n > 1 ? 0 : NAN;
+  for (int s = 0; s < x[0].n && s < x[1].n; s++)
+    d = vh_max(d, vh_max(fabs(x[0].ax[s] - x[1].ax[s]), fabs(x[0].ay[s] - x[1].ay[s])));
+  double wall = vh_now() - t0;
+  int ok = vh_check("scenes", "cylinder max |semi-axes - ellipse's| (cm)", d, "<= 1e-12", d <= 1e-12, wall);
+  ok &= vh_check("scenes", "cylinder |A/A0 - 1| max", x[1].drift, "<= 2e-3", x[1].drift <= 2e-3, wall);
+  row("cylinder", "axes_vs_ellipse_max", d, wall);
+  row("cylinder", "area_drift_max", x[1].drift, wall);
   return ok;
 }
 
@@ -305,6 +355,7 @@ int main(void) {
   int full = vh_full_scale();
   tab = vh_table_open("scenes", "scene quantity value wall_s");
   int ok = ellipse(full);
+  ok &= cylinder(full);
   ok &= pressure(full);
   ok &= stiff();
   ok &= flap(full);
