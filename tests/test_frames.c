@@ -18,7 +18,15 @@
  *   collection has one grid per frame (per field frame for the field), and cell data sit on
  *   meshes with one cell per value (Quadrilateral: NumberOfElements values; 3DCoRectMesh:
  *   nodes - 1 per axis).
- * - bad intervals are refused with a message. */
+ * - bad intervals are refused with a message.
+ * A general run (`ibvalve run`, cardio/ibrun.h) writes the same format through
+ * ibv_frames_open/_put: on a 2-D ellipse scene, 6 steps, a frame every 2,
+ * - /mesh/markers/X0 is the structure's initial positions, segments its springs' ends;
+ * - frame 0's displacement is 0, the last frame's X are the run's positions bitwise;
+ * - slice_z, the slab's plane (the whole 2-D field), holds at each cell the mean of the cell's
+ *   two u faces and two v faces (frames.h's rule; w is 0 in a 2-D run);
+ * - the frame attributes are t_s and the trace columns (area_0 is the shoelace area of X);
+ * - the XDMF passes the same scanner; a slice outside the box is refused. */
 #include <hdf5.h>
 #include <math.h>
 #include <stdio.h>
@@ -28,6 +36,8 @@
 #include "base/h5util.h"
 #include "cardio/frames.h"
 #include "cardio/fsi.h"
+#include "cardio/ibrun.h"
+#include "cardio/ibscene.h"
 #include "check_main.h"
 #include "ib/structure.h"
 #include "valve/h5io.h"
@@ -140,7 +150,7 @@ typedef struct xml_state {
   long items;
 } xml_state;
 
-static void check_xdmf(const char *xdmf, const char *h5path, long frames, long fields) {
+static void check_xdmf(const char *xdmf, const char *h5path, long frames, long fields, int min_parts) {
   FILE *in = fopen(xdmf, "r");
   ck_assert_ptr_nonnull(in);
   fseek(in, 0, SEEK_END);
@@ -248,7 +258,7 @@ static void check_xdmf(const char *xdmf, const char *h5path, long frames, long f
     p = e + 1;
   }
   ck_assert_int_eq(x->depth, 0);
-  ck_assert_int_ge(x->ntemporal, 4);
+  ck_assert_int_ge(x->ntemporal, min_parts);
   for (int q = 0; q < x->ntemporal; q++)
     ck_assert_msg(x->temporal[q] == (!strcmp(x->tname[q], "field") ? fields : frames), "%s has %ld grids", x->tname[q],
                   x->temporal[q]);
@@ -389,11 +399,116 @@ START_TEST(test_frames_run) {
   }
   H5Gclose(frames);
   H5Fclose(file);
-  check_xdmf(xdmf, h5path, STEPS / PER_FRAME + 1, STEPS / PER_FIELD + 1);
+  check_xdmf(xdmf, h5path, STEPS / PER_FRAME + 1, STEPS / PER_FIELD + 1, 4);
   free(X0);
   free(vert);
   ibv_fsi_free(f);
   ibv_structure_free(&s);
+}
+END_TEST
+
+START_TEST(test_frames_general_run) {
+  char prefix[500], h5path[600], xdmf[600];
+  snprintf(prefix, sizeof prefix, "%s/frames_scene", ibv_test_tmpdir());
+  snprintf(h5path, sizeof h5path, "%s_frames.h5", prefix);
+  snprintf(xdmf, sizeof xdmf, "%s.xdmf", prefix);
+  const char *text =
+      "version = 1;\n"
+      "box = { cells = [16, 16]; size = [1.0, 1.0]; };\n"
+      "time = { dt = 1e-3; t_end = 0.006; };\n"
+      "structure = ( { shape = \"ellipse\"; centre = [0.5, 0.5]; a = 0.3; b = 0.2; tension = 1.0; } );\n"
+      "output = { trace = [\"area\", \"umax\"]; frames = 0.002; };\n";
+  ibv_ibscene sc;
+  ibv_err e;
+  ck_assert_msg(ibv_ibscene_read_string(&sc, text, "t.cfg", &e) == IBV_OK, "%s", e.msg);
+  ck_assert(sc.frames_interval == 0.002);
+  ibv_ibrun *r;
+  ck_assert_msg(ibv_ibrun_create(&r, &sc, &e) == IBV_OK, "%s", e.msg);
+  const ibv_structure *s = ibv_ibrun_structure(r);
+  ibv_frames_params fp;
+  ibv_frames_params_default(&fp);
+  fp.frame_interval = sc.frames_interval;
+  /* a slice outside the box is refused */
+  ibv_frames_source bad;
+  memset(&bad, 0, sizeof bad);
+  bad.fluid = ibv_ibrun_fluid(r);
+  bad.dt = sc.dt;
+  bad.nslices = 1;
+  bad.slice_axis[0] = 0;
+  bad.slice_at[0] = 2.0;
+  ibv_frames *fr = NULL;
+  ck_assert_int_eq(ibv_frames_open(&fr, prefix, &fp, &bad, &e), IBV_EINPUT);
+  ck_assert_msg(strstr(e.msg, "slice 0") != NULL, "%s", e.msg);
+  ck_assert_msg(ibv_ibrun_frames_open(r, &fr, prefix, &fp, &e) == IBV_OK, "%s", e.msg);
+  ck_assert_int_eq(ibv_ibrun_frames_write(r, fr, &e), IBV_OK);
+  for (int n = 1; n <= 6; n++) {
+    ck_assert_msg(ibv_ibrun_step(r, &e) == IBV_OK, "%s", e.msg);
+    ck_assert_int_eq(ibv_ibrun_frames_write(r, fr, &e), IBV_OK);
+    ck_assert_int_eq(ibv_ibrun_frames_write(r, fr, &e), IBV_OK); /* twice: written once */
+  }
+  ck_assert_int_eq(ibv_frames_count(fr), 4);
+  ibv_frames_free(fr);
+
+  hid_t file = H5Fopen(h5path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  ck_assert(file >= 0);
+  hsize_t d[4];
+  double *X0 = read_d(file, "mesh/markers/X0", 2, d);
+  ck_assert(d[0] == s->n && d[1] == 3);
+  for (size_t k = 0; k < 3 * s->n; k++) ck_assert(X0[k] == s->X[k]);
+  int *seg = ibv_h5_read_dataset(file, "mesh/markers/segments", H5T_NATIVE_INT, sizeof(int), 2, d);
+  ck_assert_ptr_nonnull(seg);
+  ck_assert(d[0] == s->ns && d[1] == 2);
+  for (size_t k = 0; k < 2 * s->ns; k++) ck_assert_int_eq(seg[k], s->ends[k]);
+  ck_assert_int_eq(H5Lexists(file, "mesh/markers/triangles", H5P_DEFAULT), 0);
+  const ibv_fluid *fl = ibv_ibrun_fluid(r);
+  const ibv_grid *g = ibv_fluid_grid(fl);
+  for (int m = 0; m < 4; m++) {
+    char name[32];
+    snprintf(name, sizeof name, "frames/%06d", m);
+    hid_t fg = H5Gopen2(file, name, H5P_DEFAULT);
+    ck_assert(fg >= 0);
+    ck_assert(attr_d(fg, "step") == 2 * m);
+    ck_assert_double_eq_tol(attr_d(fg, "t_s"), 2e-3 * m, 1e-15);
+    double *X = read_d(fg, "markers/X", 2, d), *D = read_d(fg, "markers/displacement", 2, d);
+    double A = 0;
+    for (size_t q = 0; q < s->n; q++) {
+      const double *a = X + 3 * q, *b = X + 3 * ((q + 1) % s->n);
+      A += 0.5 * (a[0] * b[1] - b[0] * a[1]);
+    }
+    ck_assert_double_eq_tol(attr_d(fg, "area_0"), A, 1e-14);
+    (void)attr_d(fg, "umax");
+    for (size_t k = 0; k < 3 * s->n; k++) {
+      if (m == 0) ck_assert(D[k] == 0);
+      ck_assert_double_eq_tol(D[k], X[k] - X0[k], 1e-15);
+    }
+    if (m == 3) {
+      const double *Xr = ibv_ibrun_positions(r);
+      for (size_t k = 0; k < 3 * s->n; k++) ck_assert(X[k] == Xr[k]);
+      double *vel = read_d(fg, "slice_z/velocity", 3, d);
+      ck_assert(d[0] == 16 && d[1] == 16 && d[2] == 3);
+      const double *u = ibv_fluid_velocity((ibv_fluid *)fl, 0), *v = ibv_fluid_velocity((ibv_fluid *)fl, 1);
+      double umax = 0;
+      for (int j = 0; j < 16; j++)
+        for (int i = 0; i < 16; i++) {
+          double uc = 0.5 * (u[ibv_grid_index(g, 0, i, j, 0)] + u[ibv_grid_index(g, 0, (i + 1) % 16, j, 0)]);
+          double vc = 0.5 * (v[ibv_grid_index(g, 1, i, j, 0)] + v[ibv_grid_index(g, 1, i, (j + 1) % 16, 0)]);
+          ck_assert_double_eq_tol(vel[3 * (j * 16 + i)], uc, 1e-15);
+          ck_assert_double_eq_tol(vel[3 * (j * 16 + i) + 1], vc, 1e-15);
+          ck_assert(vel[3 * (j * 16 + i) + 2] == 0);
+          umax = fmax(umax, fabs(uc));
+        }
+      ck_assert(umax > 0);
+      free(vel);
+    }
+    free(X);
+    free(D);
+    H5Gclose(fg);
+  }
+  H5Fclose(file);
+  check_xdmf(xdmf, h5path, 4, 0, 3);
+  free(X0);
+  free(seg);
+  ibv_ibrun_free(r);
 }
 END_TEST
 
@@ -403,6 +518,7 @@ static Suite *frames_suite(void) {
   tcase_set_timeout(tc, 120);
   tcase_add_test(tc, test_rect_in_disk);
   tcase_add_test(tc, test_frames_run);
+  tcase_add_test(tc, test_frames_general_run);
   suite_add_tcase(s, tc);
   return s;
 }
