@@ -80,6 +80,7 @@ printf 'version = 1;\nbox = { cells = [8, 8]; size = [1.0, 1.0]; };\ntime = { dt
 printf 'version = 1;\nbox = {\n  cells = [8, 8]; size = [1.0, 1.0];\n  boundary = ["periodic", "open"];\n};\n' > "$tmp/run_bnd.cfg"
 printf 'version = 1;\nbox = { cells = [8, 8]; size = [1.0, 2.0]; };\n' > "$tmp/run_h.cfg"
 printf 'version = 1;\nbox = { cells = [16, 16]; size = [1.0, 1.0]; };\ntime = { dt = 1e-3; t_end = 0.003; };\nstructure = ( { shape = "ellipse"; radius = 0.25; centre = [0.5, 0.5]; tension = 1.0; } );\noutput = { prefix = "%s/ok"; trace = ["area", "umax"]; };\n' "$tmp" > "$tmp/run_ok.cfg"
+printf 'version = 1;\nbox = { cells = [8, 8]; size = [1.0, 1.0]; };\noutput = {\n  frames = -0.1;\n};\n' > "$tmp/run_fr.cfg"
 expect 0 "usage: ibvalve run" run --help
 expect 2 "run_key.cfg:5: unknown key 'colour'" run "$tmp/run_key.cfg"
 expect 2 "run_bnd.cfg:4: box: boundary\[1\]" run "$tmp/run_bnd.cfg"
@@ -91,5 +92,13 @@ expect 0 "done at t = 0.003" run "$tmp/run_ok.cfg"
 if [ "$(grep -vc '^#' "$tmp/ok_trace.tsv")" -ne 4 ]; then
   echo "FAIL: run: ok_trace.tsv should have 4 rows (t = 0 and 3 steps)"; fails=$((fails+1))
 else echo "ok:   ibvalve run writes one trace row a step"; fi
+# frames: none without the key; --frames T writes the frames and XDMF of `ibvalve fsi`
+[ ! -e "$tmp/ok_frames.h5" ] && [ ! -e "$tmp/ok.xdmf" ] && echo "ok:   ibvalve run without frames writes none" ||
+  { echo "FAIL: run: frames written without output.frames"; fails=$((fails+1)); }
+expect 2 "run_fr.cfg:3: output: expected frames >= 0" run "$tmp/run_fr.cfg"
+expect 2 "--frames -1, expected T >= 0" run "$tmp/run_ok.cfg" --frames -1
+expect 0 "4 frames in" run "$tmp/run_ok.cfg" --frames 0.001
+grep -q 'ok_frames.h5:/frames/000003/markers/X' "$tmp/ok.xdmf" && grep -q 'TopologyType="Polyline"' "$tmp/ok.xdmf" &&
+  echo "ok:   ibvalve run --frames: XDMF of markers and springs" || { echo "FAIL: run --frames: XDMF"; fails=$((fails+1)); }
 [ "$fails" -eq 0 ] || { echo "cli: $fails failures"; exit 1; }
 echo "cli: all passed"
