@@ -10,7 +10,10 @@
  *  - the run: the trace of a circle under tension has the columns the scene asked for, the
  *    enclosed area at t = 0 is the polygon's (n R^2 sin(2 pi / n) / 2), and the elastic energy
  *    per unit depth of the zero-rest springs is sum kappa L^2 / 2 / D = T P / 2 (P the
- *    polygon's perimeter). */
+ *    polygon's perimeter).
+ *  - the cylinder entry: in a 3-D box its length defaults to the box's z length and its rings
+ *    to length / (spacing h), centred on centre_z; the run's markers are rings * n, the trace's
+ *    area_0 (the mean ring area) is the polygon's; in a 2-D box it is refused with its line. */
 #include <math.h>
 #include <string.h>
 
@@ -93,6 +96,38 @@ START_TEST(test_reader_slab) {
 }
 END_TEST
 
+START_TEST(test_cylinder_entry) {
+  const char *text =
+      "version = 1;\nbox = { cells = [8, 8, 4]; size = [1.0, 1.0, 0.5]; };\n"
+      "time = { dt = 1e-3; t_end = 0.0; };\n"
+      "structure = ( { shape = \"cylinder\"; centre = [0.5, 0.5, 0.25]; radius = 0.25;\n"
+      "  n = 16; tension = 1.0; } );\noutput = { trace = [\"area\", \"extent\"]; };\n";
+  ibv_ibscene sc;
+  ibv_err err;
+  ck_assert_msg(ibv_ibscene_read_string(&sc, text, "cyl", &err) == IBV_OK, "%s", err.msg);
+  ck_assert(sc.shape[0].length == 0.5);
+  ibv_ibrun *r;
+  ck_assert_msg(ibv_ibrun_create(&r, &sc, &err) == IBV_OK, "%s", err.msg);
+  const ibv_structure *s = ibv_ibrun_structure(r);
+  ck_assert_uint_eq(s->n, 16 * 8); /* rings = 0.5 / (0.5 h) = 8 */
+  ck_assert_uint_eq(ibv_ibrun_triangle_count(r), 2 * 16 * 7);
+  ck_assert_double_eq_tol(s->X[2], 0.25 - 0.25 + 0.5 / 16, 1e-15);
+  ck_assert_double_eq_tol(s->X[3 * (16 * 7) + 2], 0.5 - 0.5 / 16, 1e-15);
+  double row[8];
+  ibv_ibrun_trace(r, row);
+  ck_assert_double_eq_tol(row[1], 0.5 * 16 * 0.25 * 0.25 * sin(2 * IBV_PI / 16), 1e-15);
+  ck_assert_double_eq_tol(row[2], 0.25, 1e-15);
+  ibv_ibrun_free(r);
+  ck_assert_int_eq(
+      ibv_ibscene_read_string(&sc,
+                              "version = 1;\nbox = { cells = [4, 4]; size = [1, 1]; };\n"
+                              "structure = (\n { shape = \"cylinder\"; radius = 0.2; tension = 1.0; } );\n",
+                              "flat", &err),
+      IBV_EINPUT);
+  ck_assert_msg(strstr(err.msg, "flat:4: structure: a cylinder needs a 3-D box") != NULL, "%s", err.msg);
+}
+END_TEST
+
 START_TEST(test_run_trace) {
   ibv_ibscene sc;
   ibv_err err;
@@ -118,6 +153,7 @@ static Suite *ibscene_suite(void) {
   tcase_add_test(tc, test_line_counts_and_rest);
   tcase_add_test(tc, test_reader_slab);
   tcase_add_test(tc, test_run_trace);
+  tcase_add_test(tc, test_cylinder_entry);
   suite_add_tcase(s, tc);
   return s;
 }
