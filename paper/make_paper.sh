@@ -101,6 +101,17 @@ for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
       "$out" "$g" "$(sed -n '1s/^# caption: //p' figures/fsi-compare.gp)" "$g" "$(printf '%s' "$members" | sed 's/_/\\_/g')" "$g" >> "$build/fsi_runs.tex"
   else echo "make_paper: figure fsi-compare for $g failed"; status=1; fi
 done
+# the paper's eight models at peak flow (figures/fsi-peak.gp), once two have slices kept
+n=0
+for c in normal linear half_rate double_rate minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height; do
+  [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1))
+done
+if [ "$n" -ge 2 ]; then
+  if gnuplot -e "data='$fsi_data'; out='$out'" figures/fsi-peak.gp; then
+    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-peak.pdf}\\caption{%s}\\label{fig:fsi-peak}\\end{figure}\n' \
+      "$out" "$(sed -n '1s/^# caption: //p' figures/fsi-peak.gp)" >> "$build/fsi_runs.tex"
+  else echo "make_paper: figure fsi-peak failed"; status=1; fi
+fi
 if [ -n "$fsi_cases" ]; then
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
   {
@@ -121,7 +132,7 @@ for gp in figures/*.gp; do
   name=$(basename "$gp" .gp)
   dest="$build/figures.tex"
   # the FSI figures are drawn per kept run above; here only while none is kept (their "no data" page)
-  case $name in fsi-trace|fsi-slices) [ -z "$fsi_cases" ] || continue ;; fsi-compare) continue ;; esac
+  case $name in fsi-trace|fsi-slices) [ -z "$fsi_cases" ] || continue ;; fsi-compare|fsi-peak) continue ;; esac
   case " $paper_figures " in *" $name "*) dest="$build/paper_figures.tex" ;; esac
   if gnuplot -e "results='$results'; out='$out'; cases='$cases'; design='$build/design384'" "$gp"; then
     caption=$(sed -n '1s/^# caption: //p' "$gp")
