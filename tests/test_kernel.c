@@ -5,8 +5,10 @@
  * sum d^2 w = m2, sum d^3 w = m3, sum w^2 = sumsq and the even/odd sums 1/2,
  * all to round-off. phi must be even, vanish outside |r| < w/2, be
  * continuous at the piece boundaries, and agree with ibv_kernel_weights; the
- * two-point ibv_kernel_weights2 must give bitwise two ibv_kernel_weights calls. */
+ * two-point ibv_kernel_weights2 must give bitwise two ibv_kernel_weights calls, and the
+ * four-point ibv_kernel_weights4 four (AVX2 lanes where the CPU has them). */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "check_main.h"
@@ -176,6 +178,41 @@ START_TEST(test_weights2) {
 }
 END_TEST
 
+/* ibv_kernel_weights4 gives bitwise four ibv_kernel_weights calls, with the AVX2 lanes
+ * (where the CPU has AVX2; skipped with a message where not) and without, on the same
+ * shifts as test_weights2. */
+START_TEST(test_weights4) {
+  ibv_kernel k;
+  ibv_kernel_from_id(_i, &k, NULL);
+  const int avx2 = ibv_kernel_has_avx2();
+  if (!avx2 && _i == 0) printf("test_kernel: this CPU has no AVX2: the four-lane weights run as two pairs\n");
+  unsigned seed = 4243u;
+  enum { NS = 40000 };
+  for (int t = 0; t < NS; t++) {
+    double s[4];
+    for (int l = 0; l < 4; l++) {
+      if (t < 2000) {
+        double b = 0.5 * (double)((int)(urand(&seed) * 200.0) - 100);
+        int e = (int)(urand(&seed) * 3.0) - 1;
+        s[l] = e < 0 ? nextafter(b, -1e9) : e > 0 ? nextafter(b, 1e9) : b;
+      } else
+        s[l] = -60.0 + 120.0 * urand(&seed);
+    }
+    for (int path = 0; path <= avx2; path++) {
+      int f4[4], f1;
+      double wl[4][IBV_KERNEL_MAXW], w[IBV_KERNEL_MAXW];
+      double *const wp[4] = {wl[0], wl[1], wl[2], wl[3]};
+      ibv_kernel_weights4(&k, path, s, f4, wp);
+      for (int l = 0; l < 4; l++) {
+        ibv_kernel_weights(&k, s[l], &f1, w);
+        ck_assert_int_eq(f1, f4[l]);
+        ck_assert_mem_eq(w, wl[l], (size_t)k.width * sizeof(double));
+      }
+    }
+  }
+}
+END_TEST
+
 static Suite *kernel_suite(void) {
   Suite *s = suite_create("kernel");
   TCase *tc = tcase_create("kernel");
@@ -183,6 +220,7 @@ static Suite *kernel_suite(void) {
   tcase_add_loop_test(tc, test_shape, 0, IBV_KERNEL_COUNT);
   tcase_add_test(tc, test_ib5_values);
   tcase_add_loop_test(tc, test_weights2, 0, IBV_KERNEL_COUNT);
+  tcase_add_loop_test(tc, test_weights4, 0, IBV_KERNEL_COUNT);
   tcase_add_test(tc, test_reference_forms);
   suite_add_tcase(s, tc);
   return s;

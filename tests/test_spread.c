@@ -16,8 +16,13 @@
  *    together, indices kept as a first index where consecutive) gives bitwise
  *    the one-shot operators' results, on 1 and 3 threads, for every kernel, on
  *    a grid with walls and a z slab narrower than the support, and on one with
- *    periodic x and z seams and mostly interior markers. */
+ *    periodic x and z seams and mostly interior markers, and on one with walls
+ *    along z too (planes of weight 0 next to them); on both instruction sets
+ *    (IBV_SIMD_SSE and, where the CPU has it, IBV_SIMD_AVX2: skipped with a
+ *    message where not), each against the one-shot operators, and an odd count
+ *    of markers (the AVX2 weights take markers two at a time). */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include <omp.h>
@@ -224,15 +229,18 @@ END_TEST
 
 /* Grid 0: walls in x and y, a z slab narrower than the support (every z stencil wraps);
  * grid 1: periodic x, walls in y, periodic z, mostly interior markers, so the
- * consecutive-index fast paths and the wraps at the x and z seams both occur. */
-static void stencil_same(const ibv_kernel *k, int which) {
+ * consecutive-index fast paths and the wraps at the x and z seams both occur;
+ * grid 2: walls in y and z, periodic x. */
+static void stencil_same(const ibv_kernel *k, int which, int simd) {
   ibv_grid g;
   if (which == 0)
     make_grid(&g, 12, 11, 3, 0, 0, 1);
-  else
+  else if (which == 1)
     make_grid(&g, 20, 13, 17, 1, 0, 1);
+  else
+    make_grid(&g, 14, 12, 15, 1, 0, 0);
   const ibv_kernel kk = *k;
-  enum { NM = 6000 };
+  enum { NM = 6001 };
   double *X = malloc(3 * NM * sizeof(double)), *F = malloc(3 * NM * sizeof(double));
   double *U1 = malloc(3 * NM * sizeof(double)), *U2 = malloc(3 * NM * sizeof(double));
   unsigned seed = 77u;
@@ -243,7 +251,8 @@ static void stencil_same(const ibv_kernel *k, int which) {
     }
   X[0] = g.lo[0]; /* on a wall (grid 0), on the seam (grid 1) */
   X[4] = g.lo[1] + g.n[1] * g.h;
-  X[5] = g.lo[2] - 3.5 * g.h; /* periodic z: below the box, taken modulo the period */
+  X[5] = g.periodic[2] ? g.lo[2] - 3.5 * g.h : g.lo[2]; /* periodic z: below the box, modulo the period */
+  X[8] = g.periodic[2] ? X[8] : g.lo[2] + g.n[2] * g.h; /* walls in z: on them */
   field3 u = field_alloc(&g), f1 = field_alloc(&g), f2 = field_alloc(&g);
   for (int c = 0; c < 3; c++)
     for (size_t q = 0; q < ibv_grid_size(&g, c); q++) u.u[c][q] = urand(&seed);
@@ -253,6 +262,7 @@ static void stencil_same(const ibv_kernel *k, int which) {
   ck_assert_int_eq(ibv_interp_velocity(&g, &kk, (const double *const *)u.u, NM, X, U1, NULL), IBV_OK);
   ibv_stencil *st;
   ck_assert_int_eq(ibv_stencil_create(&st, &g, &kk, NM, NULL), IBV_OK);
+  ck_assert_int_eq(ibv_stencil_set_simd(st, simd), simd);
   for (int th = 1; th <= 3; th += 2) {
     omp_set_num_threads(th);
     ibv_stencil_set_threads(st, th); /* the workspace keeps its own count (spread.h) */
@@ -281,8 +291,28 @@ static void stencil_same(const ibv_kernel *k, int which) {
 START_TEST(test_stencil_same) {
   ibv_kernel k;
   ibv_kernel_from_id(_i, &k, NULL);
-  stencil_same(&k, 0);
-  stencil_same(&k, 1);
+  for (int which = 0; which < 3; which++) stencil_same(&k, which, IBV_SIMD_SSE);
+  if (!ibv_kernel_has_avx2()) {
+    if (_i == 0) printf("test_spread: this CPU has no AVX2: the AVX2 sweeps are not checked here\n");
+    return;
+  }
+  for (int which = 0; which < 3; which++) stencil_same(&k, which, IBV_SIMD_AVX2);
+}
+END_TEST
+
+/* The default instruction set is AVX2 exactly where the CPU has it, and asking for AVX2
+ * without it keeps SSE. */
+START_TEST(test_simd_choice) {
+  ibv_grid g;
+  make_grid(&g, 8, 8, 8, 0, 0, 1);
+  ibv_kernel k;
+  ibv_kernel_from_id(IBV_KERNEL_IB5, &k, NULL);
+  ibv_stencil *st;
+  ck_assert_int_eq(ibv_stencil_create(&st, &g, &k, 4, NULL), IBV_OK);
+  int want = ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;
+  ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_AVX2), want);
+  ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_SSE), IBV_SIMD_SSE);
+  ibv_stencil_free(st);
 }
 END_TEST
 
@@ -296,6 +326,7 @@ static Suite *spread_suite(void) {
   tcase_add_test(tc, test_refuse);
   tcase_add_test(tc, test_threads);
   tcase_add_loop_test(tc, test_stencil_same, 0, IBV_KERNEL_COUNT);
+  tcase_add_test(tc, test_simd_choice);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -22,6 +22,10 @@
 #if defined(__SSE4_1__) && defined(__GNUC__)
 #include <smmintrin.h> /* the two-lane IB_5 of ibv_kernel_weights2 (floor per lane: SSE4.1) */
 #define IBV_KERNEL_PAIR 1
+#if defined(__x86_64__) && !defined(__clang__) && !defined(IBV_NO_AVX2)
+#include <immintrin.h> /* the four-lane IB_5 of ibv_kernel_weights4, compiled for AVX2 by a target attribute */
+#define IBV_KERNEL_QUAD 1
+#endif
 #endif
 
 static const char *const kernel_names[IBV_KERNEL_COUNT] = {"IB_3",      "IB_4",      "IB_5",      "IB_6",
@@ -282,6 +286,63 @@ void ibv_kernel_weights2(const ibv_kernel *k, const double s[2], int first[2], d
 #endif
   ibv_kernel_weights(k, s[0], &first[0], w0);
   ibv_kernel_weights(k, s[1], &first[1], w1);
+}
+
+/* Four-lane IB_5 (ibv_kernel_weights4): the two-lane code above once more on __m256d
+ * values, compiled for AVX2 (a target attribute; the rest of the library stays
+ * x86-64-v2) and called only where the CPU has AVX2. AVX2 without FMA: every
+ * product and sum is a separate IEEE operation (ISO C mode contracts nothing), so each
+ * lane is bitwise the scalar result; test_kernel checks it. */
+#ifdef IBV_KERNEL_QUAD
+#define IBV_AVX2_FN static __attribute__((target("avx2")))
+IBV_AVX2_FN __m256d sqrt0_quad(__m256d x) { return _mm256_sqrt_pd(_mm256_max_pd(x, _mm256_setzero_pd())); }
+IBV_AVX2_FN __m256d ib5_phi0_quad(__m256d r) {
+  double K = ib5_K();
+  __m256d r2 = r * r, r4 = r2 * r2, r6 = r4 * r2;
+  __m256d disc = 3123.0 - 6840.0 * K + 3600.0 * K * K - 12440.0 * r2 + 25680.0 * K * r2 - 12600.0 * K * K * r2 +
+                 8080.0 * r4 - 8400.0 * K * r4 - 1400.0 * r6;
+  return (136.0 - 40.0 * K - 40.0 * r2 + sqrt(2.0) * sqrt0_quad(disc)) / 280.0;
+}
+IBV_AVX2_FN void ib5_weights_quad(const double *sp, int first[4], double *const w[4]) {
+  __m256d s = _mm256_loadu_pd(sp);
+  __m256d rn = _mm256_floor_pd(s + 0.5);
+  __m128i fi = _mm256_cvttpd_epi32(rn); /* rn is an integer: (int)rn */
+  _mm_storeu_si128((__m128i *)first, _mm_sub_epi32(fi, _mm_set1_epi32(2)));
+  __m256d r = s - rn;
+  double K = ib5_K();
+  __m256d p = ib5_phi0_quad(r), r2 = r * r, r3 = r2 * r;
+  __m256d a = -r, a2 = r2, a3 = -r3;
+  double t[5][4];
+  _mm256_storeu_pd(t[0], (-2.0 + 2.0 * p + 2.0 * K + r - 3.0 * K * r + 2.0 * r2 - r3) / 12.0);
+  _mm256_storeu_pd(t[1], (4.0 - 4.0 * p - K - 4.0 * r + 3.0 * K * r - r2 + r3) / 6.0);
+  _mm256_storeu_pd(t[2], p);
+  _mm256_storeu_pd(t[3], (4.0 - 4.0 * p - K - 4.0 * a + 3.0 * K * a - a2 + a3) / 6.0);
+  _mm256_storeu_pd(t[4], (-2.0 + 2.0 * p + 2.0 * K + a - 3.0 * K * a + 2.0 * a2 - a3) / 12.0);
+  for (int l = 0; l < 4; l++)
+    for (int m = 0; m < 5; m++) w[l][m] = t[m][l];
+}
+#endif
+
+int ibv_kernel_has_avx2(void) {
+#ifdef IBV_KERNEL_QUAD
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+  return 0;
+#endif
+}
+
+void ibv_kernel_weights4(const ibv_kernel *k, int avx2, const double s[4], int first[4], double *const w[4]) {
+#ifdef IBV_KERNEL_QUAD
+  if (avx2 && k->id == IBV_KERNEL_IB5) {
+    ib5_weights_quad(s, first, w);
+    return;
+  }
+#else
+  (void)avx2;
+#endif
+  ibv_kernel_weights2(k, s, first, w[0], w[1]);
+  ibv_kernel_weights2(k, s + 2, first + 2, w[2], w[3]);
 }
 
 double ibv_kernel_phi(const ibv_kernel *k, double r) {

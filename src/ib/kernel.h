@@ -81,6 +81,18 @@ void ibv_kernel_weights(const ibv_kernel *k, double s, int *first, double *w);
  * ibv_kernel_weights twice. */
 void ibv_kernel_weights2(const ibv_kernel *k, const double s[2], int first[2], double *w0, double *w1);
 
+/* 1 where the CPU running this has AVX2 and the library was built with the AVX2 paths
+ * (x86-64 with GCC), else 0. The library itself is built for x86-64-v2 (SSE4.1); its
+ * AVX2 code is compiled by target attributes and runs only where this says 1. */
+int ibv_kernel_has_avx2(void);
+
+/* The weights of four points s[0..3]: w[l] and first[l] as ibv_kernel_weights gives
+ * for s[l], bit for bit. With avx2 set (only where ibv_kernel_has_avx2() says 1: the
+ * caller checks once) IB_5 evaluates the four points in the four lanes of one AVX2
+ * register, the same operations in the same order and no fused multiply-add;
+ * otherwise, and for the other kernels, it is two ibv_kernel_weights2 calls. */
+void ibv_kernel_weights4(const ibv_kernel *k, int avx2, const double s[4], int first[4], double *const w[4]);
+
 /* phi(r) itself (0 outside the support). */
 double ibv_kernel_phi(const ibv_kernel *k, double r);
 #endif

@@ -256,6 +256,16 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
 #else
 #define IBV_INLINE static inline
 #endif
+/* The AVX2 sweeps (IBV_SIMD_AVX2): GCC on x86-64 compiles them by a target attribute, the
+ * rest of the library stays x86-64-v2, and they run only where the CPU has AVX2
+ * (ibv_kernel_has_avx2). AVX2 without FMA, and ISO C contracts nothing: a product and a
+ * sum stay two roundings, as in the SSE code. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__SSE4_1__) && !defined(IBV_NO_AVX2)
+#include <immintrin.h>
+#define IBV_AVX2 1
+#define IBV_AVX2_FN static __attribute__((target("avx2")))
+#define IBV_AVX2_INLINE static inline __attribute__((always_inline, target("avx2")))
+#endif
 
 enum { IBV_ST_NB = 8, IBV_ST_MASK = 6 }; /* ints per marker in base; base[6]: the flagged slots */
 
@@ -267,6 +277,7 @@ struct ibv_stencil {
   int *base;   /* cap x 8: first stored index of each slot; [6] bit s: slot s not consecutive */
   int *idx;    /* cap x 6 x W stored indices, written for the flagged slots only */
   int threads; /* OpenMP threads of the operators (ibv_stencil_set_threads) */
+  int simd;    /* IBV_SIMD_SSE or IBV_SIMD_AVX2 (ibv_stencil_set_simd) */
 };
 
 /* Below this many markers the operators run on one thread. Measured on the
@@ -281,6 +292,11 @@ struct ibv_stencil {
 #endif
 size_t ibv_stencil_thread_cutoff(void) { return IBV_STENCIL_CUTOFF; }
 void ibv_stencil_set_threads(ibv_stencil *st, int threads) { st->threads = threads > 1 ? threads : 1; }
+
+int ibv_stencil_set_simd(ibv_stencil *st, int simd) {
+  st->simd = simd == IBV_SIMD_AVX2 && ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;
+  return st->simd;
+}
 
 void ibv_stencil_free(ibv_stencil *st) {
   if (!st) return;
@@ -298,6 +314,7 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
   st->g = *g;
   st->k = *k;
   st->cap = capacity;
+  st->simd = ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;
 #ifdef _OPENMP
   st->threads = omp_get_max_threads();
 #else
@@ -315,35 +332,63 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
   return IBV_OK;
 }
 
-/* The six slots of one marker at x: axis_stencil's weights and indices, the
- * two staggerings of an axis from one ibv_kernel_weights2 call. */
-static void set_marker(const ibv_grid *g, const ibv_kernel *k, int W, const double *x, double *w, int *base, int *idx) {
-  int mask = 0;
+/* The six slots of one marker: the shifts s[slot] of each axis's cell-centred (nrm 0)
+ * and face (nrm 1) stencils, as axis_stencil computes them. */
+IBV_INLINE void marker_shifts(const ibv_grid *g, const double *x, double s[6]) {
   for (int a = 0; a < 3; a++) {
     const double q = (x[a] - g->lo[a]) / g->h;
-    double s[2] = {q - 0.5, q - 0.0}; /* cell-centred (nrm 0) and faces (nrm 1), as axis_stencil */
-    const int n = g->n[a], per = g->periodic[a];
-    if (per)
-      for (int nrm = 0; nrm < 2; nrm++) s[nrm] -= n * floor(s[nrm] / n);
-    int first[2];
-    ibv_kernel_weights2(k, s, first, w + 2 * a * W, w + (2 * a + 1) * W);
-    for (int nrm = 0; nrm < 2; nrm++) {
-      const int slot = 2 * a + nrm, lo = nrm && !per ? 1 : 0;
-      base[slot] = first[nrm];
-      if (first[nrm] >= lo && first[nrm] + W - 1 <= n - 1) continue; /* stored points, sign +1 */
-      double *ws = w + slot * W;
-      int *is = idx + slot * W, consecutive = 1;
-      for (int o = 0; o < W; o++) {
-        int sg;
-        is[o] = map_index(first[nrm] + o, n, per, nrm, &sg);
-        ws[o] = sg * ws[o];
-        consecutive &= is[o] == is[0] + o;
-      }
-      base[slot] = is[0];
-      if (!consecutive) mask |= 1 << slot;
+    s[2 * a] = q - 0.5;
+    s[2 * a + 1] = q - 0.0;
+    if (g->periodic[a]) {
+      const double n = g->n[a];
+      for (int nrm = 0; nrm < 2; nrm++) s[2 * a + nrm] -= n * floor(s[2 * a + nrm] / n);
     }
   }
+}
+
+/* With the raw weights w and first indices of the six slots in place: the stored
+ * indices, the reflection signs and the flags, as axis_stencil. */
+IBV_INLINE void marker_slots(const ibv_grid *g, int W, const int first[6], double *w, int *base, int *idx) {
+  int mask = 0;
+  for (int slot = 0; slot < 6; slot++) {
+    const int a = slot / 2, nrm = slot % 2, n = g->n[a], per = g->periodic[a], lo = nrm && !per ? 1 : 0;
+    base[slot] = first[slot];
+    if (first[slot] >= lo && first[slot] + W - 1 <= n - 1) continue; /* stored points, sign +1 */
+    double *ws = w + slot * W;
+    int *is = idx + slot * W, consecutive = 1;
+    for (int o = 0; o < W; o++) {
+      int sg;
+      is[o] = map_index(first[slot] + o, n, per, nrm, &sg);
+      ws[o] = sg * ws[o];
+      consecutive &= is[o] == is[0] + o;
+    }
+    base[slot] = is[0];
+    if (!consecutive) mask |= 1 << slot;
+  }
   base[IBV_ST_MASK] = mask;
+}
+
+/* One marker: the two staggerings of an axis from one ibv_kernel_weights2 call. */
+static void set_marker(const ibv_grid *g, const ibv_kernel *k, int W, const double *x, double *w, int *base, int *idx) {
+  double s[6];
+  int first[6];
+  marker_shifts(g, x, s);
+  for (int a = 0; a < 3; a++) ibv_kernel_weights2(k, s + 2 * a, first + 2 * a, w + 2 * a * W, w + (2 * a + 1) * W);
+  marker_slots(g, W, first, w, base, idx);
+}
+
+/* Two markers m and m + 1 (AVX2): their twelve slots in three ibv_kernel_weights4 calls. */
+static void set_marker_pair(const ibv_grid *g, const ibv_kernel *k, int W, const double *x, double *w, int *base,
+                            int *idx) {
+  double s[12];
+  int first[12];
+  marker_shifts(g, x, s);
+  marker_shifts(g, x + 3, s + 6);
+  double *wp[12];
+  for (int j = 0; j < 12; j++) wp[j] = w + (size_t)j * W; /* slot j % 6 of marker j / 6: 6 W doubles a marker */
+  for (int j = 0; j < 12; j += 4) ibv_kernel_weights4(k, 1, s + j, first + j, wp + j);
+  marker_slots(g, W, first, w, base, idx);
+  marker_slots(g, W, first + 6, w + 6 * W, base + IBV_ST_NB, idx + 6 * W);
 }
 
 int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
@@ -353,9 +398,22 @@ int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
   const ibv_grid *g = &st->g;
   const ibv_kernel *k = &st->k;
   const size_t W = (size_t)k->width;
+  if (st->simd == IBV_SIMD_AVX2 && k->id == IBV_KERNEL_IB5) {
+    const size_t np = nm / 2;
 #pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
-  for (size_t m = 0; m < nm; m++)
-    set_marker(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+    for (size_t j = 0; j < np; j++) {
+      size_t m = 2 * j;
+      set_marker_pair(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+    }
+    if (nm % 2) {
+      size_t m = nm - 1;
+      set_marker(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+    }
+  } else {
+#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
+    for (size_t m = 0; m < nm; m++)
+      set_marker(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+  }
   st->nm = nm;
   return IBV_OK;
 }
@@ -452,6 +510,102 @@ IBV_INLINE void interp_marker(const ibv_stencil *st, int W, const size_t n0[3], 
   }
 }
 
+/* The AVX2 interpolation (IBV_SIMD_AVX2). gather_st's sums again, four rows at a time:
+ * the W x W rows (z plane q, y row p) of a component whose x indices are consecutive are
+ * taken in the order q, p four to a register, each lane summing its row over x as
+ * gather_st does (from 0, o = 0 .. W-1, a product then a sum: no fused multiply-add);
+ * the rows' sums are then added over y and over z in gather_st's order, skipping a plane
+ * of weight 0 (its rows are read, stored points all, but not used). So the result is
+ * bitwise gather_st's, and gather()'s. Four rows' x values are four unaligned loads
+ * transposed in registers, the last column (W = 5) four scalar loads. */
+#ifdef IBV_AVX2
+IBV_AVX2_INLINE double gather_avx2(size_t n0, size_t n01, int W, const double *u, const double *wx, const int *ix0,
+                                   const double *wy, const int *iy, const double *wz, const int *iz) {
+  const double *rp[IBV_KERNEL_MAXW * IBV_KERNEL_MAXW + 3];
+  double s1[IBV_KERNEL_MAXW * IBV_KERNEL_MAXW + 3];
+  const int WW = W * W;
+  IBV_UNROLL
+  for (int q = 0; q < W; q++) {
+    const double *plane = u + n01 * (size_t)iz[q] + (size_t)ix0[0];
+    IBV_UNROLL
+    for (int p = 0; p < W; p++) rp[q * W + p] = plane + n0 * (size_t)iy[p];
+  }
+  __m256d vwx[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int o = 0; o < W; o++) vwx[o] = _mm256_set1_pd(wx[o]);
+  int r = 0;
+  IBV_UNROLL
+  for (; r + 3 < WW; r += 4) {
+    const double *a = rp[r], *b = rp[r + 1], *c = rp[r + 2], *d = rp[r + 3];
+    __m256d acc = _mm256_setzero_pd();
+    int o = 0;
+    IBV_UNROLL
+    for (; o + 3 < W; o += 4) {
+      __m256d va = _mm256_loadu_pd(a + o), vb = _mm256_loadu_pd(b + o), vc = _mm256_loadu_pd(c + o),
+              vd = _mm256_loadu_pd(d + o);
+      __m256d t0 = _mm256_unpacklo_pd(va, vb), t1 = _mm256_unpackhi_pd(va, vb); /* a0 b0 a2 b2, a1 b1 a3 b3 */
+      __m256d t2 = _mm256_unpacklo_pd(vc, vd), t3 = _mm256_unpackhi_pd(vc, vd);
+      acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o], _mm256_permute2f128_pd(t0, t2, 0x20)));
+      acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o + 1], _mm256_permute2f128_pd(t1, t3, 0x20)));
+      acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o + 2], _mm256_permute2f128_pd(t0, t2, 0x31)));
+      acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o + 3], _mm256_permute2f128_pd(t1, t3, 0x31)));
+    }
+    IBV_UNROLL
+    for (; o < W; o++) acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o], _mm256_set_pd(d[o], c[o], b[o], a[o])));
+    _mm256_storeu_pd(s1 + r, acc);
+  }
+  IBV_UNROLL
+  for (; r < WW; r++) {
+    double t = 0.0;
+    IBV_UNROLL
+    for (int o = 0; o < W; o++) t += wx[o] * rp[r][o];
+    s1[r] = t;
+  }
+  double sum = 0.0;
+  IBV_UNROLL
+  for (int q = 0; q < W; q++) {
+    if (wz[q] == 0.0) continue;
+    double s2 = 0.0;
+    IBV_UNROLL
+    for (int p = 0; p < W; p++) s2 += wy[p] * s1[q * W + p];
+    sum += wz[q] * s2;
+  }
+  return sum;
+}
+
+IBV_AVX2_INLINE void interp_marker_avx2(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
+                                        const double *const u[3], size_t m, double *U) {
+  const double *w = st->w + 6 * (size_t)W * m;
+  const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
+  for (int c = 0; c < 3; c++) {
+    int ix[IBV_KERNEL_MAXW], iy[IBV_KERNEL_MAXW], iz[IBV_KERNEL_MAXW];
+    const int sx = SLOT(c, 0), sy = SLOT(c, 1), sz = SLOT(c, 2);
+    slot_indices(W, base, idx, sx, ix);
+    slot_indices(W, base, idx, sy, iy);
+    slot_indices(W, base, idx, sz, iz);
+    if (base[IBV_ST_MASK] >> sx & 1)
+      U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + sx * W, ix, 0, w + sy * W, iy, w + sz * W, iz);
+    else
+      U[3 * m + (size_t)c] = gather_avx2(n0[c], n01[c], W, u[c], w + sx * W, ix, w + sy * W, iy, w + sz * W, iz);
+  }
+}
+
+IBV_AVX2_FN void interp_avx2(const ibv_stencil *st, const size_t n0[3], const size_t n01[3], const double *const u[3],
+                             double *U) {
+  const int W = st->k.width;
+  const size_t nm = st->nm;
+#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
+  for (size_t m = 0; m < nm; m++) {
+    switch (W) {
+      case 5: interp_marker_avx2(st, 5, n0, n01, u, m, U); break;
+      case 4: interp_marker_avx2(st, 4, n0, n01, u, m, U); break;
+      case 6: interp_marker_avx2(st, 6, n0, n01, u, m, U); break;
+      default: interp_marker_avx2(st, 3, n0, n01, u, m, U); break;
+    }
+  }
+}
+#endif
+
 void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double *U) {
   const ibv_grid *g = &st->g;
   const int W = st->k.width;
@@ -461,6 +615,12 @@ void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double 
     n0[c] = (size_t)ibv_grid_count(g, c, 0);
     n01[c] = n0[c] * (size_t)ibv_grid_count(g, c, 1);
   }
+#ifdef IBV_AVX2
+  if (st->simd == IBV_SIMD_AVX2) {
+    interp_avx2(st, n0, n01, u, U);
+    return;
+  }
+#endif
 #pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
   for (size_t m = 0; m < nm; m++) {
     switch (W) { /* a constant width for each instance of interp_marker */
@@ -535,6 +695,71 @@ IBV_INLINE void spread_marker(const ibv_stencil *st, int W, const size_t n0[3], 
   }
 }
 
+/* The AVX2 spreading (IBV_SIMD_AVX2): scatter_st with four neighbouring x points in one
+ * operation (a product, then a sum), the rest one at a time; every point receives the
+ * same additions in the same order, so the sums are bitwise scatter_st's. */
+#ifdef IBV_AVX2
+IBV_AVX2_INLINE void scatter_avx2(size_t n0, size_t n01, int W, double *f, double val, const double *swx, int ix0,
+                                  const double *wy, const int *iy, const double *wz, const int *iz, int jlo, int jhi) {
+  double wx[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int o = 0; o < W; o++) wx[o] = swx[o] * val;
+  const __m256d vx = W >= 4 ? _mm256_loadu_pd(wx) : _mm256_setzero_pd(); /* x points 0..3 */
+  IBV_UNROLL
+  for (int p = 0; p < W; p++) {
+    if (wy[p] == 0.0 || iy[p] < jlo || iy[p] >= jhi) continue;
+    double *line = f + n0 * (size_t)iy[p] + (size_t)ix0;
+    IBV_UNROLL
+    for (int q = 0; q < W; q++) {
+      double wyz = wy[p] * wz[q];
+      if (wyz == 0.0) continue;
+      double *r = line + n01 * (size_t)iz[q];
+      int o = 0;
+      if (W >= 4) {
+        _mm256_storeu_pd(r, _mm256_add_pd(_mm256_loadu_pd(r), _mm256_mul_pd(vx, _mm256_set1_pd(wyz))));
+        o = 4;
+      }
+      IBV_UNROLL
+      for (; o < W; o++) r[o] += wx[o] * wyz;
+    }
+  }
+}
+
+IBV_AVX2_INLINE void spread_marker_avx2(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
+                                        const double *F, double inv_h3, const int jlo[3], const int jhi[3], size_t m,
+                                        double *const f[3]) {
+  const double *w = st->w + 6 * (size_t)W * m;
+  const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
+  for (int c = 0; c < 3; c++) {
+    int ix[IBV_KERNEL_MAXW], iy[IBV_KERNEL_MAXW], iz[IBV_KERNEL_MAXW];
+    const int sx = SLOT(c, 0), sy = SLOT(c, 1), sz = SLOT(c, 2);
+    slot_indices(W, base, idx, sy, iy);
+    if (rows_miss(W, iy, jlo[c], jhi[c])) continue;
+    slot_indices(W, base, idx, sx, ix);
+    slot_indices(W, base, idx, sz, iz);
+    const double val = F[3 * m + (size_t)c] * inv_h3;
+    if (W >= 4 && !(base[IBV_ST_MASK] >> sx & 1))
+      scatter_avx2(n0[c], n01[c], W, f[c], val, w + sx * W, ix[0], w + sy * W, iy, w + sz * W, iz, jlo[c], jhi[c]);
+    else
+      scatter_st(n0[c], n01[c], W, f[c], val, w + sx * W, ix, !(base[IBV_ST_MASK] >> sx & 1), w + sy * W, iy,
+                 w + sz * W, iz, jlo[c], jhi[c]);
+  }
+}
+
+IBV_AVX2_FN void spread_avx2(const ibv_stencil *st, const size_t n0[3], const size_t n01[3], const double *F,
+                             double inv_h3, const int jlo[3], const int jhi[3], double *const f[3]) {
+  const int W = st->k.width;
+  for (size_t m = 0; m < st->nm; m++) {
+    switch (W) {
+      case 5: spread_marker_avx2(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+      case 4: spread_marker_avx2(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+      case 6: spread_marker_avx2(st, 6, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+      default: spread_marker_avx2(st, 3, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+    }
+  }
+}
+#endif
+
 void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[3]) {
   const ibv_grid *g = &st->g;
   const int W = st->k.width;
@@ -559,7 +784,12 @@ void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[
       jlo[c] = (int)((long)ny[c] * tid / nth);
       jhi[c] = (int)((long)ny[c] * (tid + 1) / nth);
     }
-    for (size_t m = 0; m < nm; m++) {
+#ifdef IBV_AVX2
+    if (st->simd == IBV_SIMD_AVX2)
+      spread_avx2(st, n0, n01, F, inv_h3, jlo, jhi, f);
+    else
+#endif
+      for (size_t m = 0; m < nm; m++) {
       switch (W) {
         case 5: spread_marker(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
         case 4: spread_marker(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;

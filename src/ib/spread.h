@@ -81,6 +81,13 @@ void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[
 /* The threads of the workspace's operators (default: OpenMP's default thread count; below
  * the cut-off one thread works whatever is set). The results do not depend on it. */
 void ibv_stencil_set_threads(ibv_stencil *st, int threads);
+/* The instruction set of the sweeps (ibv_stencil_set, _interp, _spread): IBV_SIMD_AVX2
+ * (IB_5's weights four at a time, the interpolation four grid rows to a register, the
+ * spreading four x points an operation) by default where the CPU has AVX2, else
+ * IBV_SIMD_SSE (two lanes; x86-64-v2). Both give bitwise the same weights, values and
+ * sums. Asking for AVX2 on a CPU without it keeps SSE; returns the one in use. */
+enum { IBV_SIMD_SSE = 0, IBV_SIMD_AVX2 = 1 };
+int ibv_stencil_set_simd(ibv_stencil *st, int simd);
 /* Markers below which one thread does the work (measured, spread.c). */
 size_t ibv_stencil_thread_cutoff(void);
 void ibv_stencil_free(ibv_stencil *st);
