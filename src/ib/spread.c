@@ -262,8 +262,8 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
  * sum stay two roundings, as in the SSE code. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__SSE4_1__) && !defined(IBV_NO_AVX2)
 #include <immintrin.h>
-#define IBV_AVX2 1
-#define IBV_AVX2_FN static __attribute__((target("avx2")))
+#define IBV_AVX2        1
+#define IBV_AVX2_FN     static __attribute__((target("avx2")))
 #define IBV_AVX2_INLINE static inline __attribute__((always_inline, target("avx2")))
 #endif
 
@@ -510,66 +510,89 @@ IBV_INLINE void interp_marker(const ibv_stencil *st, int W, const size_t n0[3], 
   }
 }
 
-/* The AVX2 interpolation (IBV_SIMD_AVX2). gather_st's sums again, four rows at a time:
- * the W x W rows (z plane q, y row p) of a component whose x indices are consecutive are
- * taken in the order q, p four to a register, each lane summing its row over x as
- * gather_st does (from 0, o = 0 .. W-1, a product then a sum: no fused multiply-add);
- * the rows' sums are then added over y and over z in gather_st's order, skipping a plane
- * of weight 0 (its rows are read, stored points all, but not used). So the result is
- * bitwise gather_st's, and gather()'s. Four rows' x values are four unaligned loads
- * transposed in registers, the last column (W = 5) four scalar loads. */
+/* The AVX2 interpolation (IBV_SIMD_AVX2). gather_st's sums again, four at a time. A row
+ * sum (z plane q, y row p, over x from 0, o = 0 .. W-1, a product then a sum: no fused
+ * multiply-add) of four rows a, b, c, d goes through the four lanes of one register; two
+ * columns of the four rows are two registers [a_o a_o+1 | c_o c_o+1], [b_o b_o+1 |
+ * d_o d_o+1] (128-bit loads) and their in-lane unpacks, one shuffle a column.
+ * Four planes q0 .. q0+3 at a time, the lanes are the planes: for each y row p the four
+ * planes' rows, and the sums over y, s2 += w_y[p] s1 in the order of p, stay in the lanes.
+ * The rows of the planes left over (W = 5: the fifth) go four to a register in the
+ * order q, p and are added over y one by one. Then the planes are added over z in order,
+ * skipping a plane of weight 0 (its rows, stored points all, are read but not used). Every
+ * sum is gather_st's, term by term: the result is bitwise gather_st's and gather()'s. */
 #ifdef IBV_AVX2
+IBV_AVX2_INLINE __m256d rows4(int W, const __m256d *vwx, const double *a, const double *b, const double *c,
+                              const double *d) {
+  __m256d acc = _mm256_setzero_pd();
+  int o = 0;
+  IBV_UNROLL
+  for (; o + 1 < W; o += 2) {
+    __m256d ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a + o)), _mm_loadu_pd(c + o), 1);
+    __m256d bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(b + o)), _mm_loadu_pd(d + o), 1);
+    acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o], _mm256_unpacklo_pd(ac, bd)));
+    acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o + 1], _mm256_unpackhi_pd(ac, bd)));
+  }
+  if (o < W) { /* the last column (odd W), from the pairs at o - 1 */
+    __m256d ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a + o - 1)), _mm_loadu_pd(c + o - 1), 1);
+    __m256d bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(b + o - 1)), _mm_loadu_pd(d + o - 1), 1);
+    acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o], _mm256_unpackhi_pd(ac, bd)));
+  }
+  return acc;
+}
+
 IBV_AVX2_INLINE double gather_avx2(size_t n0, size_t n01, int W, const double *u, const double *wx, const int *ix0,
                                    const double *wy, const int *iy, const double *wz, const int *iz) {
-  const double *rp[IBV_KERNEL_MAXW * IBV_KERNEL_MAXW + 3];
-  double s1[IBV_KERNEL_MAXW * IBV_KERNEL_MAXW + 3];
-  const int WW = W * W;
+  const double *pl[IBV_KERNEL_MAXW];
   IBV_UNROLL
-  for (int q = 0; q < W; q++) {
-    const double *plane = u + n01 * (size_t)iz[q] + (size_t)ix0[0];
-    IBV_UNROLL
-    for (int p = 0; p < W; p++) rp[q * W + p] = plane + n0 * (size_t)iy[p];
-  }
+  for (int q = 0; q < W; q++) pl[q] = u + n01 * (size_t)iz[q] + (size_t)ix0[0];
+  size_t ry[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int p = 0; p < W; p++) ry[p] = n0 * (size_t)iy[p];
   __m256d vwx[IBV_KERNEL_MAXW];
   IBV_UNROLL
   for (int o = 0; o < W; o++) vwx[o] = _mm256_set1_pd(wx[o]);
-  int r = 0;
+  double s2[IBV_KERNEL_MAXW + 3];
+  int q0 = 0;
   IBV_UNROLL
-  for (; r + 3 < WW; r += 4) {
-    const double *a = rp[r], *b = rp[r + 1], *c = rp[r + 2], *d = rp[r + 3];
-    __m256d acc = _mm256_setzero_pd();
-    int o = 0;
+  for (; q0 + 3 < W; q0 += 4) { /* planes q0 .. q0+3 in the lanes */
+    __m256d v2 = _mm256_setzero_pd();
     IBV_UNROLL
-    for (; o + 3 < W; o += 4) {
-      __m256d va = _mm256_loadu_pd(a + o), vb = _mm256_loadu_pd(b + o), vc = _mm256_loadu_pd(c + o),
-              vd = _mm256_loadu_pd(d + o);
-      __m256d t0 = _mm256_unpacklo_pd(va, vb), t1 = _mm256_unpackhi_pd(va, vb); /* a0 b0 a2 b2, a1 b1 a3 b3 */
-      __m256d t2 = _mm256_unpacklo_pd(vc, vd), t3 = _mm256_unpackhi_pd(vc, vd);
-      acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o], _mm256_permute2f128_pd(t0, t2, 0x20)));
-      acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o + 1], _mm256_permute2f128_pd(t1, t3, 0x20)));
-      acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o + 2], _mm256_permute2f128_pd(t0, t2, 0x31)));
-      acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o + 3], _mm256_permute2f128_pd(t1, t3, 0x31)));
+    for (int p = 0; p < W; p++) {
+      __m256d s1 = rows4(W, vwx, pl[q0] + ry[p], pl[q0 + 1] + ry[p], pl[q0 + 2] + ry[p], pl[q0 + 3] + ry[p]);
+      v2 = _mm256_add_pd(v2, _mm256_mul_pd(_mm256_set1_pd(wy[p]), s1));
+    }
+    _mm256_storeu_pd(s2 + q0, v2);
+  }
+  if (q0 < W) { /* the planes left over: their rows (q, p) four to a register, then over y */
+    const double *rp[4 * IBV_KERNEL_MAXW];
+    double s1[4 * IBV_KERNEL_MAXW + 3];
+    const int L = (W - q0) * W;
+    IBV_UNROLL
+    for (int q = q0; q < W; q++) IBV_UNROLL
+    for (int p = 0; p < W; p++) rp[(q - q0) * W + p] = pl[q] + ry[p];
+    int r = 0;
+    IBV_UNROLL
+    for (; r + 3 < L; r += 4) _mm256_storeu_pd(s1 + r, rows4(W, vwx, rp[r], rp[r + 1], rp[r + 2], rp[r + 3]));
+    IBV_UNROLL
+    for (; r < L; r++) {
+      double t = 0.0;
+      IBV_UNROLL
+      for (int o = 0; o < W; o++) t += wx[o] * rp[r][o];
+      s1[r] = t;
     }
     IBV_UNROLL
-    for (; o < W; o++) acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o], _mm256_set_pd(d[o], c[o], b[o], a[o])));
-    _mm256_storeu_pd(s1 + r, acc);
-  }
-  IBV_UNROLL
-  for (; r < WW; r++) {
-    double t = 0.0;
-    IBV_UNROLL
-    for (int o = 0; o < W; o++) t += wx[o] * rp[r][o];
-    s1[r] = t;
+    for (int q = q0; q < W; q++) {
+      double t = 0.0;
+      IBV_UNROLL
+      for (int p = 0; p < W; p++) t += wy[p] * s1[(q - q0) * W + p];
+      s2[q] = t;
+    }
   }
   double sum = 0.0;
   IBV_UNROLL
-  for (int q = 0; q < W; q++) {
-    if (wz[q] == 0.0) continue;
-    double s2 = 0.0;
-    IBV_UNROLL
-    for (int p = 0; p < W; p++) s2 += wy[p] * s1[q * W + p];
-    sum += wz[q] * s2;
-  }
+  for (int q = 0; q < W; q++)
+    if (wz[q] != 0.0) sum += wz[q] * s2[q];
   return sum;
 }
 
@@ -790,12 +813,12 @@ void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[
     else
 #endif
       for (size_t m = 0; m < nm; m++) {
-      switch (W) {
-        case 5: spread_marker(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
-        case 4: spread_marker(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
-        case 6: spread_marker(st, 6, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
-        default: spread_marker(st, 3, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+        switch (W) {
+          case 5: spread_marker(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+          case 4: spread_marker(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+          case 6: spread_marker(st, 6, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+          default: spread_marker(st, 3, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+        }
       }
-    }
   }
 }
