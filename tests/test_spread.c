@@ -274,10 +274,32 @@ static void stencil_same(const ibv_kernel *k, int which, int simd) {
     ck_assert(memcmp(U1, U2, 3 * NM * sizeof(double)) == 0);
   }
   omp_set_num_threads(saved);
+  /* ibv_stencil_set_order: the positions read through an order (here reversed) give the
+   * set of the gathered copy, bit for bit */
+  size_t *order = malloc(NM * sizeof *order);
+  double *Xg = malloc(3 * NM * sizeof(double)), *U3 = malloc(3 * NM * sizeof(double));
+  for (size_t m = 0; m < NM; m++) {
+    order[m] = NM - 1 - m;
+    for (int d = 0; d < 3; d++) Xg[3 * m + d] = X[3 * order[m] + d];
+  }
+  ck_assert_int_eq(ibv_stencil_set(st, NM, Xg, NULL), IBV_OK);
+  ibv_stencil_interp(st, (const double *const *)u.u, U2);
+  ck_assert_int_eq(ibv_stencil_set_order(st, NM, X, order, NULL), IBV_OK);
+  ibv_stencil_interp(st, (const double *const *)u.u, U3);
+  ck_assert(memcmp(U2, U3, 3 * NM * sizeof(double)) == 0);
   ibv_err err;
   ck_assert_int_eq(ibv_stencil_set(st, NM + 1, X, &err), IBV_EINPUT);
   X[2] = NAN;
   ck_assert_int_eq(ibv_stencil_set(st, NM, X, &err), IBV_EINPUT);
+  ck_assert_int_eq(ibv_stencil_set_order(st, NM, X, order, &err), IBV_EINPUT);
+  ck_assert_msg(strstr(err.msg, "marker 0: coordinate 2 is not finite") != NULL, "%s", err.msg);
+  X[2] = X[5];
+  X[3 * 17] = g.lo[0] - 0.5 * g.h; /* outside the x wall (grid 0) or taken modulo the period */
+  ck_assert_int_eq(ibv_stencil_set_order(st, NM, X, order, &err), g.periodic[0] ? IBV_OK : IBV_EINPUT);
+  if (!g.periodic[0]) ck_assert_msg(strstr(err.msg, "marker 17: coordinate 0") != NULL, "%s", err.msg);
+  free(order);
+  free(Xg);
+  free(U3);
   ibv_stencil_free(st);
   field_free(&u);
   field_free(&f1);

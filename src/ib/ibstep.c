@@ -350,10 +350,10 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   }
   if (ib->step > 0 && ib->step % IBV_IB_RESORT == 0 && (st = sort_markers(ib, err))) return st;
   /* X^{n+1/2} = X^n + dt/2 J(X^n) u^n (in cell order, U back in file order) */
-  gather(ib->perm, n, ib->X, ib->Xs);
-  if (ib->oneshot)
+  if (ib->oneshot) {
+    gather(ib->perm, n, ib->X, ib->Xs);
     st = ibv_interp_velocity(g, &ib->k, (const double *const *)u, n, ib->Xs, ib->Ws, err);
-  else if (!(st = ibv_stencil_set(ib->st, n, ib->Xs, err)))
+  } else if (!(st = ibv_stencil_set_order(ib->st, n, ib->X, ib->perm, err))) /* reads X in cell order */
     ibv_stencil_interp(ib->st, (const double *const *)u, ib->Ws);
   if (st) return st;
   scatter(ib->perm, n, ib->Ws, ib->U);
@@ -365,11 +365,10 @@ int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {
   st = ibv_structure_forces(ib->s, ib->Xh, IBV_FORCE_ALL, ib->F, NULL, err);
   if (st) return st;
   t1 = now(), tm->forces += t1 - t0, t0 = t1;
-  gather(ib->perm, n, ib->Xh, ib->Xs);
-  if (!ib->oneshot) {
-    st = ibv_stencil_set(ib->st, n, ib->Xs, err);
-    if (st) return st;
-  }
+  if (ib->oneshot)
+    gather(ib->perm, n, ib->Xh, ib->Xs);
+  else if ((st = ibv_stencil_set_order(ib->st, n, ib->Xh, ib->perm, err)))
+    return st;
   t1 = now(), tm->weights += t1 - t0, t0 = t1;
   for (int c = 0; c < 3; c++) {
     memset(ib->f[c], 0, ibv_grid_size(g, c) * sizeof(double));

@@ -128,20 +128,42 @@ static int touches(const axis_st *sy, int W, int jlo, int jhi) {
   return 0;
 }
 
-static int check_markers(const ibv_grid *g, size_t nm, const double *X, ibv_err *err) {
+/* Marker m's position: row m of X, or row order[m] (ibv_stencil_set_order). */
+static inline const double *marker_row(const double *X, const size_t *order, size_t m) {
+  return X + 3 * (order ? order[m] : m);
+}
+
+/* 1 when position x is finite, inside the walls, and not absurdly far along a periodic axis. */
+static inline int marker_ok(const ibv_grid *g, const double *x) {
+  int ok = 1;
+  for (int a = 0; a < 3; a++) {
+    const double top = g->lo[a] + g->n[a] * g->h;
+    ok &= isfinite(x[a]) && (g->periodic[a] ? !(fabs(x[a] - g->lo[a]) > 1e8 * g->h) : x[a] >= g->lo[a] && x[a] <= top);
+  }
+  return ok;
+}
+
+/* The first bad marker's message (markers are named by their row of X). */
+static int check_markers_order(const ibv_grid *g, size_t nm, const double *X, const size_t *order, ibv_err *err) {
   if (nm > 0 && !X) return ibv_fail(err, IBV_EINPUT, "marker positions missing");
-  for (size_t m = 0; m < nm; m++)
+  for (size_t m = 0; m < nm; m++) {
+    const size_t row = order ? order[m] : m;
     for (int a = 0; a < 3; a++) {
-      double x = X[3 * m + a];
-      if (!isfinite(x)) return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d is not finite", m, a);
+      double x = X[3 * row + a];
+      if (!isfinite(x)) return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d is not finite", row, a);
       double top = g->lo[a] + g->n[a] * g->h;
       if (!g->periodic[a] && (x < g->lo[a] || x > top))
-        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g outside the walls [%g, %g]", m, a, x, g->lo[a],
-                        top);
+        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g outside the walls [%g, %g]", row, a, x,
+                        g->lo[a], top);
       if (g->periodic[a] && fabs(x - g->lo[a]) > 1e8 * g->h)
-        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g absurdly far", m, a, x);
+        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g absurdly far", row, a, x);
     }
+  }
   return IBV_OK;
+}
+
+static int check_markers(const ibv_grid *g, size_t nm, const double *X, ibv_err *err) {
+  return check_markers_order(g, nm, X, NULL, err);
 }
 
 /* Interpolate the components c in [c0, c1) (c1 - c0 = 1 with stride, or all
@@ -378,12 +400,12 @@ static void set_marker(const ibv_grid *g, const ibv_kernel *k, int W, const doub
 }
 
 /* Two markers m and m + 1 (AVX2): their twelve slots in three ibv_kernel_weights4 calls. */
-static void set_marker_pair(const ibv_grid *g, const ibv_kernel *k, int W, const double *x, double *w, int *base,
-                            int *idx) {
+static void set_marker_pair(const ibv_grid *g, const ibv_kernel *k, int W, const double *x0, const double *x1,
+                            double *w, int *base, int *idx) {
   double s[12];
   int first[12];
-  marker_shifts(g, x, s);
-  marker_shifts(g, x + 3, s + 6);
+  marker_shifts(g, x0, s);
+  marker_shifts(g, x1, s + 6);
   double *wp[12];
   for (int j = 0; j < 12; j++) wp[j] = w + (size_t)j * W; /* slot j % 6 of marker j / 6: 6 W doubles a marker */
   for (int j = 0; j < 12; j += 4) ibv_kernel_weights4(k, 1, s + j, first + j, wp + j);
@@ -391,31 +413,58 @@ static void set_marker_pair(const ibv_grid *g, const ibv_kernel *k, int W, const
   marker_slots(g, W, first + 6, w + 6 * W, base + IBV_ST_NB, idx + 6 * W);
 }
 
-int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
+/* The weights of every marker, each checked as it is read (check_markers' conditions,
+ * folded into the one pass over the positions; the message comes from a second pass,
+ * only when a marker is bad, and then the workspace holds no position set). */
+int ibv_stencil_set_order(ibv_stencil *st, size_t nm, const double *X, const size_t *order, ibv_err *err) {
   if (nm > st->cap) return ibv_fail(err, IBV_EINPUT, "stencil: %zu markers, capacity %zu", nm, st->cap);
-  int rc = check_markers(&st->g, nm, X, err);
-  if (rc) return rc;
+  if (nm > 0 && !X) return ibv_fail(err, IBV_EINPUT, "marker positions missing");
   const ibv_grid *g = &st->g;
   const ibv_kernel *k = &st->k;
   const size_t W = (size_t)k->width;
+  int ok = 1;
   if (st->simd == IBV_SIMD_AVX2 && k->id == IBV_KERNEL_IB5) {
     const size_t np = nm / 2;
-#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
+#pragma omp parallel for schedule(static) num_threads(st->threads) reduction(& : ok) if (nm >= IBV_STENCIL_CUTOFF && \
+                                                                                            st->threads > 1)
     for (size_t j = 0; j < np; j++) {
-      size_t m = 2 * j;
-      set_marker_pair(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+      const size_t m = 2 * j;
+      const double *x0 = marker_row(X, order, m), *x1 = marker_row(X, order, m + 1);
+      if (!(marker_ok(g, x0) & marker_ok(g, x1))) { /* no weights of a bad position (its indices could overflow) */
+        ok = 0;
+        continue;
+      }
+      set_marker_pair(g, k, (int)W, x0, x1, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
     }
     if (nm % 2) {
-      size_t m = nm - 1;
-      set_marker(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+      const size_t m = nm - 1;
+      const double *x = marker_row(X, order, m);
+      ok &= marker_ok(g, x);
+      if (ok) set_marker(g, k, (int)W, x, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
     }
   } else {
-#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
-    for (size_t m = 0; m < nm; m++)
-      set_marker(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+#pragma omp parallel for schedule(static) num_threads(st->threads) reduction(& : ok) if (nm >= IBV_STENCIL_CUTOFF && \
+                                                                                            st->threads > 1)
+    for (size_t m = 0; m < nm; m++) {
+      const double *x = marker_row(X, order, m);
+      if (!marker_ok(g, x)) {
+        ok = 0;
+        continue;
+      }
+      set_marker(g, k, (int)W, x, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+    }
+  }
+  if (!ok) {
+    st->nm = 0;
+    int rc = check_markers_order(g, nm, X, order, err);
+    return rc ? rc : ibv_fail(err, IBV_EINPUT, "stencil: a marker is outside the box");
   }
   st->nm = nm;
   return IBV_OK;
+}
+
+int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
+  return ibv_stencil_set_order(st, nm, X, NULL, err);
 }
 
 /* The W stored indices of one slot: consecutive from base, or the side table's. */

@@ -75,6 +75,10 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
 /* Weights at the nm <= capacity positions X (nm x 3); refuses markers
  * outside the walls or not finite, as the operators above. */
 int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err);
+/* The same for the positions taken in the order `order`: marker m of the set is row
+ * order[m] of X (the cell order of ibstep.c without a gathered copy); a refused marker is
+ * named by its row of X. On a refusal the workspace holds no set (nm 0). */
+int ibv_stencil_set_order(ibv_stencil *st, size_t nm, const double *X, const size_t *order, ibv_err *err);
 /* U[3m+c] = (J u)_c and f[c] += (S F)_c at the positions of the last set. */
 void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double *U);
 void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[3]);
