@@ -185,9 +185,12 @@ START_TEST(test_weights4) {
   ibv_kernel k;
   ibv_kernel_from_id(_i, &k, NULL);
   const int avx2 = ibv_kernel_has_avx2();
-  if (!avx2 && _i == 0) printf("test_kernel: this CPU has no AVX2: the four-lane weights run as two pairs\n");
+  if (!avx2 && _i == 0)
+    printf(
+        "test_kernel: no AVX2 here (this CPU, or a build without the AVX2 paths): the four-lane weights run as two "
+        "pairs\n");
   unsigned seed = 4243u;
-  enum { NS = 40000 };
+  enum { NS = 20000 }; /* two paths of four points: the work of test_weights2 */
   for (int t = 0; t < NS; t++) {
     double s[4];
     for (int l = 0; l < 4; l++) {

@@ -315,7 +315,9 @@ START_TEST(test_stencil_same) {
   ibv_kernel_from_id(_i, &k, NULL);
   for (int which = 0; which < 3; which++) stencil_same(&k, which, IBV_SIMD_SSE);
   if (!ibv_kernel_has_avx2()) {
-    if (_i == 0) printf("test_spread: this CPU has no AVX2: the AVX2 sweeps are not checked here\n");
+    if (_i == 0)
+      printf(
+          "test_spread: no AVX2 here (this CPU, or a build without the AVX2 paths): the AVX2 sweeps are not checked\n");
     return;
   }
   for (int which = 0; which < 3; which++) stencil_same(&k, which, IBV_SIMD_AVX2);
