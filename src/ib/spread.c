@@ -128,20 +128,42 @@ static int touches(const axis_st *sy, int W, int jlo, int jhi) {
   return 0;
 }
 
-static int check_markers(const ibv_grid *g, size_t nm, const double *X, ibv_err *err) {
+/* Marker m's position: row m of X, or row order[m] (ibv_stencil_set_order). */
+static inline const double *marker_row(const double *X, const size_t *order, size_t m) {
+  return X + 3 * (order ? order[m] : m);
+}
+
+/* 1 when position x is finite, inside the walls, and not absurdly far along a periodic axis. */
+static inline int marker_ok(const ibv_grid *g, const double *x) {
+  int ok = 1;
+  for (int a = 0; a < 3; a++) {
+    const double top = g->lo[a] + g->n[a] * g->h;
+    ok &= isfinite(x[a]) && (g->periodic[a] ? !(fabs(x[a] - g->lo[a]) > 1e8 * g->h) : x[a] >= g->lo[a] && x[a] <= top);
+  }
+  return ok;
+}
+
+/* The first bad marker's message (markers are named by their row of X). */
+static int check_markers_order(const ibv_grid *g, size_t nm, const double *X, const size_t *order, ibv_err *err) {
   if (nm > 0 && !X) return ibv_fail(err, IBV_EINPUT, "marker positions missing");
-  for (size_t m = 0; m < nm; m++)
+  for (size_t m = 0; m < nm; m++) {
+    const size_t row = order ? order[m] : m;
     for (int a = 0; a < 3; a++) {
-      double x = X[3 * m + a];
-      if (!isfinite(x)) return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d is not finite", m, a);
+      double x = X[3 * row + a];
+      if (!isfinite(x)) return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d is not finite", row, a);
       double top = g->lo[a] + g->n[a] * g->h;
       if (!g->periodic[a] && (x < g->lo[a] || x > top))
-        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g outside the walls [%g, %g]", m, a, x, g->lo[a],
-                        top);
+        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g outside the walls [%g, %g]", row, a, x,
+                        g->lo[a], top);
       if (g->periodic[a] && fabs(x - g->lo[a]) > 1e8 * g->h)
-        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g absurdly far", m, a, x);
+        return ibv_fail(err, IBV_EINPUT, "marker %zu: coordinate %d = %g absurdly far", row, a, x);
     }
+  }
   return IBV_OK;
+}
+
+static int check_markers(const ibv_grid *g, size_t nm, const double *X, ibv_err *err) {
+  return check_markers_order(g, nm, X, NULL, err);
 }
 
 /* Interpolate the components c in [c0, c1) (c1 - c0 = 1 with stride, or all
@@ -256,6 +278,16 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
 #else
 #define IBV_INLINE static inline
 #endif
+/* The AVX2 sweeps (IBV_SIMD_AVX2): GCC on x86-64 compiles them by a target attribute, the
+ * rest of the library stays x86-64-v2, and they run only where the CPU has AVX2
+ * (ibv_kernel_has_avx2). AVX2 without FMA, and ISO C contracts nothing: a product and a
+ * sum stay two roundings, as in the SSE code. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__SSE4_1__) && !defined(IBV_NO_AVX2)
+#include <immintrin.h>
+#define IBV_AVX2        1
+#define IBV_AVX2_FN     static __attribute__((target("avx2")))
+#define IBV_AVX2_INLINE static inline __attribute__((always_inline, target("avx2")))
+#endif
 
 enum { IBV_ST_NB = 8, IBV_ST_MASK = 6 }; /* ints per marker in base; base[6]: the flagged slots */
 
@@ -267,6 +299,7 @@ struct ibv_stencil {
   int *base;   /* cap x 8: first stored index of each slot; [6] bit s: slot s not consecutive */
   int *idx;    /* cap x 6 x W stored indices, written for the flagged slots only */
   int threads; /* OpenMP threads of the operators (ibv_stencil_set_threads) */
+  int simd;    /* IBV_SIMD_SSE or IBV_SIMD_AVX2 (ibv_stencil_set_simd) */
 };
 
 /* Below this many markers the operators run on one thread. Measured on the
@@ -281,6 +314,11 @@ struct ibv_stencil {
 #endif
 size_t ibv_stencil_thread_cutoff(void) { return IBV_STENCIL_CUTOFF; }
 void ibv_stencil_set_threads(ibv_stencil *st, int threads) { st->threads = threads > 1 ? threads : 1; }
+
+int ibv_stencil_set_simd(ibv_stencil *st, int simd) {
+  st->simd = simd == IBV_SIMD_AVX2 && ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;
+  return st->simd;
+}
 
 void ibv_stencil_free(ibv_stencil *st) {
   if (!st) return;
@@ -298,6 +336,7 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
   st->g = *g;
   st->k = *k;
   st->cap = capacity;
+  st->simd = ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;
 #ifdef _OPENMP
   st->threads = omp_get_max_threads();
 #else
@@ -315,49 +354,117 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
   return IBV_OK;
 }
 
-/* The six slots of one marker at x: axis_stencil's weights and indices, the
- * two staggerings of an axis from one ibv_kernel_weights2 call. */
-static void set_marker(const ibv_grid *g, const ibv_kernel *k, int W, const double *x, double *w, int *base, int *idx) {
-  int mask = 0;
+/* The six slots of one marker: the shifts s[slot] of each axis's cell-centred (nrm 0)
+ * and face (nrm 1) stencils, as axis_stencil computes them. */
+IBV_INLINE void marker_shifts(const ibv_grid *g, const double *x, double s[6]) {
   for (int a = 0; a < 3; a++) {
     const double q = (x[a] - g->lo[a]) / g->h;
-    double s[2] = {q - 0.5, q - 0.0}; /* cell-centred (nrm 0) and faces (nrm 1), as axis_stencil */
-    const int n = g->n[a], per = g->periodic[a];
-    if (per)
-      for (int nrm = 0; nrm < 2; nrm++) s[nrm] -= n * floor(s[nrm] / n);
-    int first[2];
-    ibv_kernel_weights2(k, s, first, w + 2 * a * W, w + (2 * a + 1) * W);
-    for (int nrm = 0; nrm < 2; nrm++) {
-      const int slot = 2 * a + nrm, lo = nrm && !per ? 1 : 0;
-      base[slot] = first[nrm];
-      if (first[nrm] >= lo && first[nrm] + W - 1 <= n - 1) continue; /* stored points, sign +1 */
-      double *ws = w + slot * W;
-      int *is = idx + slot * W, consecutive = 1;
-      for (int o = 0; o < W; o++) {
-        int sg;
-        is[o] = map_index(first[nrm] + o, n, per, nrm, &sg);
-        ws[o] = sg * ws[o];
-        consecutive &= is[o] == is[0] + o;
-      }
-      base[slot] = is[0];
-      if (!consecutive) mask |= 1 << slot;
+    s[2 * a] = q - 0.5;
+    s[2 * a + 1] = q - 0.0;
+    if (g->periodic[a]) {
+      const double n = g->n[a];
+      for (int nrm = 0; nrm < 2; nrm++) s[2 * a + nrm] -= n * floor(s[2 * a + nrm] / n);
     }
+  }
+}
+
+/* With the raw weights w and first indices of the six slots in place: the stored
+ * indices, the reflection signs and the flags, as axis_stencil. */
+IBV_INLINE void marker_slots(const ibv_grid *g, int W, const int first[6], double *w, int *base, int *idx) {
+  int mask = 0;
+  for (int slot = 0; slot < 6; slot++) {
+    const int a = slot / 2, nrm = slot % 2, n = g->n[a], per = g->periodic[a], lo = nrm && !per ? 1 : 0;
+    base[slot] = first[slot];
+    if (first[slot] >= lo && first[slot] + W - 1 <= n - 1) continue; /* stored points, sign +1 */
+    double *ws = w + slot * W;
+    int *is = idx + slot * W, consecutive = 1;
+    for (int o = 0; o < W; o++) {
+      int sg;
+      is[o] = map_index(first[slot] + o, n, per, nrm, &sg);
+      ws[o] = sg * ws[o];
+      consecutive &= is[o] == is[0] + o;
+    }
+    base[slot] = is[0];
+    if (!consecutive) mask |= 1 << slot;
   }
   base[IBV_ST_MASK] = mask;
 }
 
-int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
+/* One marker: the two staggerings of an axis from one ibv_kernel_weights2 call. */
+static void set_marker(const ibv_grid *g, const ibv_kernel *k, int W, const double *x, double *w, int *base, int *idx) {
+  double s[6];
+  int first[6];
+  marker_shifts(g, x, s);
+  for (int a = 0; a < 3; a++) ibv_kernel_weights2(k, s + 2 * a, first + 2 * a, w + 2 * a * W, w + (2 * a + 1) * W);
+  marker_slots(g, W, first, w, base, idx);
+}
+
+/* Two markers m and m + 1 (AVX2): their twelve slots in three ibv_kernel_weights4 calls. */
+static void set_marker_pair(const ibv_grid *g, const ibv_kernel *k, int W, const double *x0, const double *x1,
+                            double *w, int *base, int *idx) {
+  double s[12];
+  int first[12];
+  marker_shifts(g, x0, s);
+  marker_shifts(g, x1, s + 6);
+  double *wp[12];
+  for (int j = 0; j < 12; j++) wp[j] = w + (size_t)j * W; /* slot j % 6 of marker j / 6: 6 W doubles a marker */
+  for (int j = 0; j < 12; j += 4) ibv_kernel_weights4(k, 1, s + j, first + j, wp + j);
+  marker_slots(g, W, first, w, base, idx);
+  marker_slots(g, W, first + 6, w + 6 * W, base + IBV_ST_NB, idx + 6 * W);
+}
+
+/* The weights of every marker, each checked as it is read (check_markers' conditions,
+ * folded into the one pass over the positions; the message comes from a second pass,
+ * only when a marker is bad, and then the workspace holds no position set). */
+int ibv_stencil_set_order(ibv_stencil *st, size_t nm, const double *X, const size_t *order, ibv_err *err) {
   if (nm > st->cap) return ibv_fail(err, IBV_EINPUT, "stencil: %zu markers, capacity %zu", nm, st->cap);
-  int rc = check_markers(&st->g, nm, X, err);
-  if (rc) return rc;
+  if (nm > 0 && !X) return ibv_fail(err, IBV_EINPUT, "marker positions missing");
   const ibv_grid *g = &st->g;
   const ibv_kernel *k = &st->k;
   const size_t W = (size_t)k->width;
-#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
-  for (size_t m = 0; m < nm; m++)
-    set_marker(g, k, (int)W, X + 3 * m, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+  int ok = 1;
+  if (st->simd == IBV_SIMD_AVX2 && k->id == IBV_KERNEL_IB5) {
+    const size_t np = nm / 2;
+#pragma omp parallel for schedule(static) num_threads(st->threads) reduction(& : ok) if (nm >= IBV_STENCIL_CUTOFF && \
+                                                                                            st->threads > 1)
+    for (size_t j = 0; j < np; j++) {
+      const size_t m = 2 * j;
+      const double *x0 = marker_row(X, order, m), *x1 = marker_row(X, order, m + 1);
+      if (!(marker_ok(g, x0) & marker_ok(g, x1))) { /* no weights of a bad position (its indices could overflow) */
+        ok = 0;
+        continue;
+      }
+      set_marker_pair(g, k, (int)W, x0, x1, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+    }
+    if (nm % 2) {
+      const size_t m = nm - 1;
+      const double *x = marker_row(X, order, m);
+      ok &= marker_ok(g, x);
+      if (ok) set_marker(g, k, (int)W, x, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+    }
+  } else {
+#pragma omp parallel for schedule(static) num_threads(st->threads) reduction(& : ok) if (nm >= IBV_STENCIL_CUTOFF && \
+                                                                                            st->threads > 1)
+    for (size_t m = 0; m < nm; m++) {
+      const double *x = marker_row(X, order, m);
+      if (!marker_ok(g, x)) {
+        ok = 0;
+        continue;
+      }
+      set_marker(g, k, (int)W, x, st->w + 6 * W * m, st->base + IBV_ST_NB * m, st->idx + 6 * W * m);
+    }
+  }
+  if (!ok) {
+    st->nm = 0;
+    int rc = check_markers_order(g, nm, X, order, err);
+    return rc ? rc : ibv_fail(err, IBV_EINPUT, "stencil: a marker is outside the box");
+  }
   st->nm = nm;
   return IBV_OK;
+}
+
+int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err) {
+  return ibv_stencil_set_order(st, nm, X, NULL, err);
 }
 
 /* The W stored indices of one slot: consecutive from base, or the side table's. */
@@ -452,6 +559,125 @@ IBV_INLINE void interp_marker(const ibv_stencil *st, int W, const size_t n0[3], 
   }
 }
 
+/* The AVX2 interpolation (IBV_SIMD_AVX2). gather_st's sums again, four at a time. A row
+ * sum (z plane q, y row p, over x from 0, o = 0 .. W-1, a product then a sum: no fused
+ * multiply-add) of four rows a, b, c, d goes through the four lanes of one register; two
+ * columns of the four rows are two registers [a_o a_o+1 | c_o c_o+1], [b_o b_o+1 |
+ * d_o d_o+1] (128-bit loads) and their in-lane unpacks, one shuffle a column.
+ * Four planes q0 .. q0+3 at a time, the lanes are the planes: for each y row p the four
+ * planes' rows, and the sums over y, s2 += w_y[p] s1 in the order of p, stay in the lanes.
+ * The rows of the planes left over (W = 5: the fifth) go four to a register in the
+ * order q, p and are added over y one by one. Then the planes are added over z in order,
+ * skipping a plane of weight 0 (its rows, stored points all, are read but not used). Every
+ * sum is gather_st's, term by term: the result is bitwise gather_st's and gather()'s. */
+#ifdef IBV_AVX2
+IBV_AVX2_INLINE __m256d rows4(int W, const __m256d *vwx, const double *a, const double *b, const double *c,
+                              const double *d) {
+  __m256d acc = _mm256_setzero_pd();
+  int o = 0;
+  IBV_UNROLL
+  for (; o + 1 < W; o += 2) {
+    __m256d ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a + o)), _mm_loadu_pd(c + o), 1);
+    __m256d bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(b + o)), _mm_loadu_pd(d + o), 1);
+    acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o], _mm256_unpacklo_pd(ac, bd)));
+    acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o + 1], _mm256_unpackhi_pd(ac, bd)));
+  }
+  if (o < W) { /* the last column (odd W), from the pairs at o - 1 */
+    __m256d ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a + o - 1)), _mm_loadu_pd(c + o - 1), 1);
+    __m256d bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(b + o - 1)), _mm_loadu_pd(d + o - 1), 1);
+    acc = _mm256_add_pd(acc, _mm256_mul_pd(vwx[o], _mm256_unpackhi_pd(ac, bd)));
+  }
+  return acc;
+}
+
+IBV_AVX2_INLINE double gather_avx2(size_t n0, size_t n01, int W, const double *u, const double *wx, const int *ix0,
+                                   const double *wy, const int *iy, const double *wz, const int *iz) {
+  const double *pl[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int q = 0; q < W; q++) pl[q] = u + n01 * (size_t)iz[q] + (size_t)ix0[0];
+  size_t ry[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int p = 0; p < W; p++) ry[p] = n0 * (size_t)iy[p];
+  __m256d vwx[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int o = 0; o < W; o++) vwx[o] = _mm256_set1_pd(wx[o]);
+  double s2[IBV_KERNEL_MAXW + 3];
+  int q0 = 0;
+  IBV_UNROLL
+  for (; q0 + 3 < W; q0 += 4) { /* planes q0 .. q0+3 in the lanes */
+    __m256d v2 = _mm256_setzero_pd();
+    IBV_UNROLL
+    for (int p = 0; p < W; p++) {
+      __m256d s1 = rows4(W, vwx, pl[q0] + ry[p], pl[q0 + 1] + ry[p], pl[q0 + 2] + ry[p], pl[q0 + 3] + ry[p]);
+      v2 = _mm256_add_pd(v2, _mm256_mul_pd(_mm256_set1_pd(wy[p]), s1));
+    }
+    _mm256_storeu_pd(s2 + q0, v2);
+  }
+  if (q0 < W) { /* the planes left over: their rows (q, p) four to a register, then over y */
+    const double *rp[4 * IBV_KERNEL_MAXW];
+    double s1[4 * IBV_KERNEL_MAXW + 3];
+    const int L = (W - q0) * W;
+    IBV_UNROLL
+    for (int q = q0; q < W; q++) IBV_UNROLL
+    for (int p = 0; p < W; p++) rp[(q - q0) * W + p] = pl[q] + ry[p];
+    int r = 0;
+    IBV_UNROLL
+    for (; r + 3 < L; r += 4) _mm256_storeu_pd(s1 + r, rows4(W, vwx, rp[r], rp[r + 1], rp[r + 2], rp[r + 3]));
+    IBV_UNROLL
+    for (; r < L; r++) {
+      double t = 0.0;
+      IBV_UNROLL
+      for (int o = 0; o < W; o++) t += wx[o] * rp[r][o];
+      s1[r] = t;
+    }
+    IBV_UNROLL
+    for (int q = q0; q < W; q++) {
+      double t = 0.0;
+      IBV_UNROLL
+      for (int p = 0; p < W; p++) t += wy[p] * s1[(q - q0) * W + p];
+      s2[q] = t;
+    }
+  }
+  double sum = 0.0;
+  IBV_UNROLL
+  for (int q = 0; q < W; q++)
+    if (wz[q] != 0.0) sum += wz[q] * s2[q];
+  return sum;
+}
+
+IBV_AVX2_INLINE void interp_marker_avx2(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
+                                        const double *const u[3], size_t m, double *U) {
+  const double *w = st->w + 6 * (size_t)W * m;
+  const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
+  for (int c = 0; c < 3; c++) {
+    int ix[IBV_KERNEL_MAXW], iy[IBV_KERNEL_MAXW], iz[IBV_KERNEL_MAXW];
+    const int sx = SLOT(c, 0), sy = SLOT(c, 1), sz = SLOT(c, 2);
+    slot_indices(W, base, idx, sx, ix);
+    slot_indices(W, base, idx, sy, iy);
+    slot_indices(W, base, idx, sz, iz);
+    if (base[IBV_ST_MASK] >> sx & 1)
+      U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + sx * W, ix, 0, w + sy * W, iy, w + sz * W, iz);
+    else
+      U[3 * m + (size_t)c] = gather_avx2(n0[c], n01[c], W, u[c], w + sx * W, ix, w + sy * W, iy, w + sz * W, iz);
+  }
+}
+
+IBV_AVX2_FN void interp_avx2(const ibv_stencil *st, const size_t n0[3], const size_t n01[3], const double *const u[3],
+                             double *U) {
+  const int W = st->k.width;
+  const size_t nm = st->nm;
+#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
+  for (size_t m = 0; m < nm; m++) {
+    switch (W) {
+      case 5: interp_marker_avx2(st, 5, n0, n01, u, m, U); break;
+      case 4: interp_marker_avx2(st, 4, n0, n01, u, m, U); break;
+      case 6: interp_marker_avx2(st, 6, n0, n01, u, m, U); break;
+      default: interp_marker_avx2(st, 3, n0, n01, u, m, U); break;
+    }
+  }
+}
+#endif
+
 void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double *U) {
   const ibv_grid *g = &st->g;
   const int W = st->k.width;
@@ -461,6 +687,12 @@ void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double 
     n0[c] = (size_t)ibv_grid_count(g, c, 0);
     n01[c] = n0[c] * (size_t)ibv_grid_count(g, c, 1);
   }
+#ifdef IBV_AVX2
+  if (st->simd == IBV_SIMD_AVX2) {
+    interp_avx2(st, n0, n01, u, U);
+    return;
+  }
+#endif
 #pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
   for (size_t m = 0; m < nm; m++) {
     switch (W) { /* a constant width for each instance of interp_marker */
@@ -535,6 +767,71 @@ IBV_INLINE void spread_marker(const ibv_stencil *st, int W, const size_t n0[3], 
   }
 }
 
+/* The AVX2 spreading (IBV_SIMD_AVX2): scatter_st with four neighbouring x points in one
+ * operation (a product, then a sum), the rest one at a time; every point receives the
+ * same additions in the same order, so the sums are bitwise scatter_st's. */
+#ifdef IBV_AVX2
+IBV_AVX2_INLINE void scatter_avx2(size_t n0, size_t n01, int W, double *f, double val, const double *swx, int ix0,
+                                  const double *wy, const int *iy, const double *wz, const int *iz, int jlo, int jhi) {
+  double wx[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int o = 0; o < W; o++) wx[o] = swx[o] * val;
+  const __m256d vx = W >= 4 ? _mm256_loadu_pd(wx) : _mm256_setzero_pd(); /* x points 0..3 */
+  IBV_UNROLL
+  for (int p = 0; p < W; p++) {
+    if (wy[p] == 0.0 || iy[p] < jlo || iy[p] >= jhi) continue;
+    double *line = f + n0 * (size_t)iy[p] + (size_t)ix0;
+    IBV_UNROLL
+    for (int q = 0; q < W; q++) {
+      double wyz = wy[p] * wz[q];
+      if (wyz == 0.0) continue;
+      double *r = line + n01 * (size_t)iz[q];
+      int o = 0;
+      if (W >= 4) {
+        _mm256_storeu_pd(r, _mm256_add_pd(_mm256_loadu_pd(r), _mm256_mul_pd(vx, _mm256_set1_pd(wyz))));
+        o = 4;
+      }
+      IBV_UNROLL
+      for (; o < W; o++) r[o] += wx[o] * wyz;
+    }
+  }
+}
+
+IBV_AVX2_INLINE void spread_marker_avx2(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
+                                        const double *F, double inv_h3, const int jlo[3], const int jhi[3], size_t m,
+                                        double *const f[3]) {
+  const double *w = st->w + 6 * (size_t)W * m;
+  const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
+  for (int c = 0; c < 3; c++) {
+    int ix[IBV_KERNEL_MAXW], iy[IBV_KERNEL_MAXW], iz[IBV_KERNEL_MAXW];
+    const int sx = SLOT(c, 0), sy = SLOT(c, 1), sz = SLOT(c, 2);
+    slot_indices(W, base, idx, sy, iy);
+    if (rows_miss(W, iy, jlo[c], jhi[c])) continue;
+    slot_indices(W, base, idx, sx, ix);
+    slot_indices(W, base, idx, sz, iz);
+    const double val = F[3 * m + (size_t)c] * inv_h3;
+    if (W >= 4 && !(base[IBV_ST_MASK] >> sx & 1))
+      scatter_avx2(n0[c], n01[c], W, f[c], val, w + sx * W, ix[0], w + sy * W, iy, w + sz * W, iz, jlo[c], jhi[c]);
+    else
+      scatter_st(n0[c], n01[c], W, f[c], val, w + sx * W, ix, !(base[IBV_ST_MASK] >> sx & 1), w + sy * W, iy,
+                 w + sz * W, iz, jlo[c], jhi[c]);
+  }
+}
+
+IBV_AVX2_FN void spread_avx2(const ibv_stencil *st, const size_t n0[3], const size_t n01[3], const double *F,
+                             double inv_h3, const int jlo[3], const int jhi[3], double *const f[3]) {
+  const int W = st->k.width;
+  for (size_t m = 0; m < st->nm; m++) {
+    switch (W) {
+      case 5: spread_marker_avx2(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+      case 4: spread_marker_avx2(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+      case 6: spread_marker_avx2(st, 6, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+      default: spread_marker_avx2(st, 3, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+    }
+  }
+}
+#endif
+
 void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[3]) {
   const ibv_grid *g = &st->g;
   const int W = st->k.width;
@@ -559,13 +856,18 @@ void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[
       jlo[c] = (int)((long)ny[c] * tid / nth);
       jhi[c] = (int)((long)ny[c] * (tid + 1) / nth);
     }
-    for (size_t m = 0; m < nm; m++) {
-      switch (W) {
-        case 5: spread_marker(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
-        case 4: spread_marker(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
-        case 6: spread_marker(st, 6, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
-        default: spread_marker(st, 3, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+#ifdef IBV_AVX2
+    if (st->simd == IBV_SIMD_AVX2)
+      spread_avx2(st, n0, n01, F, inv_h3, jlo, jhi, f);
+    else
+#endif
+      for (size_t m = 0; m < nm; m++) {
+        switch (W) {
+          case 5: spread_marker(st, 5, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+          case 4: spread_marker(st, 4, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+          case 6: spread_marker(st, 6, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+          default: spread_marker(st, 3, n0, n01, F, inv_h3, jlo, jhi, m, f); break;
+        }
       }
-    }
   }
 }

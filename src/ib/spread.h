@@ -75,12 +75,23 @@ int ibv_stencil_create(ibv_stencil **out, const ibv_grid *g, const ibv_kernel *k
 /* Weights at the nm <= capacity positions X (nm x 3); refuses markers
  * outside the walls or not finite, as the operators above. */
 int ibv_stencil_set(ibv_stencil *st, size_t nm, const double *X, ibv_err *err);
+/* The same for the positions taken in the order `order`: marker m of the set is row
+ * order[m] of X (the cell order of ibstep.c without a gathered copy); a refused marker is
+ * named by its row of X. On a refusal the workspace holds no set (nm 0). */
+int ibv_stencil_set_order(ibv_stencil *st, size_t nm, const double *X, const size_t *order, ibv_err *err);
 /* U[3m+c] = (J u)_c and f[c] += (S F)_c at the positions of the last set. */
 void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double *U);
 void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[3]);
 /* The threads of the workspace's operators (default: OpenMP's default thread count; below
  * the cut-off one thread works whatever is set). The results do not depend on it. */
 void ibv_stencil_set_threads(ibv_stencil *st, int threads);
+/* The instruction set of the sweeps (ibv_stencil_set, _interp, _spread): IBV_SIMD_AVX2
+ * (IB_5's weights four at a time, the interpolation four grid rows to a register, the
+ * spreading four x points an operation) by default where the CPU has AVX2, else
+ * IBV_SIMD_SSE (two lanes; x86-64-v2). Both give bitwise the same weights, values and
+ * sums. Asking for AVX2 on a CPU without it keeps SSE; returns the one in use. */
+enum { IBV_SIMD_SSE = 0, IBV_SIMD_AVX2 = 1 };
+int ibv_stencil_set_simd(ibv_stencil *st, int simd);
 /* Markers below which one thread does the work (measured, spread.c). */
 size_t ibv_stencil_thread_cutoff(void);
 void ibv_stencil_free(ibv_stencil *st);
