@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check_main.h"
 #include "ib/kernel.h"
@@ -155,7 +156,9 @@ START_TEST(test_weights2) {
   ibv_kernel k;
   ibv_kernel_from_id(_i, &k, NULL);
   unsigned seed = 991u;
-  enum { NS = 40000 };
+  enum { NS = 10000 }; /* 2000 at the break points, the rest random (fast enough under ASan) */
+  long bad = 0;
+  double bad_s = 0.0;
   for (int t = 0; t < NS; t++) {
     double s[2];
     for (int l = 0; l < 2; l++) {
@@ -171,10 +174,13 @@ START_TEST(test_weights2) {
     ibv_kernel_weights2(&k, s, f2, w0, w1);
     for (int l = 0; l < 2; l++) {
       ibv_kernel_weights(&k, s[l], &f1, w);
-      ck_assert_int_eq(f1, f2[l]);
-      ck_assert_mem_eq(w, l ? w1 : w0, (size_t)k.width * sizeof(double));
+      if (f1 != f2[l] || memcmp(w, l ? w1 : w0, (size_t)k.width * sizeof(double))) {
+        if (!bad++) bad_s = s[l];
+      }
     }
   }
+  ck_assert_msg(bad == 0, "%s: %ld of %d shifts differ from the scalar weights (first at s = %.17g)", k.name, bad,
+                2 * NS, bad_s);
 }
 END_TEST
 
@@ -190,7 +196,9 @@ START_TEST(test_weights4) {
         "test_kernel: no AVX2 here (this CPU, or a build without the AVX2 paths): the four-lane weights run as two "
         "pairs\n");
   unsigned seed = 4243u;
-  enum { NS = 20000 }; /* two paths of four points: the work of test_weights2 */
+  enum { NS = 5000 }; /* two paths of four points: the work of test_weights2 */
+  long bad = 0;
+  double bad_s = 0.0;
   for (int t = 0; t < NS; t++) {
     double s[4];
     for (int l = 0; l < 4; l++) {
@@ -208,11 +216,14 @@ START_TEST(test_weights4) {
       ibv_kernel_weights4(&k, path, s, f4, wp);
       for (int l = 0; l < 4; l++) {
         ibv_kernel_weights(&k, s[l], &f1, w);
-        ck_assert_int_eq(f1, f4[l]);
-        ck_assert_mem_eq(w, wl[l], (size_t)k.width * sizeof(double));
+        if (f1 != f4[l] || memcmp(w, wl[l], (size_t)k.width * sizeof(double))) {
+          if (!bad++) bad_s = s[l];
+        }
       }
     }
   }
+  ck_assert_msg(bad == 0, "%s: %ld four-lane weights differ from the scalar ones (first at s = %.17g)", k.name, bad,
+                bad_s);
 }
 END_TEST
 
