@@ -237,15 +237,19 @@ int ibv_fastsolve_solve(ibv_fastsolve *fs, double alpha, double beta, const doub
       for (int k = 0; k < m2; k++) {
         double *r = row + P * (size_t)k;
         const double ejk = e1[j] + e2[k];
+        int zero = 0; /* a mode of the operator is 0: r there is 0 (the mean) or the solve fails */
+#pragma omp simd reduction(| : zero)
         for (int i = 0; i < m0; i++) {
           double d = alpha + beta * (e0[i] + ejk);
-          if (d == 0) {
-            if (!(drop_mean && i == 0 && j == 0 && k == 0)) bad = 1;
-            r[i] = 0;
-          } else {
-            r[i] *= inv_norm / d;
-          }
+          zero |= d == 0;
+          r[i] *= inv_norm / d;
         }
+        if (zero)
+          for (int i = 0; i < m0; i++)
+            if (alpha + beta * (e0[i] + ejk) == 0) {
+              if (!(drop_mean && i == 0 && j == 0 && k == 0)) bad = 1;
+              r[i] = 0;
+            }
       }
       fftw_execute_r2r(fs->bcol, row, row);
     }

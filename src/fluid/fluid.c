@@ -18,6 +18,7 @@
 
 #include <fftw3.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -216,10 +217,10 @@ static void divergence(const ibv_fluid *fl, double *const u[3], double *div) {
       const double *w0 = u[2] + ibv_grid_index(g, 2, 0, j, k);
       const double *w1 = u[2] + ibv_grid_index(g, 2, 0, j, kp);
       double *d = div + ibv_grid_index(g, IBV_CELL, 0, j, k);
-      for (int i = 0; i < n0; i++) {
-        int ip = (g->periodic[0] && i + 1 == n0) ? 0 : i + 1;
-        d[i] = ((u0[ip] - u0[i]) + (v1[i] - v0[i]) + (w1[i] - w0[i])) * ih;
-      }
+#pragma omp simd
+      for (int i = 0; i < n0 - 1; i++) d[i] = ((u0[i + 1] - u0[i]) + (v1[i] - v0[i]) + (w1[i] - w0[i])) * ih;
+      const int i = n0 - 1, ip = g->periodic[0] ? 0 : n0; /* the last cell: its x face wraps where periodic */
+      d[i] = ((u0[ip] - u0[i]) + (v1[i] - v0[i]) + (w1[i] - w0[i])) * ih;
     }
 }
 
@@ -230,6 +231,7 @@ static inline void gradient_row(const ibv_grid *g, int c, int j, int k, double s
   const ptrdiff_t ps1 = n0, ps2 = (ptrdiff_t)n0 * g->n[1];
   if (c == 0) {
     const double *pr = p + ps1 * j + ps2 * k;
+    #pragma omp simd
     for (int i = 1; i < n0; i++) y[i] += sh * (pr[i] - pr[i - 1]);
     if (g->periodic[0]) y[0] += sh * (pr[0] - pr[n0 - 1]);
     return;
@@ -242,6 +244,7 @@ static inline void gradient_row(const ibv_grid *g, int c, int j, int k, double s
     pr = p + ps1 * j + ps2 * (k == g->n[2] ? 0 : k);
     pm = p + ps1 * j + ps2 * (k > 0 ? k - 1 : g->n[2] - 1);
   }
+  #pragma omp simd
   for (int i = 0; i < n0; i++) y[i] += sh * (pr[i] - pm[i]);
 }
 
@@ -295,14 +298,17 @@ static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3]
       ibv_lap_row(kind[0], cnt[0], row, &ny, &nz, 1.0, bh2, out);
       if (A && B) {
         const double *a = A + off, *b = B + off;
+        #pragma omp simd
         for (int i = 0; i < cnt[0]; i++) out[i] -= dt * (wa * a[i] + wb * b[i]);
       } else if (A) {
         const double *a = A + off;
+        #pragma omp simd
         for (int i = 0; i < cnt[0]; i++) out[i] -= dt * wa * a[i];
       }
       gradient_row(g, c, j, k, sh, p, out);
       if (F) {
         const double *Fr = F + off;
+        #pragma omp simd
         for (int i = i0; i < i1; i++) out[i] += fb + fs * Fr[i];
       } else if (fb != 0) {
         for (int i = i0; i < i1; i++) out[i] += fb;
@@ -359,13 +365,41 @@ static void fill_ghosts(ibv_fluid *fl, int c, int a) {
   }
 }
 
-/* Upwind-biased third-order (or centred) U d/ds along stride s at padded index id. */
-static inline double advect(const double *q, ptrdiff_t id, ptrdiff_t s, double U, int upwind) {
-  if (!upwind) return U * 0.5 * (q[id + s] - q[id - s]);
+/* U d/ds along stride s at padded index id: upwind-biased third order (both one-sided
+ * differences formed, one chosen by value with no branch, so that the row loop below
+ * vectorises; each lane does the scalar operations in the scalar order) or centred. */
+static inline double advect_upwind(const double *q, ptrdiff_t id, ptrdiff_t s, double U) {
   double dp = 2 * q[id + s] + 3 * q[id] - 6 * q[id - s] + q[id - 2 * s];
   double dm = -q[id + 2 * s] + 6 * q[id + s] - 3 * q[id] - 2 * q[id - s];
-  return U * (1.0 / 6) * (U > 0 ? dp : dm);
+  uint64_t bp, bm, up = -(uint64_t)(U > 0); /* all ones where U > 0 */
+  memcpy(&bp, &dp, sizeof bp);
+  memcpy(&bm, &dm, sizeof bm);
+  bp = (bp & up) | (bm & ~up);
+  double d;
+  memcpy(&d, &bp, sizeof d);
+  return U * (1.0 / 6) * d;
 }
+static inline double advect_centred(const double *q, ptrdiff_t id, ptrdiff_t s, double U) {
+  return U * 0.5 * (q[id + s] - q[id - s]);
+}
+
+/* One row of N_c: n points from padded index id of q (component c), its own advection along
+ * the strides s0 (axis c), s1, s2 (the two other axes); the transverse velocities are the
+ * four-face averages of q1 from e1 (offsets d1c, d1a) and of q2 from e2. */
+#define CONVECTION_ROW(name, advect)                                                                                \
+  static void name(int n, const double *q, ptrdiff_t id, ptrdiff_t s0, ptrdiff_t s1, ptrdiff_t s2, const double *q1, \
+                   ptrdiff_t e1, ptrdiff_t d1c, ptrdiff_t d1a, const double *q2, ptrdiff_t e2, ptrdiff_t d2c,        \
+                   ptrdiff_t d2a, double ih, double *out) {                                                          \
+    _Pragma("omp simd") for (int i = 0; i < n; i++) {                                                                \
+      const ptrdiff_t a = id + i, b = e1 + i, c = e2 + i;                                                            \
+      double Uc = q[a];                                                                                              \
+      double U1 = 0.25 * (q1[b] + q1[b - d1c] + q1[b + d1a] + q1[b - d1c + d1a]);                                    \
+      double U2 = 0.25 * (q2[c] + q2[c - d2c] + q2[c + d2a] + q2[c - d2c + d2a]);                                    \
+      out[i] = ih * (advect(q, a, s0, Uc) + advect(q, a, s1, U1) + advect(q, a, s2, U2));                            \
+    }                                                                                                                \
+  }
+CONVECTION_ROW(convection_row_upwind, advect_upwind)
+CONVECTION_ROW(convection_row_centred, advect_centred)
 
 /* N_c = (u . grad) u_c for all c, from the padded copies of u. */
 static void convection_rows(ibv_fluid *fl, double *const N[3]);
@@ -413,14 +447,9 @@ static void convection_rows(ibv_fluid *fl, double *const N[3]) {
         const ptrdiff_t b1 = 2 + (j + 2) * sa[a1][1] + (k + 2) * sa[a1][2];
         const ptrdiff_t b2 = 2 + (j + 2) * sa[a2][1] + (k + 2) * sa[a2][2];
         if (i0) Nrow[0] = Nrow[cnt[0] - 1] = 0;
-        for (int i = i0; i < i1; i++) {
-          ptrdiff_t id = base + i, e1 = b1 + i, e2 = b2 + i;
-          double Uc = q[id];
-          double U1 = 0.25 * (q1[e1] + q1[e1 - d1c] + q1[e1 + d1a] + q1[e1 - d1c + d1a]);
-          double U2 = 0.25 * (q2[e2] + q2[e2 - d2c] + q2[e2 + d2a] + q2[e2 - d2c + d2a]);
-          Nrow[i] = ih * (advect(q, id, sc[c], Uc, upwind) + advect(q, id, sc[a1], U1, upwind) +
-                          advect(q, id, sc[a2], U2, upwind));
-        }
+        (upwind ? convection_row_upwind : convection_row_centred)(i1 - i0, q, base + i0, sc[c], sc[a1], sc[a2], q1,
+                                                                  b1 + i0, d1c, d1a, q2, b2 + i0, d2c, d2a, ih,
+                                                                  Nrow + i0);
       }
   }
 }

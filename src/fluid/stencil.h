@@ -72,6 +72,7 @@ static inline void ibv_lap_row(int kind0, int n, const double *x, const ibv_nbr 
     y[0] = IBV_LAP_AT(0, x[0], x[0]);
     return;
   }
+#pragma omp simd /* y is not x: lanes do the scalar operations in the scalar order */
   for (int i = 1; i < n - 1; i++) y[i] = IBV_LAP_AT(i, x[i - 1], x[i + 1]);
   switch (kind0) {
     case IBV_AX_PERIODIC:
