@@ -5,6 +5,7 @@
 #     checkpoint's fields, positions and state (h5diff, exact) and the snapshot;
 #     both runs plan with one FFTW wisdom file (--fftw-wisdom), as FFTW_MEASURE
 #     may otherwise pick other plans in another process and change the last bits;
+#   - a run folder moved elsewhere restarts from the trace beside its checkpoint;
 #   - SIGTERM: the run finishes its step, writes the checkpoint, exits 75; the
 #     restart continues to the same bits;
 #   - SIGKILL at a random moment of a run that checkpoints every 20 steps: the
@@ -55,6 +56,12 @@ grep -q "== segment 2 ==" "$tmp/B_run.txt" && grep -q "from:      $tmp/B_checkpo
   grep -q "^version:   ibvalve " "$tmp/B_run.txt" && grep -q "hash [0-9a-f]\{16\}, 5389 markers" "$tmp/B_run.txt" &&
   grep -q "steps per second" "$tmp/B_run.txt" && echo "ok:   B_run.txt records both segments" ||
   fail "B_run.txt: $(cat "$tmp/B_run.txt")"
+# a moved run folder: the trace beside the checkpoint is continued (the old prefix is gone)
+$ib $run --t-end 1e-3 --out "$tmp/M" || fail "run to move"
+mkdir -p "$tmp/moved" && mv "$tmp"/M_* "$tmp/moved/"
+"$ib" fsi --restart "$tmp/moved/M_checkpoint.h5" --out "$tmp/moved/M" --t-end 2e-3 -q &&
+  echo "ok:   restart of a moved run folder -> 0" || fail "restart of a moved run folder"
+same_run "$tmp/A" "$tmp/moved/M" "moved folder + restart"
 # SIGTERM: finish the step, checkpoint, exit 75
 $ib $run --t-end 1 --output-interval 2e-4 --out "$tmp/T" & pid=$!
 wait_rows "$tmp/T_bc.dat" 10

@@ -161,6 +161,20 @@ static const char *wisdom_cache(char *buf, size_t len) {
   return buf;
 }
 
+/* The trace a restart continues: the checkpointed run's (PREFIX_bc.dat of its --out), else
+ * the one beside the checkpoint file (the run folder moved), else the new --out's (a run
+ * continued under another prefix, its trace copied there). */
+static void restart_trace(const char *old_prefix, const char *ckpt, const char *new_bc, char *path, size_t len) {
+  snprintf(path, len, "%s_bc.dat", old_prefix);
+  if (!access(path, R_OK)) return;
+  const char *suffix = "_checkpoint.h5";
+  const size_t nc = strlen(ckpt), ns = strlen(suffix);
+  if (nc > ns && !strcmp(ckpt + nc - ns, suffix) &&
+      snprintf(path, len, "%.*s_bc.dat", (int)(nc - ns), ckpt) < (int)len && !access(path, R_OK))
+    return;
+  snprintf(path, len, "%s", new_bc);
+}
+
 int cmd_fsi(int argc, char **argv) {
   const char *scene_path = NULL;
   const char *opt_structure = NULL, *opt_out = NULL, *opt_load = NULL, *opt_kernel = NULL;
@@ -352,7 +366,7 @@ int cmd_fsi(int argc, char **argv) {
   snprintf(ckpt_path, sizeof ckpt_path, "%s_checkpoint.h5", sc.fsi_output);
   FILE *bc = NULL;
   if (opt_restart) { /* restore, then continue the trace from the checkpoint's row */
-    snprintf(src_path, sizeof src_path, "%s_bc.dat", ck.run.output);
+    restart_trace(ck.run.output, opt_restart, bc_path, src_path, sizeof src_path);
     rc = ibv_checkpoint_restore(opt_restart, &ck, f, &err);
     if (!rc) rc = runlog_bc_continue(src_path, bc_path, ck.st.step, ck.st.t, &err);
     if (rc) {
