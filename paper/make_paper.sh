@@ -112,6 +112,16 @@ if [ "$n" -ge 2 ]; then
       "$out" "$(sed -n '1s/^# caption: //p' figures/fsi-peak.gp)" >> "$build/fsi_runs.tex"
   else echo "make_paper: figure fsi-peak failed"; status=1; fi
 fi
+# the three loads in diastole (panel 0, "closed", of each run's last kept beat): the paper's
+# figure of the valve under low, physiological and high pressure, once two have slices
+n=0
+for c in hypotensive normal hypertensive; do [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1)); done
+if [ "$n" -ge 2 ]; then
+  if gnuplot -e "data='$fsi_data'; cases='hypotensive normal hypertensive'; peak=0; name='fsi-diastole'; out='$out'" figures/fsi-peak.gp; then
+    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{../../%s/fsi-diastole.pdf}\\caption{%s}\\label{fig:fsi-diastole}\\end{figure}\n' \
+      "$out" 'The valve under the three loads in diastole, side by side: z-velocity w on the plane x = 0 (side view) at the frame \emph{closed} (mid-diastole) of each run'"'"'s last kept beat, with the leaflets'"'"' cut by the plane (black); one colour scale. The paper shows the same view in the third beat and reports slightly less curvature at low and slightly more at high pressure.' >> "$build/fsi_runs.tex"
+  else echo "make_paper: figure fsi-diastole failed"; status=1; fi
+fi
 if [ -n "$fsi_cases" ]; then
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
   {
