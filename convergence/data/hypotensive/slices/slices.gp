@@ -1,9 +1,9 @@
-label_0 = "closed"; time_0 = 0.280224; q_0 = 0.084
-label_1 = "unloading"; time_1 = 0.490392; q_1 = 0.406
-label_2 = "opening"; time_2 = 0.560448; q_2 = 13.553
-label_3 = "just open"; time_3 = 0.630504; q_3 = 237.237
-label_4 = "peak flow"; time_4 = 0.710568; q_4 = 254.563
-label_5 = "decelerating"; time_5 = 0.740592; q_5 = 230.184
-label_6 = "closing"; time_6 = 0.780624; q_6 = -108.845
-label_7 = "just closed"; time_7 = 0.790632; q_7 = -259.085
-panels = 8; wmax = 173.438; half_width = 2.25; z_lo = -4; z_hi = 5
+label_0 = "closed"; time_0 = 1.871496; q_0 = 0.108
+label_1 = "unloading"; time_1 = 2.081664; q_1 = 0.608
+label_2 = "opening"; time_2 = 2.151720; q_2 = 26.018
+label_3 = "just open"; time_3 = 2.191752; q_3 = 288.517
+label_4 = "peak flow"; time_4 = 2.241792; q_4 = 354.513
+label_5 = "decelerating"; time_5 = 2.311848; q_5 = 342.725
+label_6 = "closing"; time_6 = 2.381904; q_6 = -22.548
+label_7 = "just closed"; time_7 = 2.391912; q_7 = -178.870
+panels = 8; wmax = 227.424; half_width = 2.25; z_lo = -4; z_hi = 5
