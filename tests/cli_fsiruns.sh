@@ -7,7 +7,8 @@
 #     analyze tables, the orifice table, PROVENANCE's sha256 of the source trace;
 #   - ibvalve frames --orifice: one row a frame, the area of frame 0 inside (0, annulus);
 #     --beat-peaks one row for beat 0; refusals;
-#   - tools/fsi_metrics.sh on hand-made tables: the orifice of the frame of largest Q.
+#   - tools/fsi_metrics.sh on hand-made tables: the orifice of the frame of largest Q;
+#   - convergence/coarse_fine.sh on hand-made traces with a known difference, at 10 ms and 1 ms.
 set -u
 ib=$1
 ib_abs=$(cd "$(dirname "$ib")" && pwd)/$(basename "$ib")
@@ -84,5 +85,19 @@ got=$(sh tools/fsi_metrics.sh "$m" x | awk -F'\t' '$1 == 1 { print $3, $4, $5, $
 got=$(sh tools/fsi_metrics.sh "$m" x | awk -F'\t' '$1 == 0 { print $11, $12 }')
 [ "$got" = "- -" ] && ok "fsi_metrics: no frames in beat 0 -> -" || fail "fsi_metrics beat 0: '$got'"
 
+# convergence/coarse_fine.sh on two hand-made traces: P_ao(t) = 100 + 10 t and 1 mmHg above it,
+# Q(t) = 50 t on both, rows 2.5 ms apart over [0.0025, 0.05]: the common 10 ms marks are 0.01 ..
+# 0.05 (5), the 1 ms marks 0.003 .. 0.05 (48); dP_ao = 1 and dQ = 0 at every one (linear
+# interpolation of linear data is exact)
+awk 'BEGIN { print "# coarse"; for (i = 1; i <= 20; i++) { t = 0.0025 * i; printf "%.8f %.6f %.6f 0 0\n", t, 100 + 10 * t, 50 * t } }' > "$tmp/c_bc.dat"
+awk 'BEGIN { print "# fine"; for (i = 1; i <= 20; i++) { t = 0.0025 * i; printf "%.8f %.6f %.6f 0 0\n", t, 101 + 10 * t, 50 * t } }' > "$tmp/f_bc.dat"
+for e in 0.01:5 0.001:48; do
+  sh convergence/coarse_fine.sh --every ${e%%:*} "$tmp/c_bc.dat" "$tmp/f_bc.dat" > "$tmp/cf.txt"
+  if grep -q "^# ${e#*:} common times; max |dP_ao| 1.0000 mmHg, max |dQ| 0.000 ml/s" "$tmp/cf.txt" &&
+     awk '!/^#/ { if ($4 + 0 < 0.99999 || $4 + 0 > 1.00001) bad = 1 } END { exit bad }' "$tmp/cf.txt"; then
+    ok "coarse_fine --every ${e%%:*}: ${e#*:} marks, dP_ao = 1, dQ = 0"
+  else fail "coarse_fine --every ${e%%:*}: $(tail -1 "$tmp/cf.txt")"; fi
+done
+status 2 sh convergence/coarse_fine.sh --every 0.003 "$tmp/c_bc.dat" "$tmp/f_bc.dat"
 [ "$fails" -eq 0 ] && echo "cli_fsiruns: all passed" || echo "cli_fsiruns: $fails failed"
 [ "$fails" -eq 0 ]
