@@ -206,7 +206,7 @@ static void divergence(const ibv_fluid *fl, double *const u[3], double *div) {
   const ibv_grid *g = &fl->g;
   const int n0 = g->n[0], n1 = g->n[1], n2 = g->n[2];
   const double ih = 1.0 / g->h;
-#pragma omp for collapse(2) schedule(dynamic, 8) nowait
+#pragma omp for collapse(2) schedule(guided) nowait
   for (int k = 0; k < n2; k++)
     for (int j = 0; j < n1; j++) {
       int jp = (g->periodic[1] && j + 1 == n1) ? 0 : j + 1;
@@ -261,7 +261,7 @@ static void add_gradient(const ibv_fluid *fl, int c, double s, const double *p, 
   const int *cnt = fl->cnt[c];
   const ptrdiff_t s1 = cnt[0], s2 = (ptrdiff_t)cnt[0] * cnt[1];
   const double sh = s / g->h;
-#pragma omp for collapse(2) schedule(dynamic, 8) nowait
+#pragma omp for collapse(2) schedule(guided) nowait
   for (int k = 0; k < cnt[2]; k++)
     for (int j = 0; j < cnt[1]; j++)
       if (!wall_row(g, c, j, k)) gradient_row(g, c, j, k, sh, p, y + s1 * j + s2 * k);
@@ -284,7 +284,7 @@ static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3]
   const double fb = f ? dt / fl->par.rho * f->body[c] : 0, fs = dt / fl->par.rho;
   const double *F = f ? f->face[c] : NULL;
   const int i0 = (c == 0 && !g->periodic[0]) ? 1 : 0, i1 = cnt[0] - i0; /* interior faces */
-#pragma omp for collapse(2) schedule(dynamic, 8) nowait
+#pragma omp for collapse(2) schedule(guided) nowait
   for (int k = 0; k < cnt[2]; k++)
     for (int j = 0; j < cnt[1]; j++) {
       const ptrdiff_t off = s1 * j + s2 * k;
@@ -323,7 +323,7 @@ static void fill_pad(ibv_fluid *fl, int c, const double *u) {
   const int *cnt = fl->cnt[c], *pc = fl->pcnt[c];
   double *q = fl->pad[c];
   const size_t s1 = (size_t)pc[0], s2 = (size_t)pc[0] * pc[1];
-#pragma omp for collapse(2) schedule(dynamic, 8) nowait
+#pragma omp for collapse(2) schedule(guided) nowait
   for (int k = 0; k < cnt[2]; k++)
     for (int j = 0; j < cnt[1]; j++)
       memcpy(q + 2 + s1 * (j + 2) + s2 * (k + 2), u + ibv_grid_index(g, c, 0, j, k), (size_t)cnt[0] * sizeof(double));
@@ -342,7 +342,7 @@ static void fill_ghosts(ibv_fluid *fl, int c, int a) {
     const int kindper = g->periodic[a], normal = (a == c);
     /* loop over all padded points of the two other axes */
     const int b1 = a == 0 ? 1 : 0, b2 = a == 2 ? 1 : 2;
-#pragma omp for collapse(2) schedule(dynamic, 8) nowait
+#pragma omp for collapse(2) schedule(guided) nowait
     for (int r2 = 0; r2 < pc[b2]; r2++)
       for (int r1 = 0; r1 < pc[b1]; r1++) {
         double *line = q + st[b1] * r1 + st[b2] * r2 + 2 * st[a]; /* stored index 0 */
@@ -435,7 +435,7 @@ static void convection_rows(ibv_fluid *fl, double *const N[3]) {
     const double *q1 = fl->pad[a1], *q2 = fl->pad[a2];
     const ptrdiff_t d1c = sa[a1][c], d1a = sa[a1][a1], d2c = sa[a2][c], d2a = sa[a2][a2];
     const int i0 = (c == 0 && !g->periodic[0]) ? 1 : 0, i1 = cnt[0] - i0;
-#pragma omp for collapse(2) schedule(dynamic, 8) nowait
+#pragma omp for collapse(2) schedule(guided) nowait
     for (int k = 0; k < cnt[2]; k++)
       for (int j = 0; j < cnt[1]; j++) {
         double *Nrow = N[c] + ibv_grid_index(g, c, 0, j, k);
