@@ -13,7 +13,11 @@
  * Convection reads each component from a copy padded by two layers of ghost values:
  * periodic axes wrap; across a wall a tangential component is odd (u_{-1-m} = -u_m, zero at
  * the wall) and the normal component even about the wall face (u_{-m} = u_m; it vanishes
- * there with its first derivative, by continuity, so the even extension is smooth). */
+ * there with its first derivative, by continuity, so the even extension is smooth).
+ * Threads: the row loops are orphaned worksharing loops, schedule(guided): each thread streams
+ * large contiguous blocks of rows first (small interleaved chunks kept two threads from any
+ * gain, README "The FSI step"), small ones at the end for a thread the machine's load delays.
+ * Every row is computed alone, so no result depends on the thread count. */
 #include "fluid/fluid.h"
 
 #include <fftw3.h>
@@ -231,7 +235,7 @@ static inline void gradient_row(const ibv_grid *g, int c, int j, int k, double s
   const ptrdiff_t ps1 = n0, ps2 = (ptrdiff_t)n0 * g->n[1];
   if (c == 0) {
     const double *pr = p + ps1 * j + ps2 * k;
-    #pragma omp simd
+#pragma omp simd
     for (int i = 1; i < n0; i++) y[i] += sh * (pr[i] - pr[i - 1]);
     if (g->periodic[0]) y[0] += sh * (pr[0] - pr[n0 - 1]);
     return;
@@ -244,7 +248,7 @@ static inline void gradient_row(const ibv_grid *g, int c, int j, int k, double s
     pr = p + ps1 * j + ps2 * (k == g->n[2] ? 0 : k);
     pm = p + ps1 * j + ps2 * (k > 0 ? k - 1 : g->n[2] - 1);
   }
-  #pragma omp simd
+#pragma omp simd
   for (int i = 0; i < n0; i++) y[i] += sh * (pr[i] - pm[i]);
 }
 
@@ -298,17 +302,17 @@ static void build_rhs(const ibv_fluid *fl, int c, double dt, double *const Na[3]
       ibv_lap_row(kind[0], cnt[0], row, &ny, &nz, 1.0, bh2, out);
       if (A && B) {
         const double *a = A + off, *b = B + off;
-        #pragma omp simd
+#pragma omp simd
         for (int i = 0; i < cnt[0]; i++) out[i] -= dt * (wa * a[i] + wb * b[i]);
       } else if (A) {
         const double *a = A + off;
-        #pragma omp simd
+#pragma omp simd
         for (int i = 0; i < cnt[0]; i++) out[i] -= dt * wa * a[i];
       }
       gradient_row(g, c, j, k, sh, p, out);
       if (F) {
         const double *Fr = F + off;
-        #pragma omp simd
+#pragma omp simd
         for (int i = i0; i < i1; i++) out[i] += fb + fs * Fr[i];
       } else if (fb != 0) {
         for (int i = i0; i < i1; i++) out[i] += fb;
