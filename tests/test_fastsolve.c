@@ -143,6 +143,21 @@ START_TEST(test_bad_input) {
   ibv_fastsolve_opts_default(&o);
   o.threads = 0;
   ck_assert_int_eq(ibv_fastsolve_create(&fs, &g, 0, &o, &err), IBV_EINPUT);
+  /* alpha I + beta L with a zero mode that is not the mean: on h = 1 the periodic mode k = n/2
+   * of one axis has eigenvalue -4 exactly, so alpha = 4, beta = 1 is singular there. */
+  o.threads = 1;
+  o.estimate = 1;
+  ck_assert_int_eq(ibv_fastsolve_create(&fs, &g, IBV_CELL, &o, &err), IBV_OK);
+  const size_t m = ibv_grid_size(&g, IBV_CELL);
+  double *b = calloc(m, sizeof *b), *x = calloc(m, sizeof *x);
+  ck_assert(b && x);
+  for (size_t i = 0; i < m; i++) b[i] = (double)(i % 5) - 2.0;
+  ck_assert_int_eq(ibv_fastsolve_solve(fs, 4.0, 1.0, b, x, &err), IBV_ESOLVE);
+  ck_assert(strstr(err.msg, "singular") != NULL);
+  ck_assert_int_eq(ibv_fastsolve_solve(fs, 4.5, 1.0, b, x, &err), IBV_OK); /* no zero mode */
+  free(b);
+  free(x);
+  ibv_fastsolve_free(fs);
 }
 END_TEST
 
