@@ -55,7 +55,7 @@ if [ -z "${FSI_BEATS:-}" ]; then
   done
 fi
 sh paper/paper_numbers.sh paper/paper_values.tsv "$build/design384/numbers.tsv" "$results/paper-inputs.dat" 384 \
-  "$results/paper_numbers.tsv" "$build/paper_numbers.tex" "${FSI_BEATS:-}" "${FSI_N:--}" ||
+  "$results/paper_numbers.tsv" "$build/paper_numbers.tex" "${FSI_BEATS:-}" "${FSI_N:--}" "$fsi_data" ||
   { echo "make_paper: side-by-side table failed"; status=1; }
 
 # error against run time: one block per case, for figures/error-vs-time.gp

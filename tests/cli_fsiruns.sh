@@ -99,5 +99,30 @@ for e in 0.01:5 0.001:48; do
   else fail "coarse_fine --every ${e%%:*}: $(tail -1 "$tmp/cf.txt")"; fi
 done
 status 2 sh convergence/coarse_fine.sh --every 0.003 "$tmp/c_bc.dat" "$tmp/f_bc.dat"
+# paper/paper_numbers.sh with a hand-made data folder: case a done, two full beats after the
+# first (P_ao max 61, 60.2: the last rounds to the target 60 -> "as printed", range 60.2-61),
+# case b partial with one beat (no full beat k >= 1 -> "not yet run"), case c absent; a trace
+# figure of a and c is "partly run", one of a alone "drawn", a slice figure of a (no slices) counts
+# nothing; the relative difference is the last beat's
+pd=$tmp/pn; mkdir -p "$pd/data/a" "$pd/data/b"
+hdr='beat\tt_start\tt_end\tP_ao_min_mmHg\tP_ao_max_mmHg\n'
+printf "$hdr"'0\t0\t0.8\t40\t70\n1\t0.8\t1.6\t41\t61\n2\t1.6\t2.4\t42\t60.2\n3\t2.4\t2.5\t42\t59\n' > "$pd/data/a/a_beats.tsv"
+printf "$hdr"'0\t0\t0.8\t40\t70\n1\t0.8\t1.0\t41\t61\n' > "$pd/data/b/b_beats.tsv"
+printf 'valve:      N = 192; grid 48x48x96 cells\nstatus:     done, t reached 2.5 s of 2.5 s (3 full beat(s) of 0.8 s)\n' > "$pd/data/a/PROVENANCE"
+printf 'valve:      N = 384; grid 96x96x192 cells\nstatus:     partial, t reached 1.0 s of 2.4 s (1 full beat(s) of 0.8 s)\n' > "$pd/data/b/PROVENANCE"
+printf 'key\tquantity\tpaper\tunit\tcmd\tnote\tours\n' > "$pd/values.tsv"
+printf 'fsi@a:P_ao_max_mmHg\tqa\t60\tmmHg\tfsi\t\t\nfsi@b:P_ao_max_mmHg\tqb\t60\tmmHg\tfsi\t\t\n' >> "$pd/values.tsv"
+printf 'fsi@c:P_ao_max_mmHg\tqc\t60\tmmHg\tfsi\t\t\nfsi@a:P_ao_min_mmHg\tqd\t40\tmmHg\tfsi\t\t\n' >> "$pd/values.tsv"
+printf 'fig:f1\tf1\tfigure\t-\tfsi\t\tfsi-trace-x a c\nfig:f2\tf2\tfigure\t-\tfsi\t\tfsi-trace-a a\n' >> "$pd/values.tsv"
+printf 'fig:f3\tf3\tfigure\t-\tfsi\t\tfsi-slices-a a\nfig:f4\tf4\tfigure\t-\tfsi\t\tfsi-trace-b a b\n' >> "$pd/values.tsv"
+: > "$pd/none"
+if sh paper/paper_numbers.sh "$pd/values.tsv" "$pd/none" "$pd/none" 192 "$pd/out.tsv" "$pd/out.tex" "" - "$pd/data"; then
+  got=$(awk -F'\t' 'NR > 1 { printf "%s|%s|%s|%s|%s;", $1, $3, $4, $5, $7 }' "$pd/out.tsv")
+  want='qa mmHg|60.2-61|+3.33e-03|192|as printed;qb mmHg|not yet run|-|384|not yet run;qc mmHg|not yet run|-|-|not yet run;qd mmHg|41-42|+5.00e-02|192|differs;'
+  want=$want'f1|fsi-trace-x: a (48x48x96, N = 192, done) c (not run)|-|-|partly run;f2|fsi-trace-a: a (48x48x96, N = 192, done)|-|-|drawn;'
+  want=$want'f3|fsi-slices-a: a (48x48x96, N = 192, done) without slices|-|-|not yet run;f4|fsi-trace-b: a (48x48x96, N = 192, done) b (96x96x192, N = 384, partial to 1 s)|-|-|drawn, partial runs;'
+  [ "$got" = "$want" ] && ok "paper_numbers: fsi@ and fig: rows from a data folder" || fail "paper_numbers: got '$got'"
+else fail "paper_numbers.sh failed on the hand-made data folder"; fi
+status 2 sh paper/paper_numbers.sh "$pd/values.tsv" "$pd/none" "$pd/none" 192 "$pd/out.tsv" "$pd/out.tex" "" - "$pd/nosuch"
 [ "$fails" -eq 0 ] && echo "cli_fsiruns: all passed" || echo "cli_fsiruns: $fails failed"
 [ "$fails" -eq 0 ]
