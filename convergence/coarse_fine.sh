@@ -7,6 +7,7 @@
 # decimated copies in convergence/data/CASE); each trace is interpolated linearly to the 10 ms
 # marks (the first row is at t = dt: 0 s is compared from the first mark a trace brackets). Replaces the older
 # fsi_coarse_fine.sh, which ran an N = 96 / N = 192 pair itself; the runs are run_case.sh's now.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 every=0.01
 if [ "${1:-}" = --every ]; then

@@ -25,6 +25,7 @@
 #   7. pdflatex twice -> paper/ibvalve.pdf.
 # A failing verification case does not stop the paper: it shows as FAIL in
 # the summary table, and the script exits non-zero at the end.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 cd "$(dirname "$0")/.."
 results=verify/results out=figures/out build=paper/build

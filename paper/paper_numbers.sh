@@ -17,6 +17,7 @@
 # "differs" otherwise (the note says why), "in range"/"outside" for the FSI ranges; a figure row
 # "drawn" (every case it needs kept and done), "drawn, partial runs", "partly run" (some
 # cases kept) or "not yet run"; a slice figure counts a case only with its slices kept.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 values=$1 numbers=$2 inputs=$3 N=$4 out=$5 tex=$6 beats=${7:-} fsiN=${8:--} fsidata=${9:-}
 [ -n "$beats" ] && [ ! -r "$beats" ] && { echo "paper_numbers: cannot read $beats" >&2; exit 2; }

@@ -2,6 +2,7 @@
 # cli.sh IBVALVE : the ibvalve program's command-line contract.
 # Bad input exits with status 2, names what was wrong, and writes nothing;
 # --help works for every command; a small design writes its HDF5 file.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 ib=$1
 tmp=${IBV_TMP:-build/tmp}/cli
@@ -100,5 +101,13 @@ expect 2 "--frames -1, expected T >= 0" run "$tmp/run_ok.cfg" --frames -1
 expect 0 "4 frames in" run "$tmp/run_ok.cfg" --frames 0.001
 grep -q 'ok_frames.h5:/frames/000003/markers/X' "$tmp/ok.xdmf" && grep -q 'TopologyType="Polyline"' "$tmp/ok.xdmf" &&
   echo "ok:   ibvalve run --frames: XDMF of markers and springs" || { echo "FAIL: run --frames: XDMF"; fails=$((fails+1)); }
+# every shell script of the repository prints its usage (its opening comment) for --help and runs nothing
+for s in tools/*.sh paper/*.sh verify/*.sh tests/*.sh convergence/*.sh; do
+  out=$(sh "$s" --help 2>&1); st=$?
+  name=$(basename "$s")
+  case $out in "$name "*|"$name:"*) [ "$st" -eq 0 ] && continue ;; esac
+  echo "FAIL: $s --help -> status $st: $(printf '%s' "$out" | head -n 2)"; fails=$((fails+1))
+done
+echo "ok:   --help of every shell script"
 [ "$fails" -eq 0 ] || { echo "cli: $fails failures"; exit 1; }
 echo "cli: all passed"

@@ -4,6 +4,7 @@
 # good trace writes PREFIX_beats.tsv with the columns (and the detail
 # file); --help works. (Run by hand or from tests/cli.sh:
 #   sh tests/cli_analyze.sh bin/ibvalve)
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 ib=$1
 tmp=${IBV_TMP:-build/tmp}/cli_analyze

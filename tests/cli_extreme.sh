@@ -21,6 +21,7 @@
 #           dt 0, t_end -1, nx 0, threads 0, output interval 0 (each once
 #           read as "option not given", which ran the default 0.8 s beat) and
 #           a grid larger than the machine's memory are refused (status 2).
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 ib=$1
 tmp=${IBV_TMP:-build/tmp}/cli_extreme

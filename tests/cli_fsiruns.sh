@@ -9,6 +9,7 @@
 #     --beat-peaks one row for beat 0; refusals;
 #   - tools/fsi_metrics.sh on hand-made tables: the orifice of the frame of largest Q;
 #   - convergence/coarse_fine.sh on hand-made traces with a known difference, at 10 ms and 1 ms.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 ib=$1
 ib_abs=$(cd "$(dirname "$ib")" && pwd)/$(basename "$ib")

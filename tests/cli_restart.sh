@@ -15,6 +15,7 @@
 #     a t_end before the checkpoint, a foreign, corrupt or truncated file;
 #   - --threads 0, --t-end -1, --checkpoint-interval 0 are refused; a linear-law
 #     valve (rates 0) runs; PREFIX_run.txt records both segments.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 ib=$1
 tmp=${IBV_TMP:-build/tmp}/cli_restart

@@ -11,6 +11,7 @@
 # A package that is missing is installed non-interactively when we run as root
 # (one `apt-get update`, then one `apt-get install`). Otherwise the script stops
 # and prints the exact command to type. Exit status 0 means everything is there.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 pkgs=""
 for group in "$@"; do

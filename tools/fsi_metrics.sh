@@ -20,6 +20,7 @@
 #   orifice_min_cm2      the smallest orifice area of the beat's frames: the closed valve's
 #                        floor, the coaptation gap the IB method keeps (about a mesh width
 #                        between coapting leaflets), a measure of resolution, not of a leak
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 cycle=${CYCLE:-0.8}
 if [ "${1:-}" = --all ]; then

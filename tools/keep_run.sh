@@ -21,6 +21,7 @@
 # Environment: IBVALVE (default bin/ibvalve), CYCLE (0.8 s), KEEP_DIR (instead of
 # convergence/data: the tests), NOTE (a line for PROVENANCE: what
 # the record lacks, e.g. a run by an older binary without PREFIX_run.txt).
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 [ $# -ge 2 ] && [ $# -le 3 ] || { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 case=$1 run=$2 prefix=${3:-$1}

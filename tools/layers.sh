@@ -10,6 +10,7 @@
 #
 # Every #include "LAYER/..." of a file in src/X/ must name X or a layer X may
 # use. Exit status 1 names each offending line; 0 when the rule holds.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 src=${1:-src}
 status=0

@@ -2,6 +2,7 @@
 # movies.sh IBVALVE : `make movies` -- run every teaching scene of scenes/ (not the valve) in
 # build/movies/ and render its markers as NAME.mp4 (gnuplot PNG frames, scenes/movie.gp, then
 # ffmpeg; tools/deps.sh movie installs both). Opt-in: about a minute of CPU in all.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -eu
 ib=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 root=$(pwd)

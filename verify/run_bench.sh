@@ -5,6 +5,7 @@
 # OpenMP threads sleep instead of spinning while they wait (as bin/ibvalve sets it): on the
 # shared machine spinning costs more than the second thread gains (README, "Threads").
 # BENCH=full adds the fine grid (96x96x192, N = 384 valve) to bench_fsi: tens of minutes.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 : "${OMP_WAIT_POLICY:=PASSIVE}"
 export OMP_WAIT_POLICY

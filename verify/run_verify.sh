@@ -13,6 +13,7 @@
 #   - any summary line says FAIL.
 # The last three add a FAIL line of their own to summary.tsv, under the
 # program's name, so the summary shows why.
+case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 results=${IBV_RESULTS:-verify/results}
 if [ "${SCALE:-ci}" = full ]; then limit=${IBV_TIME_LIMIT:-7200}; else limit=${IBV_TIME_LIMIT:-300}; fi
