@@ -32,12 +32,11 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 
 # The case table. Columns: case nx N dt t_end load law geometry frame_s field_s ckpt_s hours
 #   hours: the expected wall time on the 2 cores of this machine with --threads 2 and no other
-#   load, from the measured steps: coarse (48x48x96, N = 192) 0.115 s a step on one thread
-#   unloaded (3.2 h for three beats on one thread), ~0.07 s with two (an estimate,
-#   0.6x, not measured: both cores were busy when this table was written), 100,000 steps for
-#   three beats; fine (96x96x192, N = 384) 0.25 s a step at best, 160,000 steps for
-#   0.8 s. Under the load of other jobs (2 cores shared) expect 2-3x more: normal1 (1 thread,
-#   2026-12-16, other jobs running) ran 0.37 s a step.
+#   load, from make bench (README, "The FSI step"): coarse (48x48x96, N = 192) 51-61 ms a step
+#   on two threads and 69-96 ms on one, quiet (100,000 steps for three beats); fine (96x96x192,
+#   N = 384) 0.30 s a step on two threads and 0.37 s on one (BENCH=full), 160,000 steps for
+#   0.8 s. Two cases side by side on one thread each ran 11-12 (coarse) and 1.9-2.4 (fine)
+#   steps a second; with other work on the machine expect up to 3x more.
 #   hypertensive runs at half the coarse dt: at 2.4e-5 it blew up at step 601 (t = 0.0144 s,
 #   just after the start-up clamp, while the closing jet ran to -740 ml/s against 240 mmHg:
 #   CFL 583, largest spring strain 0.83); at 1.2e-5 the same start closes and seals
