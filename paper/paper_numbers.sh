@@ -45,6 +45,7 @@ function case_beats(c, col,   f, line, a, n, i, j, x, lo, hi, last, nb) {
 }
 # "STATUS|TEXT" of a kept case from its PROVENANCE: done/partial, grid, N, time reached
 function case_prov(c,   f, line, st, grid, nn, t) {   # also sets prov_N
+  prov_N = "-"; if (data == "") return ""
   f = data "/" c "/PROVENANCE"; st = ""
   while ((getline line < f) > 0) {
     if (line ~ /^status:/) { st = line; sub(/^status: */, "", st); sub(/,.*/, "", st)
