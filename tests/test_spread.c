@@ -20,7 +20,12 @@
  *    along z too (planes of weight 0 next to them); on both instruction sets
  *    (IBV_SIMD_SSE and, where the CPU has it, IBV_SIMD_AVX2: skipped with a
  *    message where not), each against the one-shot operators, and an odd count
- *    of markers (the AVX2 weights take markers two at a time). */
+ *    of markers (the AVX2 weights take markers two at a time). The fused interpolation
+ *    (IBV_SIMD_FMA: the sums in another order, in fused multiply-adds) on the same
+ *    grids agrees with the one-shot values to 64 epsilon (the field is in [0, 1), the
+ *    weights' magnitudes sum to about 1 an axis; a wrong or missing term is 1e-3 or
+ *    more), and its spreading stays AVX2's, bitwise. */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -271,7 +276,11 @@ static void stencil_same(const ibv_kernel *k, int which, int simd) {
     ibv_stencil_spread(st, F, f2.u);
     ibv_stencil_interp(st, (const double *const *)u.u, U2);
     for (int c = 0; c < 3; c++) ck_assert(memcmp(f1.u[c], f2.u[c], ibv_grid_size(&g, c) * sizeof(double)) == 0);
-    ck_assert(memcmp(U1, U2, 3 * NM * sizeof(double)) == 0);
+    if (simd == IBV_SIMD_FMA) /* another order and one rounding a product-sum: equal to round-off */
+      for (int q = 0; q < 3 * NM; q++)
+        ck_assert_msg(fabs(U1[q] - U2[q]) <= 64 * DBL_EPSILON, "fused %d: %.17g against %.17g", q, U2[q], U1[q]);
+    else
+      ck_assert(memcmp(U1, U2, 3 * NM * sizeof(double)) == 0);
   }
   omp_set_num_threads(saved);
   /* ibv_stencil_set_order: the positions read through an order (here reversed) give the
@@ -321,6 +330,11 @@ START_TEST(test_stencil_same) {
     return;
   }
   for (int which = 0; which < 3; which++) stencil_same(&k, which, IBV_SIMD_AVX2);
+  if (!ibv_kernel_has_fma()) {
+    if (_i == 0) printf("test_spread: no FMA here: the fused interpolation is not checked\n");
+    return;
+  }
+  for (int which = 0; which < 3; which++) stencil_same(&k, which, IBV_SIMD_FMA);
 }
 END_TEST
 
@@ -336,6 +350,7 @@ START_TEST(test_simd_choice) {
   int want = ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;
   ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_AVX2), want);
   ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_SSE), IBV_SIMD_SSE);
+  ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_FMA), ibv_kernel_has_fma() ? IBV_SIMD_FMA : want);
   ibv_stencil_free(st);
 }
 END_TEST

@@ -28,7 +28,13 @@
  * 2-thread / 1-thread speed-up); a 128 x 128 x 1 periodic slab with a closed membrane curve
  * (2-D), both thread counts. BENCH=full adds 96 x 96 x 192 with N = 384 (dt 5e-6: 160,000
  * steps a beat), both thread counts; it takes tens of minutes on the shared machine.
- * IBV_BENCH_STEPS=n times n steps instead of 200 (a quick look; the row names say n). */
+ * IBV_BENCH_STEPS=n times n steps instead of 200 (a quick look; the row names say n).
+ *
+ * The fused interpolation (spread.h's IBV_SIMD_FMA, `ibvalve fsi --fused-interp`). At the
+ * paper's grids, where the CPU has FMA, a third child repeats the 2-thread run with it: the
+ * before/after pair of one make bench (its step, its interpolation against the exact one's),
+ * and what it changes after the 220 steps: the largest marker displacement |X - X'| / h and
+ * the relative differences in Q and P_ao (round-off, grown by the flow; not bitwise). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,6 +48,7 @@
 #include "harness.h"
 #include "ib/ibstep.h"
 #include "ib/shapes.h"
+#include "ib/spread.h"
 #include "valve/h5io.h"
 #include "valve/valve.h"
 
@@ -61,6 +68,7 @@ typedef struct {
   double ph[11];                 /* s per step, see names below */
   double peak_mib, markers;
   double threaded; /* fraction of the timed steps the thread policy ran on more than one thread */
+  double dX, dQ, dP; /* fused run against the exact one: max |X - X'| / h, |Q - Q'| / max |Q|, |P_ao - P_ao'| / P_ao */
 } result;
 enum { NPH = 11 };
 static const char *ph_name[NPH] = {"interp_Xn",  "forces",     "weights_Xh", "spread",     "convection", "viscous",
@@ -90,7 +98,39 @@ static double fft_set(const ibv_grid *g, int threads, int reps) {
 }
 
 /* The child of one valve case: run and fill r. */
-static void valve_child(const char *path, int nx, double dt, int threads, int warm, int steps, result *r) {
+/* The end of the exact run (positions, Q, P_ao) for the fused run to compare with. */
+static int end_write(const char *file, const ibv_fsi *f, size_t n) {
+  FILE *o = fopen(file, "wb");
+  if (!o) return 1;
+  ibv_fsi_state st;
+  ibv_fsi_state_get(f, &st);
+  int bad = fwrite(&st, sizeof st, 1, o) != 1 || fwrite(ibv_fsi_positions(f), 3 * sizeof(double), n, o) != n;
+  return fclose(o) || bad;
+}
+
+static int end_compare(const char *file, const ibv_fsi *f, size_t n, double h, result *r) {
+  FILE *in = fopen(file, "rb");
+  if (!in) return 1;
+  ibv_fsi_state a, b;
+  double *X = malloc(3 * n * sizeof *X);
+  int bad = !X || fread(&a, sizeof a, 1, in) != 1 || fread(X, 3 * sizeof(double), n, in) != n;
+  fclose(in);
+  if (!bad) {
+    ibv_fsi_state_get(f, &b);
+    const double *Y = ibv_fsi_positions(f);
+    r->dX = 0;
+    for (size_t q = 0; q < 3 * n; q++) r->dX = fmax(r->dX, fabs(X[q] - Y[q]) / h);
+    r->dQ = fabs(a.Q - b.Q) / fmax(fabs(a.Q), 1e-30);
+    r->dP = fabs(a.P_ao - b.P_ao) / fabs(a.P_ao);
+  }
+  free(X);
+  return bad;
+}
+
+/* simd < 0: the default operators, and the end written to `end`; else that instruction set
+ * (ibv_ib_set_simd) and the end compared with the file. */
+static void valve_child(const char *path, int nx, double dt, int threads, int warm, int steps, int simd,
+                        const char *end, result *r) {
   ibv_structure s;
   ibv_err e;
   memset(r, 0, sizeof *r);
@@ -107,6 +147,11 @@ static void valve_child(const char *path, int nx, double dt, int threads, int wa
   ibv_fsi *f;
   if (ibv_fsi_create(&f, &p, &s, &e)) {
     fprintf(stderr, "bench_fsi: %s\n", e.msg);
+    return;
+  }
+  if (simd >= 0 && ibv_ib_set_simd(ibv_fsi_ib(f), simd) != simd) {
+    fprintf(stderr, "bench_fsi: instruction set %d not on this CPU\n", simd);
+    ibv_fsi_free(f);
     return;
   }
   ibv_grid g;
@@ -164,7 +209,8 @@ static void valve_child(const char *path, int nx, double dt, int threads, int wa
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   r->peak_mib = ru.ru_maxrss / 1024.0;
-  r->ok = 1;
+  r->ok = !end || (simd < 0 ? !end_write(end, f, s.n) : !end_compare(end, f, s.n, g.h, r));
+  if (!r->ok) fprintf(stderr, "bench_fsi: %s: cannot %s\n", end, simd < 0 ? "write" : "read");
   ibv_fsi_free(f);
   ibv_structure_free(&s);
 }
@@ -215,7 +261,8 @@ static void slab_child(int threads, int warm, int steps, result *r) {
 }
 
 /* Run fn in a child process; its result comes back through a pipe. */
-static int in_child(result *r, const char *path, int nx, double dt, int threads, int warm, int steps, int slab) {
+static int in_child(result *r, const char *path, int nx, double dt, int threads, int warm, int steps, int slab,
+                    int simd, const char *end) {
   int fd[2];
   if (pipe(fd)) return 1;
   fflush(stdout);
@@ -227,7 +274,7 @@ static int in_child(result *r, const char *path, int nx, double dt, int threads,
     if (slab)
       slab_child(threads, warm, steps, &rr);
     else
-      valve_child(path, nx, dt, threads, warm, steps, &rr);
+      valve_child(path, nx, dt, threads, warm, steps, simd, end, &rr);
     ssize_t w = write(fd[1], &rr, sizeof rr);
     _exit(w == (ssize_t)sizeof rr && rr.ok ? 0 : 1);
   }
@@ -270,17 +317,26 @@ static int valve_case(int N, int nx, double dt, double beat_steps, double mem_ta
   double t0 = vh_now();
   if (design(N, path, sizeof path)) return 1;
   printf("  valve N = %d designed in %.1f s\n", N, vh_now() - t0);
-  result r[3]; /* [threads] */
-  for (int th = 2; th >= 1; th--) {
+  result r[3]; /* [threads]; r[0]: the fused interpolation, 2 threads */
+  char end[1200];
+  const char *dir = getenv("IBV_RESULTS");
+  snprintf(end, sizeof end, "%s/bench-fsi-end-%d.bin", dir && *dir ? dir : "verify/results", (int)getpid());
+  const int fused = nx >= 48 && ibv_kernel_has_fma(); /* the paper's grids */
+  for (int th = 2; th >= (fused ? 0 : 1); th--) {
     t0 = vh_now();
-    if (in_child(&r[th], path, nx, dt, th, warm, steps, 0)) {
+    const int simd = th == 0 ? IBV_SIMD_FMA : -1;
+    if (in_child(&r[th], path, nx, dt, th ? th : 2, warm, steps, 0, simd, fused && th != 1 ? end : NULL)) {
       remove(path);
-      return fprintf(stderr, "bench_fsi: the N = %d run on %d thread(s) failed\n", N, th), 1;
+      remove(end);
+      return fprintf(stderr, "bench_fsi: the N = %d run on %d thread(s)%s failed\n", N, th ? th : 2,
+                     th ? "" : " (fused interpolation)"),
+             1;
     }
-    printf("  %dx%dx%d, N = %d valve (%.0f markers), %d thread(s): %d+%d steps in %.1f s\n", nx, nx, 2 * nx, N,
-           r[th].markers, th, warm, steps, vh_now() - t0);
+    printf("  %dx%dx%d, N = %d valve (%.0f markers), %d thread(s)%s: %d+%d steps in %.1f s\n", nx, nx, 2 * nx, N,
+           r[th].markers, th ? th : 2, th ? "" : ", fused interpolation", warm, steps, vh_now() - t0);
   }
   remove(path);
+  remove(end);
   const char *g = nx == 24 ? "24" : nx == 48 ? "coarse48" : "fine96";
   for (int th = 2; th >= 1; th--) {
     const result *q = &r[th];
@@ -312,6 +368,24 @@ static int valve_case(int N, int nx, double dt, double beat_steps, double mem_ta
     snprintf(name, sizeof name, "fsi_peak_rss_%s_valve%d_%dthr (ref: target)", g, N, th);
     vh_bench(name, q->peak_mib, "MiB", mem_target_mib);
   }
+  if (fused) { /* the same 2-thread run with IBV_SIMD_FMA: a before/after pair of one make bench */
+    const result *q = &r[0];
+    snprintf(name, sizeof name, "fsi_step_fused_interp_%s_valve%d_2thr (ref: FFT set)", g, N);
+    vh_bench(name, q->wall, "s/step", q->fft);
+    snprintf(name, sizeof name, "fsi_step_fused_interp_%s_valve%d_2thr (ref: exact step)", g, N);
+    vh_bench(name, q->wall, "s/step", r[2].wall);
+    snprintf(name, sizeof name, "fsi_interp_fused_%s_valve%d_2thr (ref: exact interp)", g, N);
+    vh_bench(name, q->ph[0] + q->ph[8], "s/step", r[2].ph[0] + r[2].ph[8]);
+    snprintf(name, sizeof name, "fsi_ib_part_fused_interp_%s_valve%d_2thr (ref: fluid part)", g, N);
+    vh_bench(name, q->ph[0] + q->ph[1] + q->ph[2] + q->ph[3] + q->ph[7] + q->ph[8], "s/step",
+             q->ph[4] + q->ph[5] + q->ph[6]);
+    snprintf(name, sizeof name, "fsi_fused_max_dX_over_h_%s_valve%d_%dsteps", g, N, warm + steps);
+    vh_bench(name, q->dX, "", 0);
+    snprintf(name, sizeof name, "fsi_fused_rel_dQ_%s_valve%d_%dsteps", g, N, warm + steps);
+    vh_bench(name, q->dQ, "", 0);
+    snprintf(name, sizeof name, "fsi_fused_rel_dPao_%s_valve%d_%dsteps", g, N, warm + steps);
+    vh_bench(name, q->dP, "", 0);
+  }
   snprintf(name, sizeof name, "fsi_speedup_2thr_over_1thr_%s_valve%d", g, N);
   vh_bench(name, r[1].wall / r[2].wall, "x", 0);
   snprintf(name, sizeof name, "fsi_cpu_2thr_over_1thr_%s_valve%d", g, N);
@@ -325,7 +399,7 @@ int main(void) {
   int steps = st && atoi(st) > 0 ? atoi(st) : 200, warm = 20;
   result sl[3];
   for (int th = 2; th >= 1; th--)
-    if (in_child(&sl[th], NULL, 0, 0, th, warm, steps, 1)) return fprintf(stderr, "bench_fsi: slab failed\n"), 1;
+    if (in_child(&sl[th], NULL, 0, 0, th, warm, steps, 1, -1, NULL)) return fprintf(stderr, "bench_fsi: slab failed\n"), 1;
   for (int th = 2; th >= 1; th--) {
     char name[160];
     snprintf(name, sizeof name, "slab128x128x1_curve_step_%dthr (ref: FFT set)", th);

@@ -145,6 +145,7 @@ static double now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 void ibv_ib_set_oneshot(ibv_ib *ib, int on) { ib->oneshot = on != 0; }
+int ibv_ib_set_simd(ibv_ib *ib, int simd) { return ibv_stencil_set_simd(ib->st, simd); }
 void ibv_ib_get_times(const ibv_ib *ib, ibv_ib_times *t) { *t = ib->times; }
 void ibv_ib_reset_times(ibv_ib *ib) { memset(&ib->times, 0, sizeof ib->times); }
 

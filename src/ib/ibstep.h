@@ -98,6 +98,10 @@ typedef struct ibv_ib_times {
  * (kernel weights recomputed for each use), the path before the stencil
  * workspace; kept for comparisons (make bench, test_ibstep). Default 0. */
 void ibv_ib_set_oneshot(ibv_ib *ib, int on);
+/* The instruction set of the stored operators (spread.h's IBV_SIMD_*; default AVX2 where the
+ * CPU has it). IBV_SIMD_FMA: the fused interpolation, equal to round-off, not bitwise.
+ * Returns the one in use. */
+int ibv_ib_set_simd(ibv_ib *ib, int simd);
 
 void ibv_ib_get_times(const ibv_ib *ib, ibv_ib_times *t);
 void ibv_ib_reset_times(ibv_ib *ib);

@@ -323,6 +323,15 @@ IBV_AVX2_FN void ib5_weights_quad(const double *sp, int first[4], double *const 
 }
 #endif
 
+int ibv_kernel_has_fma(void) {
+#ifdef IBV_KERNEL_QUAD
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 1 : 0;
+#else
+  return 0;
+#endif
+}
+
 int ibv_kernel_has_avx2(void) {
 #ifdef IBV_KERNEL_QUAD
   __builtin_cpu_init();

@@ -85,6 +85,8 @@ void ibv_kernel_weights2(const ibv_kernel *k, const double s[2], int first[2], d
  * (x86-64 with GCC), else 0. The library itself is built for x86-64-v2 (SSE4.1); its
  * AVX2 code is compiled by target attributes and runs only where this says 1. */
 int ibv_kernel_has_avx2(void);
+/* 1 where the CPU has AVX2 and FMA (the fused interpolation of spread.h, IBV_SIMD_FMA). */
+int ibv_kernel_has_fma(void);
 
 /* The weights of four points s[0..3]: w[l] and first[l] as ibv_kernel_weights gives
  * for s[l], bit for bit. With avx2 set (only where ibv_kernel_has_avx2() says 1: the

@@ -316,7 +316,10 @@ size_t ibv_stencil_thread_cutoff(void) { return IBV_STENCIL_CUTOFF; }
 void ibv_stencil_set_threads(ibv_stencil *st, int threads) { st->threads = threads > 1 ? threads : 1; }
 
 int ibv_stencil_set_simd(ibv_stencil *st, int simd) {
-  st->simd = simd == IBV_SIMD_AVX2 && ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;
+  if (simd == IBV_SIMD_FMA && ibv_kernel_has_fma())
+    st->simd = IBV_SIMD_FMA;
+  else
+    st->simd = simd != IBV_SIMD_SSE && ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;
   return st->simd;
 }
 
@@ -423,7 +426,7 @@ int ibv_stencil_set_order(ibv_stencil *st, size_t nm, const double *X, const siz
   const ibv_kernel *k = &st->k;
   const size_t W = (size_t)k->width;
   int ok = 1;
-  if (st->simd == IBV_SIMD_AVX2 && k->id == IBV_KERNEL_IB5) {
+  if (st->simd != IBV_SIMD_SSE && k->id == IBV_KERNEL_IB5) {
     const size_t np = nm / 2;
 #pragma omp parallel for schedule(static) num_threads(st->threads) reduction(& : ok) if (nm >= IBV_STENCIL_CUTOFF && \
                                                                                             st->threads > 1)
@@ -662,6 +665,84 @@ IBV_AVX2_INLINE void interp_marker_avx2(const ibv_stencil *st, int W, const size
   }
 }
 
+/* The fused interpolation (IBV_SIMD_FMA, opt-in): the same value in another order. With the x
+ * indices consecutive, the four x points 0..3 of a row are one register (the points from 4
+ * on, one at a time): each z plane q sums its rows over y first, S_q(x) = sum_p w_y[p]
+ * u(x, p, q), in fused multiply-adds, the planes are added over z, T(x) = sum_q w_z[q]
+ * S_q(x), and last the sum over x, sum_o w_x[o] T(o). A third of gather_st's instructions
+ * and no shuffles; each product and sum is rounded once rather than twice and the order
+ * differs, so the result agrees with the others to round-off, not bitwise
+ * (tests/test_spread.c bounds the difference). */
+#define IBV_FMA_FN     static __attribute__((target("avx2,fma")))
+#define IBV_FMA_INLINE static inline __attribute__((always_inline, target("avx2,fma")))
+IBV_FMA_INLINE double gather_fma(size_t n0, size_t n01, int W, const double *u, const double *wx, int ix0,
+                                 const double *wy, const int *iy, const double *wz, const int *iz) {
+  size_t ry[IBV_KERNEL_MAXW];
+  __m256d vwy[IBV_KERNEL_MAXW];
+  IBV_UNROLL
+  for (int p = 0; p < W; p++) {
+    ry[p] = n0 * (size_t)iy[p] + (size_t)ix0;
+    vwy[p] = _mm256_set1_pd(wy[p]);
+  }
+  __m256d t4 = _mm256_setzero_pd();
+  double t1[2] = {0.0, 0.0}; /* x points 4 and 5 */
+  IBV_UNROLL
+  for (int q = 0; q < W; q++) {
+    if (wz[q] == 0.0) continue;
+    const double *plane = u + n01 * (size_t)iz[q];
+    __m256d s4 = _mm256_setzero_pd();
+    double s1[2] = {0.0, 0.0};
+    IBV_UNROLL
+    for (int p = 0; p < W; p++) {
+      const double *row = plane + ry[p];
+      s4 = _mm256_fmadd_pd(vwy[p], _mm256_loadu_pd(row), s4);
+      IBV_UNROLL
+      for (int o = 4; o < W; o++) s1[o - 4] = __builtin_fma(wy[p], row[o], s1[o - 4]);
+    }
+    t4 = _mm256_fmadd_pd(_mm256_set1_pd(wz[q]), s4, t4);
+    IBV_UNROLL
+    for (int o = 4; o < W; o++) t1[o - 4] = __builtin_fma(wz[q], s1[o - 4], t1[o - 4]);
+  }
+  double t[4];
+  _mm256_storeu_pd(t, _mm256_mul_pd(t4, _mm256_loadu_pd(wx)));
+  double sum = (t[0] + t[1]) + (t[2] + t[3]);
+  IBV_UNROLL
+  for (int o = 4; o < W; o++) sum = __builtin_fma(wx[o], t1[o - 4], sum);
+  return sum;
+}
+
+IBV_FMA_INLINE void interp_marker_fma(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
+                                      const double *const u[3], size_t m, double *U) {
+  const double *w = st->w + 6 * (size_t)W * m;
+  const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
+  for (int c = 0; c < 3; c++) {
+    int ix[IBV_KERNEL_MAXW], iy[IBV_KERNEL_MAXW], iz[IBV_KERNEL_MAXW];
+    const int sx = SLOT(c, 0), sy = SLOT(c, 1), sz = SLOT(c, 2);
+    slot_indices(W, base, idx, sx, ix);
+    slot_indices(W, base, idx, sy, iy);
+    slot_indices(W, base, idx, sz, iz);
+    if (base[IBV_ST_MASK] >> sx & 1)
+      U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + sx * W, ix, 0, w + sy * W, iy, w + sz * W, iz);
+    else
+      U[3 * m + (size_t)c] = gather_fma(n0[c], n01[c], W, u[c], w + sx * W, ix[0], w + sy * W, iy, w + sz * W, iz);
+  }
+}
+
+/* Widths 4 .. 6 only (a width-3 kernel takes the AVX2 sweep). */
+IBV_FMA_FN void interp_fma(const ibv_stencil *st, const size_t n0[3], const size_t n01[3], const double *const u[3],
+                           double *U) {
+  const int W = st->k.width;
+  const size_t nm = st->nm;
+#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
+  for (size_t m = 0; m < nm; m++) {
+    switch (W) {
+      case 5: interp_marker_fma(st, 5, n0, n01, u, m, U); break;
+      case 4: interp_marker_fma(st, 4, n0, n01, u, m, U); break;
+      default: interp_marker_fma(st, 6, n0, n01, u, m, U); break;
+    }
+  }
+}
+
 IBV_AVX2_FN void interp_avx2(const ibv_stencil *st, const size_t n0[3], const size_t n01[3], const double *const u[3],
                              double *U) {
   const int W = st->k.width;
@@ -688,7 +769,11 @@ void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double 
     n01[c] = n0[c] * (size_t)ibv_grid_count(g, c, 1);
   }
 #ifdef IBV_AVX2
-  if (st->simd == IBV_SIMD_AVX2) {
+  if (st->simd == IBV_SIMD_FMA && W >= 4) {
+    interp_fma(st, n0, n01, u, U);
+    return;
+  }
+  if (st->simd != IBV_SIMD_SSE) {
     interp_avx2(st, n0, n01, u, U);
     return;
   }
@@ -857,7 +942,7 @@ void ibv_stencil_spread(const ibv_stencil *st, const double *F, double *const f[
       jhi[c] = (int)((long)ny[c] * (tid + 1) / nth);
     }
 #ifdef IBV_AVX2
-    if (st->simd == IBV_SIMD_AVX2)
+    if (st->simd != IBV_SIMD_SSE)
       spread_avx2(st, n0, n01, F, inv_h3, jlo, jhi, f);
     else
 #endif

@@ -89,8 +89,13 @@ void ibv_stencil_set_threads(ibv_stencil *st, int threads);
  * (IB_5's weights four at a time, the interpolation four grid rows to a register, the
  * spreading four x points an operation) by default where the CPU has AVX2, else
  * IBV_SIMD_SSE (two lanes; x86-64-v2). Both give bitwise the same weights, values and
- * sums. Asking for AVX2 on a CPU without it keeps SSE; returns the one in use. */
-enum { IBV_SIMD_SSE = 0, IBV_SIMD_AVX2 = 1 };
+ * sums. Asking for AVX2 on a CPU without it keeps SSE; returns the one in use.
+ * IBV_SIMD_FMA (opt-in, where the CPU has AVX2 and FMA): AVX2's weights and spreading, and
+ * an interpolation that sums over y, then z, then x in fused multiply-adds, about a third
+ * of the instructions; its values agree with the others to round-off, not bitwise (a few
+ * units in the last place of the sum of the terms' magnitudes). Asked for without FMA it
+ * gives AVX2 (or SSE). */
+enum { IBV_SIMD_SSE = 0, IBV_SIMD_AVX2 = 1, IBV_SIMD_FMA = 2 };
 int ibv_stencil_set_simd(ibv_stencil *st, int simd);
 /* Markers below which one thread does the work (measured, spread.c). */
 size_t ibv_stencil_thread_cutoff(void);

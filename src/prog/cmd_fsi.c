@@ -37,6 +37,7 @@
 #include "cardio/fsi.h"
 #include "cardio/scene.h"
 #include "commands.h"
+#include "ib/spread.h"
 #include "ib/structure.h"
 #include "runlog.h"
 
@@ -89,6 +90,9 @@ static void usage_fsi(FILE *out) {
           "                     --dt, --kernel, --load, --structure must match the checkpoint\n"
           "  --fftw-wisdom FILE read FFTW plans from FILE before planning and store them there\n"
           "                     (two runs with one wisdom file plan, and so compute, alike)\n"
+          "  --fused-interp     interpolate with fused multiply-adds in another summation order\n"
+          "                     (AVX2 + FMA CPUs): about a third faster, equal to round-off, not\n"
+          "                     bitwise (make bench shows both); default the exact sums\n"
           "  -q, --quiet        no progress lines\n"
           "  -h, --help         this text\n"
           "\n"
@@ -116,7 +120,7 @@ static void usage_fsi(FILE *out) {
 
 /* A copy of PREFIX_run.txt's description of this segment. */
 static void describe(char *buf, size_t n, const ibv_scene *sc, const ibv_structure *s, int have_structure,
-                     const char *restart, const ibv_checkpoint *ck, long steps) {
+                     const char *restart, const ibv_checkpoint *ck, long steps, const char *sums) {
   const ibv_fsi_params *p = &sc->fsi;
   double h = 2 * p->half_width / p->nx;
   char hash[64] = "";
@@ -124,10 +128,10 @@ static void describe(char *buf, size_t n, const ibv_scene *sc, const ibv_structu
   int k = snprintf(buf, n,
                    "grid:      %dx%dx%d cells, h = %.6g cm, box [%g, %g]^2 x [%g, %g] cm\n"
                    "dt:        %.10g s, t_end %.10g s, %ld steps in all\n"
-                   "kernel:    %s\nload:      %s\nstructure: %s%s\nthreads:   %d\n",
+                   "kernel:    %s\nload:      %s\nstructure: %s%s\nthreads:   %d\ninterp:    %s\n",
                    p->nx, p->nx, 2 * p->nx, h, -p->half_width, p->half_width, p->z_lo, p->z_lo + 4 * p->half_width,
                    p->dt, sc->fsi_t_end, steps, p->kernel, sc->fsi_load,
-                   have_structure ? sc->fsi_structure : "none (empty channel)", hash, p->threads);
+                   have_structure ? sc->fsi_structure : "none (empty channel)", hash, p->threads, sums);
   if (k > 0 && (size_t)k < n) {
     if (restart)
       snprintf(buf + k, n - (size_t)k, "from:      %s, step %ld, t = %.8f s\n", restart, ck->st.step, ck->st.t);
@@ -182,7 +186,7 @@ int cmd_fsi(int argc, char **argv) {
   int opt_nx = 0, opt_threads = 0, have_nx = 0, have_threads = 0, have_dt = 0, have_t_end = 0, have_interval = 0,
       have_ckpt_interval = 0;
   double opt_dt = 0, opt_t_end = 0, opt_interval = 0, opt_ckpt_interval = 0;
-  int quiet = 0;
+  int quiet = 0, fused = 0;
   ibv_frames_params frp; /* frames.h: off unless --frame-interval or --field-interval */
   ibv_frames_params_default(&frp);
   frp.frame_interval = 0;
@@ -199,6 +203,10 @@ int cmd_fsi(int argc, char **argv) {
     }
     if (!strcmp(a, "--frame-scaffold")) {
       frp.scaffold = 1;
+      continue;
+    }
+    if (!strcmp(a, "--fused-interp")) {
+      fused = 1;
       continue;
     }
     if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
@@ -359,6 +367,10 @@ int cmd_fsi(int argc, char **argv) {
     ibv_structure_free(&s);
     return rc == IBV_EINPUT ? 2 : 1;
   }
+  const char *sums = "exact";
+  if (fused && have_structure)
+    sums = ibv_ib_set_simd(ibv_fsi_ib(f), IBV_SIMD_FMA) == IBV_SIMD_FMA ? "fused (FMA)"
+                                                                          : "exact (--fused-interp: no FMA on this CPU)";
   ibv_frames *frames = NULL; /* frames.h: created once the trace is open */
   char bc_path[600], state_path[600], ckpt_path[600], src_path[600];
   snprintf(bc_path, sizeof bc_path, "%s_bc.dat", sc.fsi_output);
@@ -422,7 +434,7 @@ int cmd_fsi(int argc, char **argv) {
   ibv_fsi_state_get(f, &st);
   /* ---- long runs: the run record ---- */
   char description[4096], prev_record[620];
-  describe(description, sizeof description, &sc, &s, have_structure, opt_restart, &ck, steps);
+  describe(description, sizeof description, &sc, &s, have_structure, opt_restart, &ck, steps, sums);
   snprintf(prev_record, sizeof prev_record, "%s_run.txt", opt_restart ? ck.run.output : sc.fsi_output);
   runlog log;
   rc = runlog_begin(&log, sc.fsi_output, opt_restart ? prev_record : NULL, argc, argv, description, st.step, &err);
