@@ -13,7 +13,7 @@
 #     restart drops the trace rows after its step and again ends on the same bits;
 #   - refusals (status 2, nothing written): another grid, dt, kernel or structure,
 #     a t_end before the checkpoint, a foreign, corrupt or truncated file;
-#   - --fused-interp agrees with the exact sums to round-off, and the record says so;
+#   - --interp fused (the default) and exact agree to round-off; the record says which;
 #   - --threads 0, --t-end -1, --checkpoint-interval 0 are refused; a linear-law
 #     valve (rates 0) runs; PREFIX_run.txt records both segments.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
@@ -109,22 +109,23 @@ expect 2 "threads = 0, expected threads >= 1" fsi --nx 8 --threads 0 --out "$tmp
 expect 2 "t_end = -1, expected t_end >= 0" fsi --nx 8 --t-end -1 --out "$tmp/o2"
 expect 2 "checkpoint_interval = 0" fsi --nx 8 --checkpoint-interval 0 --out "$tmp/o3"
 expect 2 "expected an integer" fsi --nx 8.5 --out "$tmp/o4"
-ls "$tmp"/o[1-4]_* >/dev/null 2>&1 && fail "bad options wrote files"
-# --fused-interp: the reference's 100 steps with the fused interpolation (FMA CPUs) agree
+expect 2 "expected fused or exact" fsi --nx 8 --interp fast --out "$tmp/o5"
+ls "$tmp"/o[1-5]_* >/dev/null 2>&1 && fail "bad options wrote files"
+# --interp exact: the reference's 100 steps with the exact sums (A: the default, fused on FMA CPUs) agree
 # with it to round-off (positions to 1e-12 cm, h = 0.28: h5diff -d; the trace as printed, to its
 # last digit) and the run record says which sums were used
-$ib $run --fused-interp --t-end 2e-3 --out "$tmp/F" || fail "fused run"
-if grep -q "^interp:    fused (FMA)" "$tmp/F_run.txt"; then
+$ib $run --interp exact --t-end 2e-3 --out "$tmp/F" || fail "exact run"
+if grep -q "^interp:    fused (FMA)" "$tmp/A_run.txt"; then
   h5diff -d 1e-12 "$tmp/A_checkpoint.h5" "$tmp/F_checkpoint.h5" /ib /ib >/dev/null &&
     awk 'NR == FNR { if ($1 !~ /^#/) a[FNR] = $0; next }
          $1 !~ /^#/ { split(a[FNR], x); for (c = 1; c <= NF; c++) { d = x[c] - $c; if (d < 0) d = -d; if (d > 0.0015) bad = 1 } }
          END { exit bad }' "$tmp/A_bc.dat" "$tmp/F_bc.dat" &&
-    echo "ok:   --fused-interp: positions and trace equal to round-off" || fail "--fused-interp differs beyond round-off"
+    echo "ok:   --interp fused and exact: positions and trace equal to round-off" || fail "fused differs beyond round-off"
 else
-  grep -q "^interp:    exact (--fused-interp: no FMA" "$tmp/F_run.txt" && echo "ok:   --fused-interp: no FMA here, exact sums" ||
-    fail "F_run.txt: no interp line: $(cat "$tmp/F_run.txt")"
+  grep -q "^interp:    exact (no FMA on this CPU)" "$tmp/A_run.txt" && echo "ok:   no FMA here: exact sums" ||
+    fail "A_run.txt: no interp line: $(cat "$tmp/A_run.txt")"
 fi
-grep -q "^interp:    exact$" "$tmp/A_run.txt" || fail "A_run.txt: no 'interp: exact' line"
+grep -q "^interp:    exact$" "$tmp/F_run.txt" || fail "F_run.txt: no 'interp: exact' line"
 # the linear-law valve writes lambda = 0 and runs
 expect 0 "done in" fsi --structure "$tmp/lin.h5" --nx 16 --dt 2e-5 --t-end 1e-4 --out "$tmp/lin"
 # progress and the beat summary (an empty 4x4x8 channel past t = 0.8 s)

@@ -30,11 +30,13 @@
  * steps a beat), both thread counts; it takes tens of minutes on the shared machine.
  * IBV_BENCH_STEPS=n times n steps instead of 200 (a quick look; the row names say n).
  *
- * The fused interpolation (spread.h's IBV_SIMD_FMA, `ibvalve fsi --fused-interp`). At the
- * paper's grids, where the CPU has FMA, a third child repeats the 2-thread run with it: the
- * before/after pair of one make bench (its step, its interpolation against the exact one's),
- * and what it changes after the 220 steps: the largest marker displacement |X - X'| / h and
- * the relative differences in Q and P_ao (round-off, grown by the flow; not bitwise). */
+ * The interpolation's sums. The runs take them as `ibvalve fsi` does by default: fused
+ * (spread.h's IBV_SIMD_FMA) where the CPU has AVX2 and FMA. At the paper's grids a third
+ * child repeats the 2-thread run with the exact sums (`--interp exact`, the library's
+ * default): the before/after pair of one make bench (the step and the interpolation, fused
+ * against exact), and what the order changes after the 220 steps: the largest marker
+ * displacement |X - X'| / h and the relative differences in Q and P_ao (round-off, grown by
+ * the flow; not bitwise). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,7 +70,7 @@ typedef struct {
   double ph[11];                 /* s per step, see names below */
   double peak_mib, markers;
   double threaded; /* fraction of the timed steps the thread policy ran on more than one thread */
-  double dX, dQ, dP; /* fused run against the exact one: max |X - X'| / h, |Q - Q'| / max |Q|, |P_ao - P_ao'| / P_ao */
+  double dX, dQ, dP; /* exact run against the fused one: max |X - X'| / h, |Q - Q'| / |Q|, |P_ao - P_ao'| / P_ao */
 } result;
 enum { NPH = 11 };
 static const char *ph_name[NPH] = {"interp_Xn",  "forces",     "weights_Xh", "spread",     "convection", "viscous",
@@ -98,7 +100,7 @@ static double fft_set(const ibv_grid *g, int threads, int reps) {
 }
 
 /* The child of one valve case: run and fill r. */
-/* The end of the exact run (positions, Q, P_ao) for the fused run to compare with. */
+/* The end of the fused run (positions, Q, P_ao) for the exact run to compare with. */
 static int end_write(const char *file, const ibv_fsi *f, size_t n) {
   FILE *o = fopen(file, "wb");
   if (!o) return 1;
@@ -127,10 +129,10 @@ static int end_compare(const char *file, const ibv_fsi *f, size_t n, double h, r
   return bad;
 }
 
-/* simd < 0: the default operators, and the end written to `end`; else that instruction set
- * (ibv_ib_set_simd) and the end compared with the file. */
+/* simd < 0: the library's default operators (exact sums); else that instruction set
+ * (ibv_ib_set_simd). end_mode 1: the end written to `end`; 2: compared with it. */
 static void valve_child(const char *path, int nx, double dt, int threads, int warm, int steps, int simd,
-                        const char *end, result *r) {
+                        const char *end, int end_mode, result *r) {
   ibv_structure s;
   ibv_err e;
   memset(r, 0, sizeof *r);
@@ -209,8 +211,8 @@ static void valve_child(const char *path, int nx, double dt, int threads, int wa
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   r->peak_mib = ru.ru_maxrss / 1024.0;
-  r->ok = !end || (simd < 0 ? !end_write(end, f, s.n) : !end_compare(end, f, s.n, g.h, r));
-  if (!r->ok) fprintf(stderr, "bench_fsi: %s: cannot %s\n", end, simd < 0 ? "write" : "read");
+  r->ok = !end_mode || (end_mode == 1 ? !end_write(end, f, s.n) : !end_compare(end, f, s.n, g.h, r));
+  if (!r->ok) fprintf(stderr, "bench_fsi: %s: cannot %s\n", end, end_mode == 1 ? "write" : "read");
   ibv_fsi_free(f);
   ibv_structure_free(&s);
 }
@@ -262,7 +264,7 @@ static void slab_child(int threads, int warm, int steps, result *r) {
 
 /* Run fn in a child process; its result comes back through a pipe. */
 static int in_child(result *r, const char *path, int nx, double dt, int threads, int warm, int steps, int slab,
-                    int simd, const char *end) {
+                    int simd, const char *end, int end_mode) {
   int fd[2];
   if (pipe(fd)) return 1;
   fflush(stdout);
@@ -274,7 +276,7 @@ static int in_child(result *r, const char *path, int nx, double dt, int threads,
     if (slab)
       slab_child(threads, warm, steps, &rr);
     else
-      valve_child(path, nx, dt, threads, warm, steps, simd, end, &rr);
+      valve_child(path, nx, dt, threads, warm, steps, simd, end, end_mode, &rr);
     ssize_t w = write(fd[1], &rr, sizeof rr);
     _exit(w == (ssize_t)sizeof rr && rr.ok ? 0 : 1);
   }
@@ -317,23 +319,25 @@ static int valve_case(int N, int nx, double dt, double beat_steps, double mem_ta
   double t0 = vh_now();
   if (design(N, path, sizeof path)) return 1;
   printf("  valve N = %d designed in %.1f s\n", N, vh_now() - t0);
-  result r[3]; /* [threads]; r[0]: the fused interpolation, 2 threads */
+  result r[3]; /* [threads], `ibvalve fsi`'s sums; r[0]: the exact sums, 2 threads */
   char end[1200];
   const char *dir = getenv("IBV_RESULTS");
   snprintf(end, sizeof end, "%s/bench-fsi-end-%d.bin", dir && *dir ? dir : "verify/results", (int)getpid());
-  const int fused = nx >= 48 && ibv_kernel_has_fma(); /* the paper's grids */
-  for (int th = 2; th >= (fused ? 0 : 1); th--) {
+  const int fma = ibv_kernel_has_fma(), pair = nx >= 48 && fma; /* the pair at the paper's grids */
+  for (int th = 2; th >= (pair ? 0 : 1); th--) {
     t0 = vh_now();
-    const int simd = th == 0 ? IBV_SIMD_FMA : -1;
-    if (in_child(&r[th], path, nx, dt, th ? th : 2, warm, steps, 0, simd, fused && th != 1 ? end : NULL)) {
+    const int simd = th == 0 || !fma ? -1 : IBV_SIMD_FMA;
+    const int end_mode = !pair || th == 1 ? 0 : th == 2 ? 1 : 2;
+    if (in_child(&r[th], path, nx, dt, th ? th : 2, warm, steps, 0, simd, end, end_mode)) {
       remove(path);
       remove(end);
       return fprintf(stderr, "bench_fsi: the N = %d run on %d thread(s)%s failed\n", N, th ? th : 2,
-                     th ? "" : " (fused interpolation)"),
+                     th ? "" : " (exact sums)"),
              1;
     }
     printf("  %dx%dx%d, N = %d valve (%.0f markers), %d thread(s)%s: %d+%d steps in %.1f s\n", nx, nx, 2 * nx, N,
-           r[th].markers, th ? th : 2, th ? "" : ", fused interpolation", warm, steps, vh_now() - t0);
+           r[th].markers, th ? th : 2, th ? (fma ? ", fused sums" : ", exact sums") : ", exact sums", warm, steps,
+           vh_now() - t0);
   }
   remove(path);
   remove(end);
@@ -368,22 +372,22 @@ static int valve_case(int N, int nx, double dt, double beat_steps, double mem_ta
     snprintf(name, sizeof name, "fsi_peak_rss_%s_valve%d_%dthr (ref: target)", g, N, th);
     vh_bench(name, q->peak_mib, "MiB", mem_target_mib);
   }
-  if (fused) { /* the same 2-thread run with IBV_SIMD_FMA: a before/after pair of one make bench */
+  if (pair) { /* the 2-thread run with the exact sums: the before of one make bench */
     const result *q = &r[0];
-    snprintf(name, sizeof name, "fsi_step_fused_interp_%s_valve%d_2thr (ref: FFT set)", g, N);
+    snprintf(name, sizeof name, "fsi_step_exact_sums_%s_valve%d_2thr (ref: FFT set)", g, N);
     vh_bench(name, q->wall, "s/step", q->fft);
-    snprintf(name, sizeof name, "fsi_step_fused_interp_%s_valve%d_2thr (ref: exact step)", g, N);
-    vh_bench(name, q->wall, "s/step", r[2].wall);
-    snprintf(name, sizeof name, "fsi_interp_fused_%s_valve%d_2thr (ref: exact interp)", g, N);
-    vh_bench(name, q->ph[0] + q->ph[8], "s/step", r[2].ph[0] + r[2].ph[8]);
-    snprintf(name, sizeof name, "fsi_ib_part_fused_interp_%s_valve%d_2thr (ref: fluid part)", g, N);
+    snprintf(name, sizeof name, "fsi_step_%s_valve%d_2thr, fused (ref: exact sums step)", g, N);
+    vh_bench(name, r[2].wall, "s/step", q->wall);
+    snprintf(name, sizeof name, "fsi_interp_%s_valve%d_2thr, fused (ref: exact sums interp)", g, N);
+    vh_bench(name, r[2].ph[0] + r[2].ph[8], "s/step", q->ph[0] + q->ph[8]);
+    snprintf(name, sizeof name, "fsi_ib_part_exact_sums_%s_valve%d_2thr (ref: fluid part)", g, N);
     vh_bench(name, q->ph[0] + q->ph[1] + q->ph[2] + q->ph[3] + q->ph[7] + q->ph[8], "s/step",
              q->ph[4] + q->ph[5] + q->ph[6]);
-    snprintf(name, sizeof name, "fsi_fused_max_dX_over_h_%s_valve%d_%dsteps", g, N, warm + steps);
+    snprintf(name, sizeof name, "fsi_fused_vs_exact_max_dX_over_h_%s_valve%d_%dsteps", g, N, warm + steps);
     vh_bench(name, q->dX, "", 0);
-    snprintf(name, sizeof name, "fsi_fused_rel_dQ_%s_valve%d_%dsteps", g, N, warm + steps);
+    snprintf(name, sizeof name, "fsi_fused_vs_exact_rel_dQ_%s_valve%d_%dsteps", g, N, warm + steps);
     vh_bench(name, q->dQ, "", 0);
-    snprintf(name, sizeof name, "fsi_fused_rel_dPao_%s_valve%d_%dsteps", g, N, warm + steps);
+    snprintf(name, sizeof name, "fsi_fused_vs_exact_rel_dPao_%s_valve%d_%dsteps", g, N, warm + steps);
     vh_bench(name, q->dP, "", 0);
   }
   snprintf(name, sizeof name, "fsi_speedup_2thr_over_1thr_%s_valve%d", g, N);
@@ -399,7 +403,7 @@ int main(void) {
   int steps = st && atoi(st) > 0 ? atoi(st) : 200, warm = 20;
   result sl[3];
   for (int th = 2; th >= 1; th--)
-    if (in_child(&sl[th], NULL, 0, 0, th, warm, steps, 1, -1, NULL)) return fprintf(stderr, "bench_fsi: slab failed\n"), 1;
+    if (in_child(&sl[th], NULL, 0, 0, th, warm, steps, 1, -1, NULL, 0)) return fprintf(stderr, "bench_fsi: slab failed\n"), 1;
   for (int th = 2; th >= 1; th--) {
     char name[160];
     snprintf(name, sizeof name, "slab128x128x1_curve_step_%dthr (ref: FFT set)", th);

@@ -90,12 +90,15 @@ static void usage_fsi(FILE *out) {
           "                     --dt, --kernel, --load, --structure must match the checkpoint\n"
           "  --fftw-wisdom FILE read FFTW plans from FILE before planning and store them there\n"
           "                     (two runs with one wisdom file plan, and so compute, alike)\n"
-          "  --fused-interp     interpolate with fused multiply-adds in another summation order\n"
-          "                     (AVX2 + FMA CPUs): about a third faster, equal to round-off, not\n"
-          "                     bitwise (make bench shows both); default the exact sums\n"
+          "  --interp SUMS      fused (default where the CPU has AVX2 and FMA): the interpolation\n"
+          "                     sums over y, z, then x in fused multiply-adds, about a third\n"
+          "                     faster than exact; exact: the sums of the one-shot operators,\n"
+          "                     bit for bit (the runs before this option). The two agree to\n"
+          "                     round-off (make bench shows both and their difference)\n"
           "  -q, --quiet        no progress lines\n"
           "  -h, --help         this text\n"
-          "\n"
+          "\n");
+  fprintf(out,
           "FFTW's plans are measured once and kept (wisdom) in $IBV_FFTW_WISDOM, by default\n"
           "$XDG_CACHE_HOME/ibvalve/fftw.wisdom or ~/.cache/ibvalve/fftw.wisdom; IBV_FFTW_WISDOM=\"\"\n"
           "keeps none. OMP_WAIT_POLICY is PASSIVE unless set (threads sleep, not spin, when idle).\n"
@@ -109,7 +112,7 @@ static void usage_fsi(FILE *out) {
           "(velocity, pressure, convection history), /ib/X (markers), /fftw_wisdom. Written as\n"
           "PREFIX_checkpoint.h5.tmp and renamed: the previous one stays until the new one is\n"
           "complete. A restart continues PREFIX_bc.dat from the checkpoint's step and is bitwise\n"
-          "identical to an uninterrupted run with the same thread count.\n"
+          "identical to an uninterrupted run with the same thread count and --interp.\n"
           "\n"
           "Exit status: 0 done, 1 run-time failure, 2 bad input or a checkpoint that does not\n"
           "match (nothing written), 6 the run blew up (the last good state is kept in\n"
@@ -186,7 +189,7 @@ int cmd_fsi(int argc, char **argv) {
   int opt_nx = 0, opt_threads = 0, have_nx = 0, have_threads = 0, have_dt = 0, have_t_end = 0, have_interval = 0,
       have_ckpt_interval = 0;
   double opt_dt = 0, opt_t_end = 0, opt_interval = 0, opt_ckpt_interval = 0;
-  int quiet = 0, fused = 0;
+  int quiet = 0, fused = 1;
   ibv_frames_params frp; /* frames.h: off unless --frame-interval or --field-interval */
   ibv_frames_params_default(&frp);
   frp.frame_interval = 0;
@@ -196,17 +199,14 @@ int cmd_fsi(int argc, char **argv) {
     int takes = !strcmp(a, "--structure") || !strcmp(a, "--nx") || !strcmp(a, "--dt") || !strcmp(a, "--t-end") ||
                 !strcmp(a, "--load") || !strcmp(a, "--kernel") || !strcmp(a, "--threads") || !strcmp(a, "--out") ||
                 !strcmp(a, "--output-interval") || !strcmp(a, "--frame-interval") || !strcmp(a, "--field-interval") ||
-                !strcmp(a, "--checkpoint-interval") || !strcmp(a, "--restart") || !strcmp(a, "--fftw-wisdom");
+                !strcmp(a, "--checkpoint-interval") || !strcmp(a, "--restart") || !strcmp(a, "--fftw-wisdom") ||
+                !strcmp(a, "--interp");
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
       usage_fsi(stdout);
       return 0;
     }
     if (!strcmp(a, "--frame-scaffold")) {
       frp.scaffold = 1;
-      continue;
-    }
-    if (!strcmp(a, "--fused-interp")) {
-      fused = 1;
       continue;
     }
     if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
@@ -226,6 +226,13 @@ int cmd_fsi(int argc, char **argv) {
       opt_load = val;
     else if (!strcmp(a, "--kernel"))
       opt_kernel = val;
+    else if (!strcmp(a, "--interp")) {
+      if (strcmp(val, "fused") && strcmp(val, "exact")) {
+        fprintf(stderr, "ibvalve fsi: command line: --interp '%s': expected fused or exact\n", val);
+        return 2;
+      }
+      fused = !strcmp(val, "fused");
+    }
     else if (!strcmp(a, "--nx")) {
       if (arg_int("fsi", a, val, &opt_nx)) return 2;
       have_nx = 1;
@@ -367,10 +374,9 @@ int cmd_fsi(int argc, char **argv) {
     ibv_structure_free(&s);
     return rc == IBV_EINPUT ? 2 : 1;
   }
-  const char *sums = "exact";
+  const char *sums = have_structure ? "exact" : "none (no structure)";
   if (fused && have_structure)
-    sums = ibv_ib_set_simd(ibv_fsi_ib(f), IBV_SIMD_FMA) == IBV_SIMD_FMA ? "fused (FMA)"
-                                                                          : "exact (--fused-interp: no FMA on this CPU)";
+    sums = ibv_ib_set_simd(ibv_fsi_ib(f), IBV_SIMD_FMA) == IBV_SIMD_FMA ? "fused (FMA)" : "exact (no FMA on this CPU)";
   ibv_frames *frames = NULL; /* frames.h: created once the trace is open */
   char bc_path[600], state_path[600], ckpt_path[600], src_path[600];
   snprintf(bc_path, sizeof bc_path, "%s_bc.dat", sc.fsi_output);
