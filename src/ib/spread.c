@@ -290,6 +290,16 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
 #endif
 
 enum { IBV_ST_NB = 8, IBV_ST_MASK = 6 }; /* ints per marker in base; base[6]: the flagged slots */
+/* Markers ahead of the one in hand whose positions ibv_stencil_set_order prefetches (read in
+ * cell order, the rows of X are scattered: without it a third of the pass waits on them). */
+#ifndef IBV_ST_AHEAD
+#define IBV_ST_AHEAD 16
+#endif
+#if defined(__GNUC__)
+#define IBV_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define IBV_PREFETCH(p) ((void)(p))
+#endif
 
 struct ibv_stencil {
   ibv_grid g;
@@ -432,6 +442,10 @@ int ibv_stencil_set_order(ibv_stencil *st, size_t nm, const double *X, const siz
                                                                                             st->threads > 1)
     for (size_t j = 0; j < np; j++) {
       const size_t m = 2 * j;
+      if (order && m + IBV_ST_AHEAD + 1 < nm) { /* rows of X in cell order: fetch ahead, not on use */
+        IBV_PREFETCH(X + 3 * order[m + IBV_ST_AHEAD]);
+        IBV_PREFETCH(X + 3 * order[m + IBV_ST_AHEAD + 1]);
+      }
       const double *x0 = marker_row(X, order, m), *x1 = marker_row(X, order, m + 1);
       if (!(marker_ok(g, x0) & marker_ok(g, x1))) { /* no weights of a bad position (its indices could overflow) */
         ok = 0;
@@ -449,6 +463,7 @@ int ibv_stencil_set_order(ibv_stencil *st, size_t nm, const double *X, const siz
 #pragma omp parallel for schedule(static) num_threads(st->threads) reduction(& : ok) if (nm >= IBV_STENCIL_CUTOFF && \
                                                                                             st->threads > 1)
     for (size_t m = 0; m < nm; m++) {
+      if (order && m + IBV_ST_AHEAD < nm) IBV_PREFETCH(X + 3 * order[m + IBV_ST_AHEAD]);
       const double *x = marker_row(X, order, m);
       if (!marker_ok(g, x)) {
         ok = 0;
