@@ -726,6 +726,8 @@ IBV_FMA_INLINE double gather_fma(size_t n0, size_t n01, int W, const double *u, 
   return sum;
 }
 
+/* interp_marker_avx2 again, with gather_fma: its own copy, as code compiled for FMA may not
+ * be inlined into the AVX2-only sweep (GCC refuses a target mismatch). */
 IBV_FMA_INLINE void interp_marker_fma(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
                                       const double *const u[3], size_t m, double *U) {
   const double *w = st->w + 6 * (size_t)W * m;

@@ -1,9 +1,9 @@
-label_0 = "closed"; time_0 = 0.290232; q_0 = 0.099
-label_1 = "unloading"; time_1 = 0.500400; q_1 = 0.473
-label_2 = "opening"; time_2 = 0.570456; q_2 = 31.153
-label_3 = "just open"; time_3 = 0.610488; q_3 = 279.128
-label_4 = "peak flow"; time_4 = 0.660528; q_4 = 301.579
-label_5 = "decelerating"; time_5 = 0.710568; q_5 = 290.675
-label_6 = "closing"; time_6 = 0.770616; q_6 = -87.060
-label_7 = "just closed"; time_7 = 0.790632; q_7 = 58.692
-panels = 8; wmax = 526.179; half_width = 2.25; z_lo = -4; z_hi = 5
+label_0 = "closed"; time_0 = 1.100880; q_0 = -0.044
+label_1 = "unloading"; time_1 = 1.291032; q_1 = 0.131
+label_2 = "opening"; time_2 = 1.361088; q_2 = 34.886
+label_3 = "just open"; time_3 = 1.391112; q_3 = 313.954
+label_4 = "peak flow"; time_4 = 1.421136; q_4 = 393.592
+label_5 = "decelerating"; time_5 = 1.491192; q_5 = 376.173
+label_6 = "closing"; time_6 = 1.571256; q_6 = -24.110
+label_7 = "just closed"; time_7 = 1.591272; q_7 = 11.595
+panels = 8; wmax = 467.13; half_width = 2.25; z_lo = -4; z_hi = 5
