@@ -32,8 +32,8 @@
  *
  * The interpolation's sums. The runs take them as `ibvalve fsi` does by default: fused
  * (spread.h's IBV_SIMD_FMA) where the CPU has AVX2 and FMA. At the paper's grids a third
- * child repeats the 2-thread run with the exact sums (`--interp exact`, the library's
- * default): the before/after pair of one make bench (the step and the interpolation, fused
+ * child repeats the 2-thread run with the exact sums (`--interp exact`,
+ * ibv_fsi_params.interp_fused = 0): the before/after pair of one make bench (the step and the interpolation, fused
  * against exact), and what the order changes after the 220 steps: the largest marker
  * displacement |X - X'| / h and the relative differences in Q and P_ao (round-off, grown by
  * the flow; not bitwise). */
@@ -129,9 +129,9 @@ static int end_compare(const char *file, const ibv_fsi *f, size_t n, double h, r
   return bad;
 }
 
-/* simd < 0: the library's default operators (exact sums); else that instruction set
- * (ibv_ib_set_simd). end_mode 1: the end written to `end`; 2: compared with it. */
-static void valve_child(const char *path, int nx, double dt, int threads, int warm, int steps, int simd,
+/* fused: ibv_fsi_params.interp_fused (1 as `ibvalve fsi`, 0 the exact sums). end_mode 1: the
+ * end written to `end`; 2: compared with it. */
+static void valve_child(const char *path, int nx, double dt, int threads, int warm, int steps, int fused,
                         const char *end, int end_mode, result *r) {
   ibv_structure s;
   ibv_err e;
@@ -146,14 +146,10 @@ static void valve_child(const char *path, int nx, double dt, int threads, int wa
   p.dt = dt;
   p.threads = threads;
   p.wisdom_path = WISDOM;
+  p.interp_fused = fused;
   ibv_fsi *f;
   if (ibv_fsi_create(&f, &p, &s, &e)) {
     fprintf(stderr, "bench_fsi: %s\n", e.msg);
-    return;
-  }
-  if (simd >= 0 && ibv_ib_set_simd(ibv_fsi_ib(f), simd) != simd) {
-    fprintf(stderr, "bench_fsi: instruction set %d not on this CPU\n", simd);
-    ibv_fsi_free(f);
     return;
   }
   ibv_grid g;
@@ -264,7 +260,7 @@ static void slab_child(int threads, int warm, int steps, result *r) {
 
 /* Run fn in a child process; its result comes back through a pipe. */
 static int in_child(result *r, const char *path, int nx, double dt, int threads, int warm, int steps, int slab,
-                    int simd, const char *end, int end_mode) {
+                    int fused, const char *end, int end_mode) {
   int fd[2];
   if (pipe(fd)) return 1;
   fflush(stdout);
@@ -276,7 +272,7 @@ static int in_child(result *r, const char *path, int nx, double dt, int threads,
     if (slab)
       slab_child(threads, warm, steps, &rr);
     else
-      valve_child(path, nx, dt, threads, warm, steps, simd, end, end_mode, &rr);
+      valve_child(path, nx, dt, threads, warm, steps, fused, end, end_mode, &rr);
     ssize_t w = write(fd[1], &rr, sizeof rr);
     _exit(w == (ssize_t)sizeof rr && rr.ok ? 0 : 1);
   }
@@ -326,9 +322,8 @@ static int valve_case(int N, int nx, double dt, double beat_steps, double mem_ta
   const int fma = ibv_kernel_has_fma(), pair = nx >= 48 && fma; /* the pair at the paper's grids */
   for (int th = 2; th >= (pair ? 0 : 1); th--) {
     t0 = vh_now();
-    const int simd = th == 0 || !fma ? -1 : IBV_SIMD_FMA;
     const int end_mode = !pair || th == 1 ? 0 : th == 2 ? 1 : 2;
-    if (in_child(&r[th], path, nx, dt, th ? th : 2, warm, steps, 0, simd, end, end_mode)) {
+    if (in_child(&r[th], path, nx, dt, th ? th : 2, warm, steps, 0, th != 0, end, end_mode)) {
       remove(path);
       remove(end);
       return fprintf(stderr, "bench_fsi: the N = %d run on %d thread(s)%s failed\n", N, th ? th : 2,
@@ -403,7 +398,7 @@ int main(void) {
   int steps = st && atoi(st) > 0 ? atoi(st) : 200, warm = 20;
   result sl[3];
   for (int th = 2; th >= 1; th--)
-    if (in_child(&sl[th], NULL, 0, 0, th, warm, steps, 1, -1, NULL, 0)) return fprintf(stderr, "bench_fsi: slab failed\n"), 1;
+    if (in_child(&sl[th], NULL, 0, 0, th, warm, steps, 1, 1, NULL, 0)) return fprintf(stderr, "bench_fsi: slab failed\n"), 1;
   for (int th = 2; th >= 1; th--) {
     char name[160];
     snprintf(name, sizeof name, "slab128x128x1_curve_step_%dthr (ref: FFT set)", th);

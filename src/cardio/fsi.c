@@ -11,6 +11,7 @@
 #include "fluid/fluid.h"
 #include "ib/ibstep.h"
 #include "ib/kernel.h"
+#include "ib/spread.h"
 
 struct ibv_fsi {
   ibv_fsi_params p;
@@ -42,6 +43,7 @@ void ibv_fsi_params_default(ibv_fsi_params *p) {
   p->threads = 2;
   p->fft_estimate = 0;
   p->wisdom_path = NULL;
+  p->interp_fused = 1;
 }
 
 void ibv_fsi_free(ibv_fsi *f) {
@@ -65,6 +67,8 @@ int ibv_fsi_params_check(const ibv_fsi_params *p, ibv_err *err) {
   if (ibv_kernel_from_name(p->kernel, &k, &e2)) return ibv_fail(err, IBV_EINPUT, "kernel: %s", e2.msg);
   if (p->straightener != 0 && p->straightener != 1)
     return ibv_fail(err, IBV_EINPUT, "straightener = %d, expected 0 or 1", p->straightener);
+  if (p->interp_fused != 0 && p->interp_fused != 1)
+    return ibv_fail(err, IBV_EINPUT, "interp_fused = %d, expected 0 or 1", p->interp_fused);
   if (!(p->meter_radius > 0))
     return ibv_fail(err, IBV_EINPUT, "meter_radius = %g, expected meter_radius > 0 (cm)", p->meter_radius);
   double top = p->z_lo + 2 * p->nx * (2 * p->half_width / p->nx); /* the fluid grid's top */
@@ -112,6 +116,7 @@ int ibv_fsi_create(ibv_fsi **out, const ibv_fsi_params *p, const ibv_structure *
     if (!rc) ibv_fluid_set_state_force(f->fluid, ibv_box_state_force, &f->box);
   }
   if (!rc && s) rc = ibv_ib_create(&f->ib, f->fluid, s, &f->kernel, err);
+  if (!rc && s && p->interp_fused) ibv_ib_set_simd(f->ib, IBV_SIMD_FMA); /* AVX2 or SSE without FMA */
   if (!rc) rc = ibv_fourier_lv_pressure(&f->lv, p->load, IBV_LV_FOURIER_TERMS, -1, err);
   if (rc) {
     ibv_fsi_free(f);

@@ -39,6 +39,8 @@ typedef struct ibv_fsi_params {
   int threads;             /* OpenMP and FFTW threads (2) */
   int fft_estimate;        /* 1: quick FFTW planning (tests) */
   const char *wisdom_path; /* FFTW wisdom cache, or NULL */
+  int interp_fused;        /* 1: the fused interpolation where the CPU has FMA (spread.h's IBV_SIMD_FMA;
+                              equal to round-off); 0: the exact sums, bit for bit (1) */
 } ibv_fsi_params;
 
 void ibv_fsi_params_default(ibv_fsi_params *p);
@@ -46,7 +48,7 @@ void ibv_fsi_params_default(ibv_fsi_params *p);
 /* IBV_OK when p describes a run; otherwise IBV_EINPUT with a message naming the first
  * parameter out of range and what was expected ("nx = 2, expected nx >= 4"):
  * nx >= 4, half_width > 0, dt > 0 (finite), rho > 0, mu >= 0, a known kernel name,
- * straightener 0 or 1, meter_radius > 0, z_lo <= meter_z <= z_lo + 4 half_width,
+ * straightener 0 or 1, interp_fused 0 or 1, meter_radius > 0, z_lo <= meter_z <= z_lo + 4 half_width,
  * threads >= 1. ibv_fsi_create calls it; programs and scene readers call it to report
  * bad input before anything is built. */
 int ibv_fsi_params_check(const ibv_fsi_params *p, ibv_err *err);

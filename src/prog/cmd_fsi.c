@@ -37,7 +37,6 @@
 #include "cardio/fsi.h"
 #include "cardio/scene.h"
 #include "commands.h"
-#include "ib/spread.h"
 #include "ib/structure.h"
 #include "runlog.h"
 
@@ -320,6 +319,7 @@ int cmd_fsi(int argc, char **argv) {
   }
   if (have_nx) p->nx = opt_nx;
   if (have_threads) p->threads = opt_threads;
+  p->interp_fused = fused;
   if (have_dt) p->dt = opt_dt;
   if (have_t_end) sc.fsi_t_end = opt_t_end;
   if (have_interval) sc.fsi_output_interval = opt_interval;
@@ -374,9 +374,10 @@ int cmd_fsi(int argc, char **argv) {
     ibv_structure_free(&s);
     return rc == IBV_EINPUT ? 2 : 1;
   }
-  const char *sums = have_structure ? "exact" : "none (no structure)";
-  if (fused && have_structure)
-    sums = ibv_ib_set_simd(ibv_fsi_ib(f), IBV_SIMD_FMA) == IBV_SIMD_FMA ? "fused (FMA)" : "exact (no FMA on this CPU)";
+  const char *sums = !have_structure ? "none (no structure)"
+                     : !fused        ? "exact"
+                     : ibv_kernel_has_fma() ? "fused (FMA)"
+                                            : "exact (no FMA on this CPU)";
   ibv_frames *frames = NULL; /* frames.h: created once the trace is open */
   char bc_path[600], state_path[600], ckpt_path[600], src_path[600];
   snprintf(bc_path, sizeof bc_path, "%s_bc.dat", sc.fsi_output);
