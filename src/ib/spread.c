@@ -680,9 +680,9 @@ IBV_AVX2_INLINE void interp_marker_avx2(const ibv_stencil *st, int W, const size
   }
 }
 
-/* The fused interpolation (IBV_SIMD_FMA, opt-in): the same value in another order. With the x
- * indices consecutive, the four x points 0..3 of a row are one register (the points from 4
- * on, one at a time): each z plane q sums its rows over y first, S_q(x) = sum_p w_y[p]
+/* The fused interpolation (IBV_SIMD_FMA: asked for here, ibv_fsi's default): the same value in
+ * another order. With the x indices consecutive, the four x points 0..3 of a row are one
+ * register (the points from 4 on, one at a time): each z plane q sums its rows over y first, S_q(x) = sum_p w_y[p]
  * u(x, p, q), in fused multiply-adds, the planes are added over z, T(x) = sum_q w_z[q]
  * S_q(x), and last the sum over x, sum_o w_x[o] T(o). A third of gather_st's instructions
  * and no shuffles; each product and sum is rounded once rather than twice and the order
@@ -712,17 +712,17 @@ IBV_FMA_INLINE double gather_fma(size_t n0, size_t n01, int W, const double *u, 
       const double *row = plane + ry[p];
       s4 = _mm256_fmadd_pd(vwy[p], _mm256_loadu_pd(row), s4);
       IBV_UNROLL
-      for (int o = 4; o < W; o++) s1[o - 4] = __builtin_fma(wy[p], row[o], s1[o - 4]);
+      for (int o = 4; o < W; o++) s1[o - 4] = fma(wy[p], row[o], s1[o - 4]);
     }
     t4 = _mm256_fmadd_pd(_mm256_set1_pd(wz[q]), s4, t4);
     IBV_UNROLL
-    for (int o = 4; o < W; o++) t1[o - 4] = __builtin_fma(wz[q], s1[o - 4], t1[o - 4]);
+    for (int o = 4; o < W; o++) t1[o - 4] = fma(wz[q], s1[o - 4], t1[o - 4]);
   }
   double t[4];
   _mm256_storeu_pd(t, _mm256_mul_pd(t4, _mm256_loadu_pd(wx)));
   double sum = (t[0] + t[1]) + (t[2] + t[3]);
   IBV_UNROLL
-  for (int o = 4; o < W; o++) sum = __builtin_fma(wx[o], t1[o - 4], sum);
+  for (int o = 4; o < W; o++) sum = fma(wx[o], t1[o - 4], sum);
   return sum;
 }
 
