@@ -323,7 +323,7 @@ IBV_AVX2_FN void ib5_weights_quad(const double *sp, int first[4], double *const 
 }
 #endif
 
-int ibv_kernel_has_fma(void) {
+int ibv_kernel_has_avx2(void) {
 #ifdef IBV_KERNEL_QUAD
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 1 : 0;
@@ -332,14 +332,7 @@ int ibv_kernel_has_fma(void) {
 #endif
 }
 
-int ibv_kernel_has_avx2(void) {
-#ifdef IBV_KERNEL_QUAD
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") ? 1 : 0;
-#else
-  return 0;
-#endif
-}
+int ibv_kernel_has_fma(void) { return ibv_kernel_has_avx2(); }
 
 void ibv_kernel_weights4(const ibv_kernel *k, int avx2, const double s[4], int first[4], double *const w[4]) {
 #ifdef IBV_KERNEL_QUAD

@@ -81,11 +81,12 @@ void ibv_kernel_weights(const ibv_kernel *k, double s, int *first, double *w);
  * ibv_kernel_weights twice. */
 void ibv_kernel_weights2(const ibv_kernel *k, const double s[2], int first[2], double *w0, double *w1);
 
-/* 1 where the CPU running this has AVX2 and the library was built with the AVX2 paths
- * (x86-64 with GCC), else 0. The library itself is built for x86-64-v2 (SSE4.1); its
- * AVX2 code is compiled by target attributes and runs only where this says 1. */
+/* 1 where the CPU running this has AVX2 and FMA (every AVX2 CPU since 2013 has both) and the
+ * library was built with the AVX2 paths (x86-64 with GCC), else 0. The library itself is
+ * built for x86-64-v2 (SSE4.1); its AVX2 code is compiled by target attributes and runs only
+ * where this says 1. ibv_kernel_has_fma says the same, for the fused interpolation of
+ * spread.h (IBV_SIMD_FMA). */
 int ibv_kernel_has_avx2(void);
-/* 1 where the CPU has AVX2 and FMA (the fused interpolation of spread.h, IBV_SIMD_FMA). */
 int ibv_kernel_has_fma(void);
 
 /* The weights of four points s[0..3]: w[l] and first[l] as ibv_kernel_weights gives

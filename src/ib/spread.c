@@ -278,15 +278,15 @@ int ibv_spread_force(const ibv_grid *g, const ibv_kernel *k, size_t nm, const do
 #else
 #define IBV_INLINE static inline
 #endif
-/* The AVX2 sweeps (IBV_SIMD_AVX2): GCC on x86-64 compiles them by a target attribute, the
- * rest of the library stays x86-64-v2, and they run only where the CPU has AVX2
- * (ibv_kernel_has_avx2). AVX2 without FMA, and ISO C contracts nothing: a product and a
- * sum stay two roundings, as in the SSE code. */
+/* The AVX2 sweeps (IBV_SIMD_AVX2, IBV_SIMD_FMA): GCC on x86-64 compiles them by a target
+ * attribute for AVX2 and FMA, the rest of the library stays x86-64-v2, and they run only where
+ * the CPU has both (ibv_kernel_has_avx2). ISO C contracts nothing: outside gather_fma, whose
+ * intrinsics fuse on purpose, a product and a sum stay two roundings, as in the SSE code. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__SSE4_1__) && !defined(IBV_NO_AVX2)
 #include <immintrin.h>
 #define IBV_AVX2        1
-#define IBV_AVX2_FN     static __attribute__((target("avx2")))
-#define IBV_AVX2_INLINE static inline __attribute__((always_inline, target("avx2")))
+#define IBV_AVX2_FN     static __attribute__((target("avx2,fma")))
+#define IBV_AVX2_INLINE static inline __attribute__((always_inline, target("avx2,fma")))
 #endif
 
 enum { IBV_ST_NB = 8, IBV_ST_MASK = 6 }; /* ints per marker in base; base[6]: the flagged slots */
@@ -663,23 +663,6 @@ IBV_AVX2_INLINE double gather_avx2(size_t n0, size_t n01, int W, const double *u
   return sum;
 }
 
-IBV_AVX2_INLINE void interp_marker_avx2(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
-                                        const double *const u[3], size_t m, double *U) {
-  const double *w = st->w + 6 * (size_t)W * m;
-  const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
-  for (int c = 0; c < 3; c++) {
-    int ix[IBV_KERNEL_MAXW], iy[IBV_KERNEL_MAXW], iz[IBV_KERNEL_MAXW];
-    const int sx = SLOT(c, 0), sy = SLOT(c, 1), sz = SLOT(c, 2);
-    slot_indices(W, base, idx, sx, ix);
-    slot_indices(W, base, idx, sy, iy);
-    slot_indices(W, base, idx, sz, iz);
-    if (base[IBV_ST_MASK] >> sx & 1)
-      U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + sx * W, ix, 0, w + sy * W, iy, w + sz * W, iz);
-    else
-      U[3 * m + (size_t)c] = gather_avx2(n0[c], n01[c], W, u[c], w + sx * W, ix, w + sy * W, iy, w + sz * W, iz);
-  }
-}
-
 /* The fused interpolation (IBV_SIMD_FMA: asked for here, ibv_fsi's default): the same value in
  * another order. With the x indices consecutive, the four x points 0..3 of a row are one
  * register (the points from 4 on, one at a time): each z plane q sums its rows over y first, S_q(x) = sum_p w_y[p]
@@ -688,9 +671,7 @@ IBV_AVX2_INLINE void interp_marker_avx2(const ibv_stencil *st, int W, const size
  * and no shuffles; each product and sum is rounded once rather than twice and the order
  * differs, so the result agrees with the others to round-off, not bitwise
  * (tests/test_spread.c bounds the difference). */
-#define IBV_FMA_FN     static __attribute__((target("avx2,fma")))
-#define IBV_FMA_INLINE static inline __attribute__((always_inline, target("avx2,fma")))
-IBV_FMA_INLINE double gather_fma(size_t n0, size_t n01, int W, const double *u, const double *wx, int ix0,
+IBV_AVX2_INLINE double gather_fma(size_t n0, size_t n01, int W, const double *u, const double *wx, int ix0,
                                  const double *wy, const int *iy, const double *wz, const int *iz) {
   size_t ry[IBV_KERNEL_MAXW];
   __m256d vwy[IBV_KERNEL_MAXW];
@@ -726,10 +707,9 @@ IBV_FMA_INLINE double gather_fma(size_t n0, size_t n01, int W, const double *u, 
   return sum;
 }
 
-/* interp_marker_avx2 again, with gather_fma: its own copy, as code compiled for FMA may not
- * be inlined into the AVX2-only sweep (GCC refuses a target mismatch). */
-IBV_FMA_INLINE void interp_marker_fma(const ibv_stencil *st, int W, const size_t n0[3], const size_t n01[3],
-                                      const double *const u[3], size_t m, double *U) {
+/* One marker's three components; fused: gather_fma (W >= 4), else gather_avx2. */
+IBV_AVX2_INLINE void interp_marker_avx2(const ibv_stencil *st, int W, int fused, const size_t n0[3],
+                                        const size_t n01[3], const double *const u[3], size_t m, double *U) {
   const double *w = st->w + 6 * (size_t)W * m;
   const int *base = st->base + IBV_ST_NB * m, *idx = st->idx + 6 * (size_t)W * m;
   for (int c = 0; c < 3; c++) {
@@ -740,37 +720,24 @@ IBV_FMA_INLINE void interp_marker_fma(const ibv_stencil *st, int W, const size_t
     slot_indices(W, base, idx, sz, iz);
     if (base[IBV_ST_MASK] >> sx & 1)
       U[3 * m + (size_t)c] = gather_st(n0[c], n01[c], W, u[c], w + sx * W, ix, 0, w + sy * W, iy, w + sz * W, iz);
-    else
+    else if (fused)
       U[3 * m + (size_t)c] = gather_fma(n0[c], n01[c], W, u[c], w + sx * W, ix[0], w + sy * W, iy, w + sz * W, iz);
+    else
+      U[3 * m + (size_t)c] = gather_avx2(n0[c], n01[c], W, u[c], w + sx * W, ix, w + sy * W, iy, w + sz * W, iz);
   }
 }
 
-/* Widths 4 .. 6 only (a width-3 kernel takes the AVX2 sweep). */
-IBV_FMA_FN void interp_fma(const ibv_stencil *st, const size_t n0[3], const size_t n01[3], const double *const u[3],
-                           double *U) {
+IBV_AVX2_FN void interp_avx2(const ibv_stencil *st, int fused, const size_t n0[3], const size_t n01[3],
+                             const double *const u[3], double *U) {
   const int W = st->k.width;
   const size_t nm = st->nm;
 #pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
   for (size_t m = 0; m < nm; m++) {
     switch (W) {
-      case 5: interp_marker_fma(st, 5, n0, n01, u, m, U); break;
-      case 4: interp_marker_fma(st, 4, n0, n01, u, m, U); break;
-      default: interp_marker_fma(st, 6, n0, n01, u, m, U); break;
-    }
-  }
-}
-
-IBV_AVX2_FN void interp_avx2(const ibv_stencil *st, const size_t n0[3], const size_t n01[3], const double *const u[3],
-                             double *U) {
-  const int W = st->k.width;
-  const size_t nm = st->nm;
-#pragma omp parallel for schedule(static) num_threads(st->threads) if (nm >= IBV_STENCIL_CUTOFF && st->threads > 1)
-  for (size_t m = 0; m < nm; m++) {
-    switch (W) {
-      case 5: interp_marker_avx2(st, 5, n0, n01, u, m, U); break;
-      case 4: interp_marker_avx2(st, 4, n0, n01, u, m, U); break;
-      case 6: interp_marker_avx2(st, 6, n0, n01, u, m, U); break;
-      default: interp_marker_avx2(st, 3, n0, n01, u, m, U); break;
+      case 5: interp_marker_avx2(st, 5, fused, n0, n01, u, m, U); break;
+      case 4: interp_marker_avx2(st, 4, fused, n0, n01, u, m, U); break;
+      case 6: interp_marker_avx2(st, 6, fused, n0, n01, u, m, U); break;
+      default: interp_marker_avx2(st, 3, 0, n0, n01, u, m, U); break; /* gather_fma reads 4 points a row */
     }
   }
 }
@@ -786,12 +753,8 @@ void ibv_stencil_interp(const ibv_stencil *st, const double *const u[3], double 
     n01[c] = n0[c] * (size_t)ibv_grid_count(g, c, 1);
   }
 #ifdef IBV_AVX2
-  if (st->simd == IBV_SIMD_FMA && W >= 4) {
-    interp_fma(st, n0, n01, u, U);
-    return;
-  }
   if (st->simd != IBV_SIMD_SSE) {
-    interp_avx2(st, n0, n01, u, U);
+    interp_avx2(st, st->simd == IBV_SIMD_FMA, n0, n01, u, U);
     return;
   }
 #endif
