@@ -8,7 +8,8 @@
 #   - ibvalve frames --orifice: one row a frame, the area of frame 0 inside (0, annulus);
 #     --beat-peaks one row for beat 0; refusals;
 #   - tools/fsi_metrics.sh on hand-made tables: the orifice of the frame of largest Q;
-#   - convergence/coarse_fine.sh on hand-made traces with a known difference, at 10 ms and 1 ms.
+#   - convergence/coarse_fine.sh on hand-made traces with a known difference, at 10 ms and 1 ms;
+#   - tools/belly_depth.sh on a hand-made cut with a known sag and bulge; refusals.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 ib=$1
@@ -125,5 +126,15 @@ if sh paper/paper_numbers.sh "$pd/values.tsv" "$pd/none" "$pd/none" 192 "$pd/out
   [ "$got" = "$want" ] && ok "paper_numbers: fsi@ and fig: rows from a data folder" || fail "paper_numbers: got '$got'"
 else fail "paper_numbers.sh failed on the hand-made data folder"; fi
 status 2 sh paper/paper_numbers.sh "$pd/values.tsv" "$pd/none" "$pd/none" 192 "$pd/out.tsv" "$pd/out.tex" "" - "$pd/nosuch"
+# tools/belly_depth.sh on a hand-made cut: side +1 sags 0.3 cm below a level chord of 1.2 cm,
+# side -1 bulges 0.2 cm above its chord (the points at y = 0 belong to neither side)
+printf '1.2 0.0\n0.6 -0.3\n\n0.6 -0.3\n0.01 0.0\n0 5\n\n-1.2 0.0\n-0.6 0.2\n-0.01 0.0\n' > "$tmp/cut.dat"
+if got=$(sh tools/belly_depth.sh "$tmp/cut.dat" | cut -f2-6 | tail -n 2 | tr '\t\n' ' '); then
+  want="+1 1.190 0.300 0.000 0.000 -1 1.190 0.000 0.200 0.000 "
+  [ "$got" = "$want" ] && ok "belly_depth: depth below and height above the chord" || fail "belly_depth: got '$got', want '$want'"
+else fail "belly_depth.sh failed on a hand-made cut"; fi
+printf '1.2 0.0\n0.6 -0.3\n' > "$tmp/cut1.dat"
+status 2 sh tools/belly_depth.sh "$tmp/cut1.dat"
+status 2 sh tools/belly_depth.sh "$tmp/nosuch.dat"
 [ "$fails" -eq 0 ] && echo "cli_fsiruns: all passed" || echo "cli_fsiruns: $fails failed"
 [ "$fails" -eq 0 ]
