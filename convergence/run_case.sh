@@ -30,7 +30,7 @@
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
 
-# The case table. Columns: case nx N dt t_end load law geometry frame_s field_s ckpt_s hours
+# The case table. Columns: case nx N dt t_end load law geometry frame_s field_s ckpt_s hours interp
 #   hours: the expected wall time on the 2 cores of this machine with --threads 2 and no other
 #   load, from make bench (README, "The FSI step"): coarse (48x48x96, N = 192) 51-61 ms a step
 #   on two threads and 69-96 ms on one, quiet (100,000 steps for three beats); fine (96x96x192,
@@ -44,21 +44,27 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 #   Variants run two beats (the second beat's peak flow and closure are what their figures
 #   show); the standard valve three beats at each load; the fine grid 0.8 s (first systole
 #   and closure), extended with --t-end as sessions allow (the paper runs four beats).
+#   interp: the interpolation sums (ibvalve fsi --interp), as each run was made: the first runs
+#   before the fused sums existed are exact; fine changed to fused at t = 0.152 s (its record
+#   shows both segments). normal_fused is the standard valve again with the fused sums, two beats:
+#   a round-off change, to measure how much of a beat's closing jet the last bits decide (the
+#   strain variants differ from the standard valve in beat 1's closing volume by a fifth).
 cases='
-normal        48  192 2.4e-5 2.4 normal       standard    standard          0.01 0.1  0.02  2.0
-hypotensive   48  192 2.4e-5 2.4 hypotensive  standard    standard          0.01 0.1  0.02  2.0
-hypertensive  48  192 1.2e-5 2.4 hypertensive standard    standard          0.01 0.1  0.01  4.0
-low_strain    48  192 2.4e-5 1.6 normal       low_strain  standard          0.01 0.1  0.02  1.3
-high_strain   48  192 2.4e-5 1.6 normal       high_strain standard          0.01 0.1  0.02  1.3
-linear        48  192 2.4e-5 1.6 normal       linear      standard          0.01 0.1  0.02  1.3
-half_rate     48  192 2.4e-5 1.6 normal       half_rate   standard          0.01 0.1  0.02  1.3
-double_rate   48  192 2.4e-5 1.6 normal       double_rate standard          0.01 0.1  0.02  1.3
-minus2mm_free_edge 48 192 2.4e-5 1.6 normal   standard    minus2mm_free_edge 0.01 0.1 0.02  1.3
-plus2mm_free_edge  48 192 2.4e-5 1.6 normal   standard    plus2mm_free_edge  0.01 0.1 0.02  1.3
-minus2mm_height    48 192 2.4e-5 1.6 normal   standard    minus2mm_height    0.01 0.1 0.02  1.3
-plus2mm_height     48 192 2.4e-5 1.6 normal   standard    plus2mm_height     0.01 0.1 0.02  1.3
-fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 11
-small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4
+normal        48  192 2.4e-5 2.4 normal       standard    standard          0.01 0.1  0.02  2.0  exact
+hypotensive   48  192 2.4e-5 2.4 hypotensive  standard    standard          0.01 0.1  0.02  2.0  exact
+hypertensive  48  192 1.2e-5 2.4 hypertensive standard    standard          0.01 0.1  0.01  4.0  exact
+low_strain    48  192 2.4e-5 1.6 normal       low_strain  standard          0.01 0.1  0.02  1.3  exact
+high_strain   48  192 2.4e-5 1.6 normal       high_strain standard          0.01 0.1  0.02  1.3  fused
+normal_fused  48  192 2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.02  1.3  fused
+linear        48  192 2.4e-5 1.6 normal       linear      standard          0.01 0.1  0.02  1.3  fused
+half_rate     48  192 2.4e-5 1.6 normal       half_rate   standard          0.01 0.1  0.02  1.3  fused
+double_rate   48  192 2.4e-5 1.6 normal       double_rate standard          0.01 0.1  0.02  1.3  fused
+minus2mm_free_edge 48 192 2.4e-5 1.6 normal   standard    minus2mm_free_edge 0.01 0.1 0.02  1.3  fused
+plus2mm_free_edge  48 192 2.4e-5 1.6 normal   standard    plus2mm_free_edge  0.01 0.1 0.02  1.3  fused
+minus2mm_height    48 192 2.4e-5 1.6 normal   standard    minus2mm_height    0.01 0.1 0.02  1.3  fused
+plus2mm_height     48 192 2.4e-5 1.6 normal   standard    plus2mm_height     0.01 0.1 0.02  1.3  fused
+fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 11  fused
+small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4  fused
 '
 # small48: the small valve of the teaching scenes (N = 48 on 24x24x48), not the paper's
 # resolution; it runs in minutes and exercises the whole chain (frames, checkpoints, keep).
@@ -68,7 +74,7 @@ runs=${IBV_RUNS:-$HOME/runs} t_end_opt= threads=2 bin= dry=0 case=
 while [ $# -gt 0 ]; do
   case $1 in
     -h|--help) usage; exit 0 ;;
-    --list) printf 'case nx N dt t_end load law geometry frame_s field_s checkpoint_s hours_2cores\n'
+    --list) printf 'case nx N dt t_end load law geometry frame_s field_s checkpoint_s hours_2cores interp\n'
             printf '%s\n' "$cases" | awk 'NF' ; exit 0 ;;
     --dry-run) dry=1 ;;
     --runs|--t-end|--threads|--bin)
@@ -84,7 +90,7 @@ done
 row=$(printf '%s\n' "$cases" | awk -v c="$case" '$1 == c')
 [ -n "$row" ] || { echo "run_case: unknown case '$case'; the cases: $(printf '%s\n' "$cases" | awk 'NF {printf "%s ", $1}')" >&2; exit 2; }
 set -- $row
-nx=$2 N=$3 dt=$4 t_end=$5 load=$6 law=$7 geometry=$8 frame=$9 field=${10} ckpt=${11} hours=${12}
+nx=$2 N=$3 dt=$4 t_end=$5 load=$6 law=$7 geometry=$8 frame=$9 field=${10} ckpt=${11} hours=${12} interp=${13}
 if [ -n "$t_end_opt" ]; then
   awk -v t="$t_end_opt" 'BEGIN { exit !(t + 0 > 0 && t ~ /^[0-9.eE+-]+$/) }' ||
     { echo "run_case: --t-end '$t_end_opt': expected a time > 0 (s)" >&2; exit 2; }
@@ -112,7 +118,7 @@ run() { # run LOG COMMAND...: in the run folder, appending stdout and stderr to 
 }
 
 echo "run_case: $case: ${nx}x${nx}x$((2 * nx)) cells, N = $N, dt $dt s, t_end $t_end s, load $load, law $law," \
-     "geometry $geometry, $threads threads; expected ~$hours h on 2 cores unloaded (case's full length)"
+     "geometry $geometry, $interp sums, $threads threads; expected ~$hours h on 2 cores unloaded (case's full length)"
 echo "run_case: folder $dir"
 [ "$dry" = 1 ] || mkdir -p "$dir" || exit 1
 reached=$(awk '!/^#/ { t = $1 } END { if (t != "") print t }' "$dir/${case}_bc.dat" 2>/dev/null)
@@ -120,7 +126,7 @@ if [ -n "$reached" ] && awk -v r="$reached" -v e="$t_end" -v dt="$dt" 'BEGIN { e
   echo "run_case: $case already reaches t = $reached s (>= $t_end): nothing to run; keep it with tools/keep_run.sh $case $dir"
   exit 0
 fi
-common="--t-end $t_end --threads $threads --out $case --frame-interval $frame --field-interval $field --checkpoint-interval $ckpt"
+common="--t-end $t_end --threads $threads --interp $interp --out $case --frame-interval $frame --field-interval $field --checkpoint-interval $ckpt"
 if [ -f "$dir/${case}_checkpoint.h5" ]; then
   echo "run_case: resuming from ${case}_checkpoint.h5 (trace reaches t = ${reached:-?} s)"
   run "$dir/$case.log" "$bin" fsi --restart "${case}_checkpoint.h5" $common

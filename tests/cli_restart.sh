@@ -13,7 +13,8 @@
 #     restart drops the trace rows after its step and again ends on the same bits;
 #   - refusals (status 2, nothing written): another grid, dt, kernel or structure,
 #     a t_end before the checkpoint, a foreign, corrupt or truncated file;
-#   - --interp fused (the default) and exact agree to round-off; the record says which;
+#   - --interp fused (the default) and exact agree to round-off; the record says which
+#     (exact with the 3-point IB_3, whose rows are too short for the fused sums);
 #   - --threads 0, --t-end -1, --checkpoint-interval 0 are refused; a linear-law
 #     valve (rates 0) runs; PREFIX_run.txt records both segments.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
@@ -126,6 +127,12 @@ else
     fail "A_run.txt: no interp line: $(cat "$tmp/A_run.txt")"
 fi
 grep -q "^interp:    exact$" "$tmp/F_run.txt" || fail "F_run.txt: no 'interp: exact' line"
+# a 3-point kernel cannot take the fused sums (4 points a row): the record says it ran the exact ones
+if grep -q "^interp:    fused (FMA)" "$tmp/A_run.txt"; then
+  $ib $run --kernel IB_3 --t-end 1e-4 --out "$tmp/K3" >/dev/null 2>&1 || fail "IB_3 run"
+  grep -q "^interp:    exact (the kernel is narrower" "$tmp/K3_run.txt" && echo "ok:   IB_3: the record says exact sums" ||
+    fail "K3_run.txt: $(grep '^interp' "$tmp/K3_run.txt")"
+fi
 # the linear-law valve writes lambda = 0 and runs
 expect 0 "done in" fsi --structure "$tmp/lin.h5" --nx 16 --dt 2e-5 --t-end 1e-4 --out "$tmp/lin"
 # progress and the beat summary (an empty 4x4x8 channel past t = 0.8 s)

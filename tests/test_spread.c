@@ -267,7 +267,8 @@ static void stencil_same(const ibv_kernel *k, int which, int simd) {
   ck_assert_int_eq(ibv_interp_velocity(&g, &kk, (const double *const *)u.u, NM, X, U1, NULL), IBV_OK);
   ibv_stencil *st;
   ck_assert_int_eq(ibv_stencil_create(&st, &g, &kk, NM, NULL), IBV_OK);
-  ck_assert_int_eq(ibv_stencil_set_simd(st, simd), simd);
+  /* the fused sums need 4 points a row: narrower kernels get the exact AVX2 ones */
+  ck_assert_int_eq(ibv_stencil_set_simd(st, simd), simd == IBV_SIMD_FMA && kk.width < 4 ? IBV_SIMD_AVX2 : simd);
   for (int th = 1; th <= 3; th += 2) {
     omp_set_num_threads(th);
     ibv_stencil_set_threads(st, th); /* the workspace keeps its own count (spread.h) */
@@ -339,7 +340,8 @@ START_TEST(test_stencil_same) {
 END_TEST
 
 /* The default instruction set is AVX2 exactly where the CPU has it, and asking for AVX2
- * without it keeps SSE. */
+ * without it keeps SSE; the fused interpolation only where FMA is and the kernel is 4 or
+ * more points wide. */
 START_TEST(test_simd_choice) {
   ibv_grid g;
   make_grid(&g, 8, 8, 8, 0, 0, 1);
@@ -351,6 +353,11 @@ START_TEST(test_simd_choice) {
   ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_AVX2), want);
   ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_SSE), IBV_SIMD_SSE);
   ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_FMA), ibv_kernel_has_fma() ? IBV_SIMD_FMA : want);
+  ibv_stencil_free(st);
+  /* the fused sums read 4 points a row: a 3-point kernel gets the exact sums, and says so */
+  ibv_kernel_from_id(IBV_KERNEL_IB3, &k, NULL);
+  ck_assert_int_eq(ibv_stencil_create(&st, &g, &k, 4, NULL), IBV_OK);
+  ck_assert_int_eq(ibv_stencil_set_simd(st, IBV_SIMD_FMA), want);
   ibv_stencil_free(st);
 }
 END_TEST

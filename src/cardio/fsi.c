@@ -25,6 +25,7 @@ struct ibv_fsi {
   ibv_fourier lv; /* mmHg */
   double height;  /* box height H, cm */
   ibv_fsi_state st;
+  int simd; /* the interpolation's sums in use (spread.h IBV_SIMD_*), -1 without a structure */
 };
 
 void ibv_fsi_params_default(ibv_fsi_params *p) {
@@ -116,7 +117,9 @@ int ibv_fsi_create(ibv_fsi **out, const ibv_fsi_params *p, const ibv_structure *
     if (!rc) ibv_fluid_set_state_force(f->fluid, ibv_box_state_force, &f->box);
   }
   if (!rc && s) rc = ibv_ib_create(&f->ib, f->fluid, s, &f->kernel, err);
-  if (!rc && s && p->interp_fused) ibv_ib_set_simd(f->ib, IBV_SIMD_FMA); /* AVX2 or SSE without FMA */
+  f->simd = -1;
+  if (!rc && s) /* FMA where asked and possible, else AVX2 (or SSE): what the library gives */
+    f->simd = ibv_ib_set_simd(f->ib, p->interp_fused ? IBV_SIMD_FMA : IBV_SIMD_AVX2);
   if (!rc) rc = ibv_fourier_lv_pressure(&f->lv, p->load, IBV_LV_FOURIER_TERMS, -1, err);
   if (rc) {
     ibv_fsi_free(f);
@@ -201,6 +204,7 @@ int ibv_fsi_write_snapshot(const ibv_fsi *f, const char *path, ibv_err *err) {
 }
 
 size_t ibv_fsi_markers(const ibv_fsi *f) { return f->s ? f->s->n : 0; }
+int ibv_fsi_simd(const ibv_fsi *f) { return f->simd; }
 void ibv_fsi_get_times(const ibv_fsi *f, ibv_ib_times *ib, ibv_fluid_times *fluid) {
   memset(ib, 0, sizeof *ib);
   if (f->ib) ibv_ib_get_times(f->ib, ib);

@@ -85,6 +85,10 @@ size_t ibv_fsi_markers(const ibv_fsi *f);
 /* The phase clocks of the steps so far (ibstep.h, fluid.h; ib all zero without a
  * structure): for profiles and make bench. */
 void ibv_fsi_get_times(const ibv_fsi *f, ibv_ib_times *ib, ibv_fluid_times *fluid);
+/* The interpolation's sums in use (spread.h's IBV_SIMD_*): IBV_SIMD_FMA only where
+ * interp_fused asked for it, the CPU has FMA and the kernel is 4 or more points wide;
+ * -1 without a structure. For the run record. */
+int ibv_fsi_simd(const ibv_fsi *f);
 
 void ibv_fsi_free(ibv_fsi *f);
 

@@ -326,7 +326,7 @@ size_t ibv_stencil_thread_cutoff(void) { return IBV_STENCIL_CUTOFF; }
 void ibv_stencil_set_threads(ibv_stencil *st, int threads) { st->threads = threads > 1 ? threads : 1; }
 
 int ibv_stencil_set_simd(ibv_stencil *st, int simd) {
-  if (simd == IBV_SIMD_FMA && ibv_kernel_has_fma())
+  if (simd == IBV_SIMD_FMA && ibv_kernel_has_fma() && st->k.width >= 4) /* gather_fma: 4 points a row */
     st->simd = IBV_SIMD_FMA;
   else
     st->simd = simd != IBV_SIMD_SSE && ibv_kernel_has_avx2() ? IBV_SIMD_AVX2 : IBV_SIMD_SSE;

@@ -93,8 +93,8 @@ void ibv_stencil_set_threads(ibv_stencil *st, int threads);
  * IBV_SIMD_FMA (opt-in, where the CPU has AVX2 and FMA): AVX2's weights and spreading, and
  * an interpolation that sums over y, then z, then x in fused multiply-adds, about a third
  * of the instructions; its values agree with the others to round-off, not bitwise (a few
- * units in the last place of the sum of the terms' magnitudes). Asked for without FMA it
- * gives AVX2 (or SSE). */
+ * units in the last place of the sum of the terms' magnitudes). Asked for without FMA, or
+ * with a kernel narrower than 4 points (IB_3, BSPLINE_3), it gives AVX2 (or SSE). */
 enum { IBV_SIMD_SSE = 0, IBV_SIMD_AVX2 = 1, IBV_SIMD_FMA = 2 };
 int ibv_stencil_set_simd(ibv_stencil *st, int simd);
 /* Markers below which one thread does the work (measured, spread.c). */

@@ -37,6 +37,7 @@
 #include "cardio/fsi.h"
 #include "cardio/scene.h"
 #include "commands.h"
+#include "ib/spread.h"
 #include "ib/structure.h"
 #include "runlog.h"
 
@@ -93,7 +94,9 @@ static void usage_fsi(FILE *out) {
           "                     sums over y, z, then x in fused multiply-adds (its time 0.72-0.83\n"
           "                     of the exact sums' in make bench); exact: the one-shot sums,\n"
           "                     bit for bit (the runs before this option). The two agree to\n"
-          "                     round-off (make bench shows both and their difference)\n"
+          "                     round-off (make bench shows both and their difference). A\n"
+          "                     3-point kernel (IB_3, BSPLINE_3) always gets the exact sums;\n"
+          "                     the run record's interp line says which sums ran\n"
           "  -q, --quiet        no progress lines\n"
           "  -h, --help         this text\n"
           "\n");
@@ -374,10 +377,12 @@ int cmd_fsi(int argc, char **argv) {
     ibv_structure_free(&s);
     return rc == IBV_EINPUT ? 2 : 1;
   }
-  const char *sums = !have_structure ? "none (no structure)"
-                     : !fused        ? "exact"
-                     : ibv_kernel_has_fma() ? "fused (FMA)"
-                                            : "exact (no FMA on this CPU)";
+  const int simd = ibv_fsi_simd(f);
+  const char *sums = simd < 0                ? "none (no structure)"
+                     : !fused                ? "exact"
+                     : simd == IBV_SIMD_FMA  ? "fused (FMA)"
+                     : !ibv_kernel_has_fma() ? "exact (no FMA on this CPU)"
+                                             : "exact (the kernel is narrower than the fused sums' 4 points)";
   ibv_frames *frames = NULL; /* frames.h: created once the trace is open */
   char bc_path[600], state_path[600], ckpt_path[600], src_path[600];
   snprintf(bc_path, sizeof bc_path, "%s_bc.dat", sc.fsi_output);
