@@ -93,7 +93,8 @@ done
 # a group is drawn once two of its runs are kept
 for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
              "laws:normal linear half_rate double_rate low_strain high_strain" \
-             "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height"; do
+             "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height" \
+             "roundoff:normal normal_fused"; do
   g=${group%%:*} members=${group#*:} n=0
   for c in $members; do [ -f "$fsi_data/$c/PROVENANCE" ] && n=$((n + 1)); done
   [ "$n" -ge 2 ] || continue
