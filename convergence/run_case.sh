@@ -5,6 +5,8 @@
 #   sh convergence/run_case.sh normal                 design the valve, start (or resume) the run
 #   sh convergence/run_case.sh --dry-run normal       print what it would do, run nothing
 #   sh convergence/run_case.sh --list                 the case table
+#   sh convergence/run_case.sh --status               every case: how far its run folder and its
+#                                                     kept copy (convergence/data) have got
 #   make fsi-case CASE=normal                         the same through make, then keeps the data
 #
 # Options:
@@ -69,13 +71,14 @@ small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01
 # small48: the small valve of the teaching scenes (N = 48 on 24x24x48), not the paper's
 # resolution; it runs in minutes and exercises the whole chain (frames, checkpoints, keep).
 
-usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; }
-runs=${IBV_RUNS:-$HOME/runs} t_end_opt= threads=2 bin= dry=0 case=
+usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; } # the comment above
+runs=${IBV_RUNS:-$HOME/runs} t_end_opt= threads=2 bin= dry=0 status=0 case=
 while [ $# -gt 0 ]; do
   case $1 in
     -h|--help) usage; exit 0 ;;
     --list) printf 'case nx N dt t_end load law geometry frame_s field_s checkpoint_s hours_2cores interp\n'
             printf '%s\n' "$cases" | awk 'NF' ; exit 0 ;;
+    --status) status=1 ;;
     --dry-run) dry=1 ;;
     --runs|--t-end|--threads|--bin)
       [ $# -ge 2 ] || { echo "run_case: $1 needs a value (see --help)" >&2; exit 2; }
@@ -86,6 +89,24 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+last_t() { awk '!/^#/ { t = $1 } END { if (t != "") print t }' "$1" 2>/dev/null; } # the last time of a trace
+if [ "$status" = 1 ]; then # one line a case: the run folder (progress, speed) and the kept copy
+  printf '%-19s %-7s %-44s %s\n' case t_end "run folder ($runs)" "kept (convergence/data)"
+  printf '%s\n' "$cases" | awk 'NF' | while read -r c nx N dt te rest; do
+    d=$runs/$c r=$(last_t "$runs/$c/${c}_bc.dat") k=$(last_t "$root/convergence/data/$c/${c}_bc.dat")
+    if [ -z "$r" ]; then run="-"
+    else
+      run=$(awk -v r="$r" -v e="$te" 'BEGIN { printf "t = %.4f s (%.0f%%)", r, 100 * r / e }')
+      if pgrep -f "fsi.* --out $c( |\$)" >/dev/null 2>&1; then
+        run="$run running, $(tail -n 1 "$d/$c.log" 2>/dev/null | sed -n 's/.*CFL [^ ]* *\([0-9.]* steps\/s\).*/\1/p')"
+      elif [ -f "$d/${c}_checkpoint.h5" ] && awk -v r="$r" -v e="$te" -v dt="$dt" 'BEGIN { exit !(r + 0.5 * dt < e) }'; then
+        run="$run stopped, resumable"
+      fi
+    fi
+    printf '%-19s %-7s %-44s %s\n' "$c" "$te" "$run" "${k:+t = $k s}"
+  done
+  exit 0
+fi
 [ -n "$case" ] || { echo "run_case: no case given (see --list)" >&2; exit 2; }
 row=$(printf '%s\n' "$cases" | awk -v c="$case" '$1 == c')
 [ -n "$row" ] || { echo "run_case: unknown case '$case'; the cases: $(printf '%s\n' "$cases" | awk 'NF {printf "%s ", $1}')" >&2; exit 2; }
@@ -121,7 +142,7 @@ echo "run_case: $case: ${nx}x${nx}x$((2 * nx)) cells, N = $N, dt $dt s, t_end $t
      "geometry $geometry, $interp sums, $threads threads; expected ~$hours h on 2 cores unloaded (case's full length)"
 echo "run_case: folder $dir"
 [ "$dry" = 1 ] || mkdir -p "$dir" || exit 1
-reached=$(awk '!/^#/ { t = $1 } END { if (t != "") print t }' "$dir/${case}_bc.dat" 2>/dev/null)
+reached=$(last_t "$dir/${case}_bc.dat")
 if [ -n "$reached" ] && awk -v r="$reached" -v e="$t_end" -v dt="$dt" 'BEGIN { exit !(r + 0.5 * dt >= e) }'; then
   echo "run_case: $case already reaches t = $reached s (>= $t_end): nothing to run; keep it with tools/keep_run.sh $case $dir"
   exit 0

@@ -1,6 +1,6 @@
 #!/bin/sh
 # cli_fsiruns.sh IBVALVE : the chain of the FSI-results tools on a run of a few steps (seconds):
-#   - convergence/run_case.sh: --list, --dry-run, refusals (status 2); the small48 case for 20
+#   - convergence/run_case.sh: --list, --dry-run, --status, refusals (status 2); the small48 case for 20
 #     steps, then resumed to 40 from its checkpoint (two segments in _run.txt, 40 trace rows, the
 #     trace bitwise that of one 40-step run), then "already there" (nothing run);
 #   - tools/keep_run.sh: the decimated trace (first row, every 10th, rounded as documented), the
@@ -47,6 +47,10 @@ mkdir -p "$tmp/one" && cp "$d/valve.h5" "$tmp/one/" &&
   fail "resumed trace differs from one run ($(cmp "$d/small48_bc.dat" "$tmp/one/one_bc.dat" 2>&1))"
 status 0 sh $rc $run --t-end 0.00096 small48
 grep -q 'already reaches' "$tmp/out.txt" || fail "a finished run was run again: $(cat "$tmp/out.txt")"
+# --status: the case stopped at 0.00096 s of its 1.6 is resumable; a case never started shows '-'
+status 0 sh $rc --status --runs "$tmp/runs"
+grep -q '^small48  *1.6  *t = 0.0010 s (0%) stopped, resumable' "$tmp/out.txt" || fail "--status small48: $(grep small48 "$tmp/out.txt")"
+grep -q '^linear  *1.6  *- ' "$tmp/out.txt" || fail "--status linear: $(grep '^linear' "$tmp/out.txt")"
 
 # keep_run
 status 0 env KEEP_DIR="$tmp/data" IBVALVE="$ib_abs" sh tools/keep_run.sh small48 "$d"
