@@ -89,7 +89,9 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-last_t() { awk '!/^#/ { t = $1 } END { if (t != "") print t }' "$1" 2>/dev/null; } # the last time of a trace
+# the last time of a trace: of its last whole row (a running ibvalve writes it in blocks, so
+# the last line can be cut short; a row has 5 columns)
+last_t() { awk '!/^#/ && NF >= 5 { t = $1 } END { if (t != "") print t }' "$1" 2>/dev/null; }
 if [ "$status" = 1 ]; then # one line a case: the run folder (progress, speed) and the kept copy
   printf '%-19s %-7s %-44s %s\n' case t_end "run folder ($runs)" "kept (convergence/data)"
   printf '%s\n' "$cases" | awk 'NF' | while read -r c nx N dt te rest; do
