@@ -43,6 +43,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 #   just after the start-up clamp, while the closing jet ran to -740 ml/s against 240 mmHg:
 #   CFL 583, largest spring strain 0.83); at 1.2e-5 the same start closes and seals
 #   (convergence/README.md, "The hypertensive time step").
+#   double_rate runs at half the coarse dt too: at 2.4e-5 it blew up at step 665 (t = 0.016 s,
+#   the closing jet from rest: CFL 9.9e5, largest spring strain 0.70; the doubled exponential
+#   rates make the leaflets far stiffer above the design strain).
 #   Variants run two beats (the second beat's peak flow and closure are what their figures
 #   show); the standard valve three beats at each load; the fine grid 0.8 s (first systole
 #   and closure), extended with --t-end as sessions allow (the paper runs four beats).
@@ -60,7 +63,7 @@ high_strain   48  192 2.4e-5 1.6 normal       high_strain standard          0.01
 normal_fused  48  192 2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.02  1.3  fused
 linear        48  192 2.4e-5 1.6 normal       linear      standard          0.01 0.1  0.02  1.3  fused
 half_rate     48  192 2.4e-5 1.6 normal       half_rate   standard          0.01 0.1  0.02  1.3  fused
-double_rate   48  192 2.4e-5 1.6 normal       double_rate standard          0.01 0.1  0.02  1.3  fused
+double_rate   48  192 1.2e-5 1.6 normal       double_rate standard          0.01 0.1  0.02  2.6  fused
 minus2mm_free_edge 48 192 2.4e-5 1.6 normal   standard    minus2mm_free_edge 0.01 0.1 0.02  1.3  fused
 plus2mm_free_edge  48 192 2.4e-5 1.6 normal   standard    plus2mm_free_edge  0.01 0.1 0.02  1.3  fused
 minus2mm_height    48 192 2.4e-5 1.6 normal   standard    minus2mm_height    0.01 0.1 0.02  1.3  fused
@@ -100,7 +103,8 @@ if [ "$status" = 1 ]; then # one line a case: the run folder (progress, speed) a
     else
       run=$(awk -v r="$r" -v e="$te" 'BEGIN { printf "t = %.4f s (%.0f%%)", r, 100 * r / e }')
       if pgrep -f "fsi.* --out $c( |\$)" >/dev/null 2>&1; then
-        run="$run running, $(tail -n 1 "$d/$c.log" 2>/dev/null | sed -n 's/.*CFL [^ ]* *\([0-9.]* steps\/s\).*/\1/p')"
+        speed=$(tail -n 1 "$d/$c.log" 2>/dev/null | sed -n 's/.*CFL [^ ]* *\([0-9.]* steps\/s\).*/\1/p')
+        run="$run running${speed:+, $speed}"
       elif [ -f "$d/${c}_checkpoint.h5" ] && awk -v r="$r" -v e="$te" -v dt="$dt" 'BEGIN { exit !(r + 0.5 * dt < e) }'; then
         run="$run stopped, resumable"
       fi
