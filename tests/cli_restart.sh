@@ -5,6 +5,8 @@
 #     checkpoint's fields, positions and state (h5diff, exact) and the snapshot;
 #     both runs plan with one FFTW wisdom file (--fftw-wisdom), as FFTW_MEASURE
 #     may otherwise pick other plans in another process and change the last bits;
+#   - the frames files of the two segments, read as one series (ibvalve frames A B), are
+#     the uninterrupted run's frames; files out of order or of another grid are refused;
 #   - a run folder moved elsewhere restarts from the trace beside its checkpoint;
 #   - SIGTERM: the run finishes its step, writes the checkpoint, exits 75; the
 #     restart continues to the same bits;
@@ -59,6 +61,24 @@ grep -q "== segment 2 ==" "$tmp/B_run.txt" && grep -q "from:      $tmp/B_checkpo
   grep -q "^version:   ibvalve " "$tmp/B_run.txt" && grep -q "hash [0-9a-f]\{16\}, 5389 markers" "$tmp/B_run.txt" &&
   grep -q "steps per second" "$tmp/B_run.txt" && echo "ok:   B_run.txt records both segments" ||
   fail "B_run.txt: $(cat "$tmp/B_run.txt")"
+# frames across a restart: the segments' two frames files read as one series are the
+# uninterrupted run's frames (list, orifice areas, slice data), the restart's first frame
+# standing for the last of the first file; the files in the wrong order are refused
+fr="--frame-interval 2e-4"
+$ib $run $fr --t-end 2e-3 --out "$tmp/FA" && $ib $run $fr --t-end 1e-3 --out "$tmp/FB" &&
+  "$ib" fsi --restart "$tmp/FB_checkpoint.h5" --t-end 2e-3 -q $fr || fail "frames runs"
+fb="$tmp/FB_frames.h5 $tmp/FB_r000050_frames.h5"
+"$ib" frames "$tmp/FA_frames.h5" --list > "$tmp/fa.txt" && "$ib" frames $fb --list > "$tmp/fb.txt" &&
+  [ "$(grep -vc '^#' "$tmp/fb.txt")" -eq 11 ] && cmp -s "$tmp/fa.txt" "$tmp/fb.txt" &&
+  "$ib" frames "$tmp/FA_frames.h5" --orifice > "$tmp/oa.txt" && "$ib" frames $fb --orifice > "$tmp/ob.txt" &&
+  cmp -s "$tmp/oa.txt" "$tmp/ob.txt" &&
+  "$ib" frames "$tmp/FA_frames.h5" --frames 0,4,5,6,10 --out "$tmp/sa" > /dev/null &&
+  "$ib" frames $fb --frames 0,4,5,6,10 --out "$tmp/sb" > /dev/null && diff -r "$tmp/sa" "$tmp/sb" > /dev/null &&
+  echo "ok:   frames of two segments read as one series = the uninterrupted run's" ||
+  fail "frames across a restart: $(diff "$tmp/fa.txt" "$tmp/fb.txt")"
+expect 2 "give the files in the order of the run" frames "$tmp/FB_r000050_frames.h5" "$tmp/FB_frames.h5" --list
+$ib fsi --structure "$tmp/v48.h5" --nx 12 --dt 2e-5 -q $fr --t-end 4e-4 --out "$tmp/FC" || fail "12^2 x 24 frames run"
+expect 2 "not segments of one run" frames "$tmp/FB_frames.h5" "$tmp/FC_frames.h5" --list
 # a moved run folder: the trace beside the checkpoint is continued (the old prefix is gone)
 $ib $run --t-end 1e-3 --out "$tmp/M" || fail "run to move"
 mkdir -p "$tmp/moved" && mv "$tmp"/M_* "$tmp/moved/"

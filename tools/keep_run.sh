@@ -73,21 +73,19 @@ if [ -n "$frames" ]; then
   done
   { printf 'frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tseries\n'
     sort -t "$(printf '\t')" -k2,2n -s "$tmp/orifice.tsv" | awk -F'\t' '!seen[$2]++'; } > "$dest/${prefix}_orifice.tsv"
-  # slices: the series with the most frames in the beat
-  best= bestn=0
-  for f in $frames; do
-    k=$("$ib" frames "$f" --list | awk -v a="$beat" -v c="$cycle" '!/^#/ && $3 >= a * c - 1e-9 && $3 < (a + 1) * c - 1e-9' | wc -l)
-    [ "$k" -gt "$bestn" ] && best=$f bestn=$k
-  done
-  if [ -n "$best" ]; then
-    "$ib" frames "$best" --beat "$beat" --cycle "$cycle" --out "$tmp/slices" > "$tmp/frames.txt" 2>&1 ||
-      { echo "keep_run: ibvalve frames failed on $best"; cat "$tmp/frames.txt"; exit 1; } >&2
+  # slices: the beat's frames of all the series read as one (a beat that a restart splits is
+  # whole only so; ibvalve frames --help)
+  bestn=$("$ib" frames $frames --list | awk -v a="$beat" -v c="$cycle" '!/^#/ && $3 >= a * c - 1e-9 && $3 < (a + 1) * c - 1e-9' | wc -l)
+  if [ "$bestn" -gt 0 ]; then
+    "$ib" frames $frames --beat "$beat" --cycle "$cycle" --out "$tmp/slices" > "$tmp/frames.txt" 2>&1 ||
+      { echo "keep_run: ibvalve frames failed on$frames"; cat "$tmp/frames.txt"; exit 1; } >&2
     for p in "$tmp"/slices/*.dat; do
       awk 'NF == 3 { printf "%.4f %.4f %.4g\n", $1, $2, $3; next } NF == 2 { printf "%.5f %.5f\n", $1, $2; next } { print }' \
         "$p" > "$dest/slices/$(basename "$p")"
     done
     cp "$tmp/slices/frames.tsv" "$tmp/slices/slices.gp" "$dest/slices/"
-    printf 'slices: beat %d of %s (%d frames in the beat)\n' "$beat" "$(basename "$best")" "$bestn" > "$tmp/slices_note"
+    names=$(for f in $frames; do basename "$f"; done | tr '\n' ' ')
+    printf 'slices: beat %d of %s(%d frames in the beat)\n' "$beat" "$names" "$bestn" > "$tmp/slices_note"
   fi
 fi
 [ -f "$tmp/slices_note" ] || { rmdir "$dest/slices" 2>/dev/null; echo "slices: none (no readable frames file)" > "$tmp/slices_note"; }

@@ -25,7 +25,7 @@
 
 static void usage_frames(FILE *out) {
   fprintf(out,
-          "usage: ibvalve frames PREFIX_frames.h5 --out DIR [options]\n"
+          "usage: ibvalve frames PREFIX_frames.h5 [PREFIX_rSTEP_frames.h5 ...] --out DIR [options]\n"
           "\n"
           "Write the slice views of a run's frames (ibvalve fsi --frame-interval) as plain data\n"
           "for gnuplot (figures/fsi-slices.gp): z-velocity on x = 0 and on z = 0 with the leaflets'\n"
@@ -38,6 +38,11 @@ static void usage_frames(FILE *out) {
           "with t_open / t_close the first / last frame of the run of Q > 5%% of the peak around\n"
           "t_peak, t0 the beat's start; each time takes the nearest frame. If Q never opens the\n"
           "valve, eight evenly spaced frames are used (and said so).\n"
+          "\n"
+          "A run resumed from checkpoints writes one frames file per segment (ibvalve fsi\n"
+          "--restart: PREFIX_rSTEP_frames.h5). Give them all, in the order of the run: they are\n"
+          "read as one series, numbered from 0, a file's frames from the time the next one\n"
+          "starts left out (the segment after a restart holds them).\n"
           "\n"
           "  --out DIR      folder for the data (created)\n"
           "  --beat K       beat K: [K T, (K+1) T) (default 0)\n"
@@ -61,7 +66,31 @@ typedef struct frame_info {
   double t, Q;
   long step;
   int field;
+  int src;   /* which of the frames files */
+  long name; /* its group /frames/NNNNNN there */
 } frame_info;
+
+/* The frames of a run, one file or one per segment (see usage), read as one series. */
+enum { MAX_FILES = 64 };
+typedef struct frame_series {
+  int nfiles;
+  const char *path[MAX_FILES];
+  hid_t file[MAX_FILES], fg[MAX_FILES];
+} frame_series;
+
+/* Frame i's group (H5Gclose it), or < 0. */
+static hid_t frame_group(const frame_series *fs, const frame_info *fi, long i) {
+  char name[32];
+  snprintf(name, sizeof name, "%06ld", fi[i].name);
+  return H5Gopen2(fs->fg[fi[i].src], name, H5P_DEFAULT);
+}
+
+static void series_close(frame_series *fs) {
+  for (int f = 0; f < fs->nfiles; f++) {
+    if (fs->fg[f] >= 0) H5Gclose(fs->fg[f]);
+    if (fs->file[f] >= 0) H5Fclose(fs->file[f]);
+  }
+}
 
 static double attr_d(hid_t g, const char *name) {
   double v = NAN;
@@ -149,7 +178,9 @@ static int read_int_attr(hid_t file, const char *obj, const char *name, int *v) 
 
 /* --orifice: the orifice area (orifice.h) of the middle layer of every frame, or (cycle > 0)
  * of the frame of largest Q in each beat [b cycle, (b + 1) cycle). */
-static int print_orifice(hid_t file, hid_t fg, const char *path, const frame_info *fi, long n, double cycle, int lay) {
+static int print_orifice(const frame_series *fs, const frame_info *fi, long n, double cycle, int lay) {
+  hid_t file = fs->file[0];
+  const char *path = fs->path[0];
   int N = 0, K = 0;
   hsize_t d[2];
   int *layer = NULL;
@@ -183,17 +214,16 @@ static int print_orifice(hid_t file, hid_t fg, const char *path, const frame_inf
   int status = 0;
   for (long w = 0; w < m && !status; w++) {
     long i = which[w];
-    char name[32];
-    snprintf(name, sizeof name, "%06ld", i);
-    hid_t g = H5Gopen2(fg, name, H5P_DEFAULT);
+    hid_t g = frame_group(fs, fi, i);
     double *X = g >= 0 ? read_d(g, "leaflet/X", 2, d) : NULL;
     double Ao = 0, Aa = 0;
     ibv_err err;
     if (!X || d[0] != nv) {
-      fprintf(stderr, "ibvalve frames: %s: frame %s has no leaflet positions of %zu vertices\n", path, name, nv);
+      fprintf(stderr, "ibvalve frames: %s: frame %06ld has no leaflet positions of %zu vertices\n",
+              fs->path[fi[i].src], fi[i].name, nv);
       status = 2;
     } else if (ibv_orifice_area(X + 3 * first, N, K, &Ao, &Aa, &err)) {
-      fprintf(stderr, "ibvalve frames: %s: frame %s: %s\n", path, name, err.msg);
+      fprintf(stderr, "ibvalve frames: %s: frame %06ld: %s\n", fs->path[fi[i].src], fi[i].name, err.msg);
       status = 2;
     } else {
       if (cycle > 0) printf("%ld\t", (long)floor(fi[i].t / cycle + 1e-9));
@@ -206,8 +236,89 @@ static int print_orifice(hid_t file, hid_t fg, const char *path, const frame_inf
   return status;
 }
 
+/* Opens the files of fs (paths set) and reads every frame's time, step and Q into *fi_out,
+ * the segments joined (see usage); 0, or 2 after saying why. */
+static int series_open(frame_series *fs, frame_info **fi_out, long *n_out) {
+  long n = 0, cap = 0;
+  frame_info *fi = NULL;
+  int nc0[3] = {0, 0, 0};
+  for (int f = 0; f < fs->nfiles; f++) fs->file[f] = fs->fg[f] = -1;
+  for (int f = 0; f < fs->nfiles; f++) {
+    const char *path = fs->path[f];
+    hid_t file = fs->file[f] = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t fg = fs->fg[f] = file >= 0 ? H5Gopen2(file, "frames", H5P_DEFAULT) : -1;
+    hsize_t nf = 0;
+    if (fg >= 0) H5Gget_num_objs(fg, &nf);
+    if (fg < 0 || nf == 0) {
+      fprintf(stderr,
+              "ibvalve frames: %s: expected a frames file with /frames/000000 ... (ibvalve fsi "
+              "--frame-interval)\n",
+              path);
+      free(fi);
+      return 2;
+    }
+    int nc[3] = {0, 0, 0};
+    hid_t at = H5Aopen(file, "n_cells", H5P_DEFAULT);
+    if (at >= 0) H5Aread(at, H5T_NATIVE_INT, nc), H5Aclose(at);
+    if (f == 0) memcpy(nc0, nc, sizeof nc);
+    if (memcmp(nc, nc0, sizeof nc)) {
+      fprintf(stderr, "ibvalve frames: %s: %dx%dx%d cells, %s has %dx%dx%d: not segments of one run\n", path, nc[0],
+              nc[1], nc[2], fs->path[0], nc0[0], nc0[1], nc0[2]);
+      free(fi);
+      return 2;
+    }
+    long first = n;
+    for (long i = 0; i < (long)nf; i++) {
+      char name[32];
+      snprintf(name, sizeof name, "%06ld", i);
+      hid_t g = H5Gopen2(fg, name, H5P_DEFAULT);
+      if (g < 0) {
+        fprintf(stderr, "ibvalve frames: %s: frame %s missing\n", path, name);
+        free(fi);
+        return 2;
+      }
+      if (n == cap) {
+        cap = cap ? 2 * cap : 256;
+        frame_info *more = realloc(fi, (size_t)cap * sizeof *fi);
+        if (!more) {
+          H5Gclose(g);
+          free(fi);
+          fprintf(stderr, "ibvalve frames: out of memory\n");
+          return 1;
+        }
+        fi = more;
+      }
+      frame_info *x = fi + n++;
+      x->t = attr_d(g, "t_s");
+      x->Q = attr_d(g, "Q_ml_s");
+      x->step = (long)attr_d(g, "step");
+      x->field = H5Lexists(g, "field", H5P_DEFAULT) > 0;
+      x->src = f;
+      x->name = i;
+      H5Gclose(g);
+    }
+    if (f > 0) { /* this segment takes over from its first frame on */
+      double t_start = fi[first].t;
+      long keep = first;
+      while (keep > 0 && fi[keep - 1].t >= t_start - 1e-9) keep--;
+      if (keep == 0 && first > 0) {
+        fprintf(stderr, "ibvalve frames: %s starts at t = %.6f s, before every frame of %s: give the files in the "
+                        "order of the run\n", path, t_start, fs->path[0]);
+        free(fi);
+        return 2;
+      }
+      memmove(fi + keep, fi + first, (size_t)(n - first) * sizeof *fi);
+      n -= first - keep;
+    }
+  }
+  *fi_out = fi;
+  *n_out = n;
+  return 0;
+}
+
 int cmd_frames(int argc, char **argv) {
-  const char *path = NULL, *dir = NULL, *list_frames = NULL;
+  const char *dir = NULL, *list_frames = NULL;
+  frame_series fs = {.nfiles = 0};
   double cycle = 0.8;
   int beat = 0, all = 0, list = 0, orifice = 0, peaks = 0, olayer = 1;
   for (int i = 1; i < argc; i++) {
@@ -253,10 +364,10 @@ int cmd_frames(int argc, char **argv) {
     else if (a[0] == '-') {
       fprintf(stderr, "ibvalve frames: command line: unknown option '%s' (see ibvalve frames --help)\n", a);
       return 2;
-    } else if (!path)
-      path = a;
+    } else if (fs.nfiles < MAX_FILES)
+      fs.path[fs.nfiles++] = a;
     else {
-      fprintf(stderr, "ibvalve frames: command line: more than one frames file ('%s', '%s')\n", path, a);
+      fprintf(stderr, "ibvalve frames: command line: more than %d frames files\n", MAX_FILES);
       return 2;
     }
   }
@@ -265,50 +376,29 @@ int cmd_frames(int argc, char **argv) {
     return 2;
   }
   if (orifice) dir = NULL, list = 0;
-  if (!path || (!dir && !list && !orifice)) {
+  if (!fs.nfiles || (!dir && !list && !orifice)) {
     fprintf(stderr, "ibvalve frames: command line: expected PREFIX_frames.h5 and --out DIR (see --help)\n");
     return 2;
   }
   ibv_h5_quiet qt;
   ibv_h5_quiet_begin(&qt);
-  hid_t file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  hid_t fg = file >= 0 ? H5Gopen2(file, "frames", H5P_DEFAULT) : -1;
-  hsize_t nf = 0;
-  if (fg >= 0) H5Gget_num_objs(fg, &nf);
-  if (fg < 0 || nf == 0) {
-    fprintf(stderr,
-            "ibvalve frames: %s: expected a frames file with /frames/000000 ... (ibvalve fsi "
-            "--frame-interval)\n",
-            path);
-    if (fg >= 0) H5Gclose(fg);
-    if (file >= 0) H5Fclose(file);
+  frame_info *fi = NULL;
+  long n = 0;
+  int status = series_open(&fs, &fi, &n);
+  if (status) {
+    series_close(&fs);
     ibv_h5_quiet_end(&qt);
-    return 2;
+    return status;
   }
-  long n = (long)nf;
-  frame_info *fi = calloc((size_t)n, sizeof *fi);
-  int *pick = calloc((size_t)n + 8, sizeof *pick);
-  int status = 0, npick = 0;
-  for (long i = 0; i < n; i++) {
-    char name[32];
-    snprintf(name, sizeof name, "%06ld", i);
-    hid_t g = H5Gopen2(fg, name, H5P_DEFAULT);
-    if (g < 0) {
-      fprintf(stderr, "ibvalve frames: %s: frame %s missing\n", path, name);
-      status = 2;
-      break;
-    }
-    fi[i].t = attr_d(g, "t_s");
-    fi[i].Q = attr_d(g, "Q_ml_s");
-    fi[i].step = (long)attr_d(g, "step");
-    fi[i].field = H5Lexists(g, "field", H5P_DEFAULT) > 0;
-    H5Gclose(g);
-  }
+  const char *path = fs.path[0];
+  hid_t file = fs.file[0]; /* the mesh and the grid: the first segment's (checked alike above) */
+  int *pick = calloc((size_t)n + 8, sizeof *pick), npick = 0;
+  if (!pick) status = 1;
   if (!status && list) {
     printf("# frame step t_s Q_ml_s field\n");
     for (long i = 0; i < n; i++) printf("%ld %ld %.6f %.4f %d\n", i, fi[i].step, fi[i].t, fi[i].Q, fi[i].field);
   }
-  if (!status && orifice) status = print_orifice(file, fg, path, fi, n, peaks ? cycle : 0, olayer);
+  if (!status && orifice) status = print_orifice(&fs, fi, n, peaks ? cycle : 0, olayer);
   static const char *labels[8] = {"closed",    "unloading",    "opening", "just open",
                                   "peak flow", "decelerating", "closing", "just closed"};
   int named = 0;
@@ -385,14 +475,12 @@ int cmd_frames(int argc, char **argv) {
       fprintf(tsv, "panel\tlabel\tframe\tstep\tt_s\tQ_ml_s\n");
     double wmax = 0;
     for (int p = 0; p < npick && !status; p++) {
-      char name[64];
-      snprintf(name, sizeof name, "%06d", pick[p]);
-      hid_t g = H5Gopen2(fg, name, H5P_DEFAULT);
+      hid_t g = frame_group(&fs, fi, pick[p]);
       double *sx = g >= 0 ? read_d(g, "slice_x0/velocity", 3, d) : NULL;
       double *sz = g >= 0 ? read_d(g, "slice_z0/velocity", 3, d) : NULL;
       double *X = g >= 0 ? read_d(g, "leaflet/X", 2, d) : NULL;
       if (!sx || !sz) {
-        fprintf(stderr, "ibvalve frames: %s: frame %s has no slices\n", path, name);
+        fprintf(stderr, "ibvalve frames: %s: frame %06ld has no slices\n", fs.path[fi[pick[p]].src], fi[pick[p]].name);
         status = 2;
       }
       const char *names[5] = {"side", "top", "side_cut", "top_cut", "top_edge"};
@@ -462,8 +550,7 @@ int cmd_frames(int argc, char **argv) {
   }
   free(fi);
   free(pick);
-  H5Gclose(fg);
-  H5Fclose(file);
+  series_close(&fs);
   ibv_h5_quiet_end(&qt);
   return status;
 }

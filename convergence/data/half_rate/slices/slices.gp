@@ -1,9 +1,9 @@
-label_0 = "closed"; time_0 = 0.300240; q_0 = 0.139
-label_1 = "unloading"; time_1 = 0.500400; q_1 = 0.691
-label_2 = "opening"; time_2 = 0.560448; q_2 = 19.205
-label_3 = "just open"; time_3 = 0.600480; q_3 = 250.079
-label_4 = "peak flow"; time_4 = 0.640512; q_4 = 302.959
-label_5 = "decelerating"; time_5 = 0.700560; q_5 = 295.342
-label_6 = "closing"; time_6 = 0.770616; q_6 = -87.915
-label_7 = "just closed"; time_7 = 0.790632; q_7 = 76.552
-panels = 8; wmax = 292.172; half_width = 2.25; z_lo = -4; z_hi = 5
+label_0 = "closed"; time_0 = 1.080864; q_0 = 0.152
+label_1 = "unloading"; time_1 = 1.291032; q_1 = 0.448
+label_2 = "opening"; time_2 = 1.361088; q_2 = 39.084
+label_3 = "just open"; time_3 = 1.391112; q_3 = 317.472
+label_4 = "peak flow"; time_4 = 1.421136; q_4 = 398.104
+label_5 = "decelerating"; time_5 = 1.491192; q_5 = 375.372
+label_6 = "closing"; time_6 = 1.571256; q_6 = -27.167
+label_7 = "just closed"; time_7 = 1.591272; q_7 = 59.323
+panels = 8; wmax = 247.902; half_width = 2.25; z_lo = -4; z_hi = 5

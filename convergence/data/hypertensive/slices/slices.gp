@@ -1,4 +1,4 @@
-label_0 = "closed"; time_0 = 1.899240; q_0 = 0.059
+label_0 = "closed"; time_0 = 1.879248; q_0 = 0.065
 label_1 = "unloading"; time_1 = 2.089164; q_1 = 0.197
 label_2 = "opening"; time_2 = 2.159136; q_2 = 34.831
 label_3 = "just open"; time_3 = 2.189124; q_3 = 405.177

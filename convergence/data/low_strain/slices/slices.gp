@@ -1,4 +1,4 @@
-label_0 = "closed"; time_0 = 1.100880; q_0 = -0.044
+label_0 = "closed"; time_0 = 1.080864; q_0 = -0.078
 label_1 = "unloading"; time_1 = 1.291032; q_1 = 0.131
 label_2 = "opening"; time_2 = 1.361088; q_2 = 34.886
 label_3 = "just open"; time_3 = 1.391112; q_3 = 313.954
