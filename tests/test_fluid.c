@@ -6,6 +6,8 @@
  *  - the disk meter integrates w = 1 to the disk's area (exact-area weights);
  *  - a run allocates only what its scene uses (Stokes flow: no convection arrays);
  *  - the fields after three steps do not depend on the thread count, bit for bit;
+ *  - nor on the convection rows' instruction set (AVX2 against SSE2, both schemes, walls and
+ *    periodic axes, a random start), bit for bit;
  *  - bad input is refused.
  * (The FSI box's clamp and straightener, a state force, are tested in test_boxforce.c.) */
 #include <math.h>
@@ -178,6 +180,43 @@ START_TEST(test_thread_count_independent) {
 }
 END_TEST
 
+START_TEST(test_simd_same) {
+  const int n[3] = {12, 10, 16};
+  const int pers[2][3] = {{0, 0, 1}, {1, 0, 0}};
+  const int convs[2] = {IBV_CONV_UPWIND3, IBV_CONV_CENTRED};
+  ibv_err err;
+  for (int q = 0; q < 2; q++)
+    for (int v = 0; v < 2; v++) {
+      double *res[2][4];
+      for (int a = 0; a < 2; a++) {
+        ibv_fluid *fl = make(n, pers[q], convs[v]);
+        ck_assert_int_eq(ibv_fluid_simd(fl), ibv_fluid_has_avx2()); /* the default: AVX2 where there is */
+        ck_assert_int_eq(ibv_fluid_set_simd(fl, a), a && ibv_fluid_has_avx2());
+        randomise(fl, 11u + (unsigned)(2 * q + v));
+        ck_assert_msg(ibv_fluid_project(fl, &err) == IBV_OK, "%s", err.msg);
+        ibv_fluid_forcing f = {{0, 0, 5.0}, {NULL, NULL, NULL}};
+        for (int s = 0; s < 3; s++) ck_assert_msg(ibv_fluid_step(fl, 2e-3, &f, &err) == IBV_OK, "%s", err.msg);
+        const ibv_grid *g = ibv_fluid_grid(fl);
+        for (int c = 0; c < 4; c++) {
+          size_t np = ibv_grid_size(g, c);
+          const double *src = c < 3 ? ibv_fluid_velocity(fl, c) : ibv_fluid_pressure(fl);
+          res[a][c] = malloc(np * sizeof(double));
+          memcpy(res[a][c], src, np * sizeof(double));
+        }
+        if (a == 1) {
+          for (int c = 0; c < 4; c++) {
+            ck_assert_msg(memcmp(res[0][c], res[1][c], ibv_grid_size(g, c) * sizeof(double)) == 0,
+                          "field %d (periodic set %d, scheme %d): SSE2 and AVX2 rows differ", c, q, v);
+            free(res[0][c]);
+            free(res[1][c]);
+          }
+        }
+        ibv_fluid_free(fl);
+      }
+    }
+}
+END_TEST
+
 START_TEST(test_bad_input) {
   ibv_grid g;
   ibv_err err;
@@ -209,6 +248,7 @@ static Suite *fluid_suite(void) {
   tcase_add_test(tc, test_meter_area);
   tcase_add_test(tc, test_allocates_only_what_is_used);
   tcase_add_test(tc, test_thread_count_independent);
+  tcase_add_test(tc, test_simd_same);
   tcase_add_test(tc, test_bad_input);
   suite_add_tcase(s, tc);
   return s;

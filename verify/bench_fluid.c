@@ -12,6 +12,8 @@
  * pressure), as FFTW's own threaded 3-D plans take them (ibv_fastsolve_opts.reference; the
  * solver itself uses plane and column plans, fastsolve.c); the ratio is step / FFT-only
  * (target <= 1.3).
+ * The convection term with its rows in AVX2 (the default where the CPU has it) against SSE2,
+ * alternating blocks of the same run (fluid.h's ibv_fluid_set_simd: the same bits).
  * Memory: the fluid's arrays (ibv_fluid_bytes) and the process's peak resident set
  * (target <= 1 GiB at 96 x 96 x 192). */
 #include <math.h>
@@ -62,6 +64,21 @@ static int bench(int N, int steps, int threads) {
       if (box_step(fl, &box, dt, &f, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
     t_step = fmin(t_step, (vh_now() - t0) / steps);
   }
+  /* the convection rows in AVX2 against SSE2 (bitwise the same fields, test_fluid.c): the
+   * convection time of the same run, blocks of `steps` steps alternating, the best of 3 each */
+  double t_conv[2] = {1e300, 1e300};
+  const int have_avx2 = ibv_fluid_has_avx2();
+  for (int rep = 0; rep < 6 && have_avx2; rep++) {
+    int a = rep % 2;
+    ibv_fluid_set_simd(fl, a);
+    ibv_fluid_reset_times(fl);
+    for (int s = 0; s < steps; s++)
+      if (box_step(fl, &box, dt, &f, &err)) return fprintf(stderr, "%s\n", err.msg), 1;
+    ibv_fluid_times tm;
+    ibv_fluid_get_times(fl, &tm);
+    t_conv[a] = fmin(t_conv[a], tm.convection / steps);
+  }
+  ibv_fluid_set_simd(fl, 1);
   /* the FFT-only lower bound, on solvers planned the same way (wisdom is in memory now) */
   ibv_fastsolve_opts o;
   ibv_fastsolve_opts_default(&o);
@@ -86,6 +103,11 @@ static int bench(int N, int steps, int threads) {
       N, N, 2 * N, threads, t_plan, 1e3 * t_step, 1e3 * t_fft, box.flux);
   snprintf(name, sizeof name, "fluid step %dx%dx%d %dT (ref: 8 FFTs)", N, N, 2 * N, threads);
   vh_bench(name, 1e3 * t_step, "ms", 1e3 * t_fft);
+  if (have_avx2) {
+    printf("  convection %.2f ms a step with the AVX2 rows, %.2f ms with SSE2's\n", 1e3 * t_conv[1], 1e3 * t_conv[0]);
+    snprintf(name, sizeof name, "fluid convection %dx%dx%d %dT, AVX2 rows (ref: SSE2 rows)", N, N, 2 * N, threads);
+    vh_bench(name, 1e3 * t_conv[1], "ms", 1e3 * t_conv[0]);
+  }
   snprintf(name, sizeof name, "fluid arrays %dx%dx%d", N, N, 2 * N);
   vh_bench(name, ibv_fluid_bytes(fl) / 1048576.0, "MiB", 1024);
   ibv_fluid_free(fl);

@@ -50,6 +50,7 @@ struct ibv_fluid {
   int nthreads;   /* OpenMP threads of the loops: params.threads, 1 on grids below
                          * IBV_FLUID_OMP_MIN_POINTS cells (fastsolve.h) */
   int maxthreads; /* nthreads at creation: the most ibv_fluid_set_threads allows */
+  int avx2;       /* the convection rows in AVX2 (ibv_fluid_set_simd; default: where the CPU has it) */
   double t;       /* s */
   size_t bytes;
   ibv_fluid_times times; /* phase clocks (ibv_fluid_get_times) */
@@ -152,6 +153,7 @@ int ibv_fluid_create(ibv_fluid **out, const ibv_grid *g, const ibv_fluid_params 
     ibv_fluid_free(fl);
     return ibv_fail(err, IBV_ENOMEM, "fluid: out of memory for a %dx%dx%d grid", g->n[0], g->n[1], g->n[2]);
   }
+  fl->avx2 = ibv_fluid_has_avx2();
   fl->nthreads = fl->maxthreads = (p->threads > 0 && fl->size[3] >= IBV_FLUID_OMP_MIN_POINTS) ? p->threads : 1;
   ibv_fastsolve_opts fo;
   ibv_fastsolve_opts_default(&fo);
@@ -390,8 +392,8 @@ static inline double advect_centred(const double *q, ptrdiff_t id, ptrdiff_t s, 
 /* One row of N_c: n points from padded index id of q (component c), its own advection along
  * the strides s0 (axis c), s1, s2 (the two other axes); the transverse velocities are the
  * four-face averages of q1 from e1 (offsets d1c, d1a) and of q2 from e2. */
-#define CONVECTION_ROW(name, advect)                                                                                \
-  static void name(int n, const double *q, ptrdiff_t id, ptrdiff_t s0, ptrdiff_t s1, ptrdiff_t s2, const double *q1, \
+#define CONVECTION_ROW(name, advect, attr)                                                                          \
+  attr static void name(int n, const double *q, ptrdiff_t id, ptrdiff_t s0, ptrdiff_t s1, ptrdiff_t s2, const double *q1, \
                    ptrdiff_t e1, ptrdiff_t d1c, ptrdiff_t d1a, const double *q2, ptrdiff_t e2, ptrdiff_t d2c,        \
                    ptrdiff_t d2a, double ih, double *out) {                                                          \
     _Pragma("omp simd") for (int i = 0; i < n; i++) {                                                                \
@@ -402,8 +404,36 @@ static inline double advect_centred(const double *q, ptrdiff_t id, ptrdiff_t s, 
       out[i] = ih * (advect(q, a, s0, Uc) + advect(q, a, s1, U1) + advect(q, a, s2, U2));                            \
     }                                                                                                                \
   }
-CONVECTION_ROW(convection_row_upwind, advect_upwind)
-CONVECTION_ROW(convection_row_centred, advect_centred)
+CONVECTION_ROW(convection_row_upwind, advect_upwind, )
+CONVECTION_ROW(convection_row_centred, advect_centred, )
+/* The same rows compiled for AVX2 (four lanes instead of SSE2's two; GCC's target attribute,
+ * the rest of the library stays x86-64-v2), run where the CPU has it (ibv_fluid_set_simd).
+ * No fused multiply-add (ISO C mode contracts nothing), so every lane does the scalar
+ * operations in the scalar order: N is bitwise the SSE2 rows' (tests/test_fluid.c). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(IBV_NO_AVX2)
+#define FLUID_AVX2 1
+CONVECTION_ROW(convection_row_upwind_avx2, advect_upwind, __attribute__((target("avx2"))))
+CONVECTION_ROW(convection_row_centred_avx2, advect_centred, __attribute__((target("avx2"))))
+#else
+#define FLUID_AVX2 0
+#define convection_row_upwind_avx2  convection_row_upwind
+#define convection_row_centred_avx2 convection_row_centred
+#endif
+
+int ibv_fluid_has_avx2(void) {
+#if FLUID_AVX2
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+  return 0;
+#endif
+}
+
+int ibv_fluid_set_simd(ibv_fluid *fl, int avx2) {
+  fl->avx2 = avx2 && ibv_fluid_has_avx2();
+  return fl->avx2;
+}
+int ibv_fluid_simd(const ibv_fluid *fl) { return fl->avx2; }
 
 /* N_c = (u . grad) u_c for all c, from the padded copies of u. */
 static void convection_rows(ibv_fluid *fl, double *const N[3]);
@@ -425,6 +455,10 @@ static void convection_rows(ibv_fluid *fl, double *const N[3]) {
   const ibv_grid *g = &fl->g;
   const double ih = 1.0 / g->h;
   const int upwind = fl->par.convection == IBV_CONV_UPWIND3;
+  typedef void row_fn(int, const double *, ptrdiff_t, ptrdiff_t, ptrdiff_t, ptrdiff_t, const double *, ptrdiff_t,
+                      ptrdiff_t, ptrdiff_t, const double *, ptrdiff_t, ptrdiff_t, ptrdiff_t, double, double *);
+  row_fn *row = fl->avx2 ? (upwind ? convection_row_upwind_avx2 : convection_row_centred_avx2)
+                         : (upwind ? convection_row_upwind : convection_row_centred);
   ptrdiff_t sa[3][3]; /* strides of every component's padded array */
   for (int a = 0; a < 3; a++) {
     sa[a][0] = 1;
@@ -451,9 +485,7 @@ static void convection_rows(ibv_fluid *fl, double *const N[3]) {
         const ptrdiff_t b1 = 2 + (j + 2) * sa[a1][1] + (k + 2) * sa[a1][2];
         const ptrdiff_t b2 = 2 + (j + 2) * sa[a2][1] + (k + 2) * sa[a2][2];
         if (i0) Nrow[0] = Nrow[cnt[0] - 1] = 0;
-        (upwind ? convection_row_upwind : convection_row_centred)(i1 - i0, q, base + i0, sc[c], sc[a1], sc[a2], q1,
-                                                                  b1 + i0, d1c, d1a, q2, b2 + i0, d2c, d2a, ih,
-                                                                  Nrow + i0);
+        row(i1 - i0, q, base + i0, sc[c], sc[a1], sc[a2], q1, b1 + i0, d1c, d1a, q2, b2 + i0, d2c, d2a, ih, Nrow + i0);
       }
   }
 }

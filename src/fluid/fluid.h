@@ -136,6 +136,14 @@ typedef struct ibv_fluid_times {
 void ibv_fluid_get_times(const ibv_fluid *fl, ibv_fluid_times *t);
 void ibv_fluid_reset_times(ibv_fluid *fl);
 
+/* The convection rows' instruction set: AVX2 (four lanes) where the CPU has it, the default,
+ * else SSE2 (two). Both do the same IEEE operations in the same order in every lane, so the
+ * fields are the same bit for bit either way. set_simd(fl, 0) asks for SSE2, (fl, 1) for
+ * AVX2; it returns what is used (0 where the CPU or the compiler has no AVX2). */
+int ibv_fluid_has_avx2(void);
+int ibv_fluid_set_simd(ibv_fluid *fl, int avx2);
+int ibv_fluid_simd(const ibv_fluid *fl);
+
 /* Bytes held by the fluid's arrays (fields, work arrays, FFTW work arrays). */
 size_t ibv_fluid_bytes(const ibv_fluid *fl);
 
