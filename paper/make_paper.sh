@@ -127,10 +127,10 @@ fi
 if [ -n "$fsi_cases" ]; then
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
   {
-    printf '%s\n' '{\scriptsize\setlength\tabcolsep{2pt}\begin{longtable}{@{}llllrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\bar{\Delta P}$ mean $P_{lv} - P_{ao}$ while forward; $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution).}\label{tab:fsi-metrics}\\'
-    printf '%s\n' '\toprule case & N & grid & beat & $t_c$ (s) & $V_{rev}$ & $V_{close}$ & $V_{leak}$ (ml) & $Q_{peak}$ (ml/s) & $\bar{\Delta P}$ (mmHg) & net (ml) & $A_o$ (cm$^2$) & open & $A_{min}$\\ \midrule\endhead'
+    printf '%s\n' '{\scriptsize\setlength\tabcolsep{2pt}\begin{longtable}{@{}llllrrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\bar{\Delta P}$ mean $P_{lv} - P_{ao}$ while forward; $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution); slack the free edges' length over the straight path from commissure to the centre and back, less 1, in mid-diastole (0.1--0.5 s into the beat).}\label{tab:fsi-metrics}\\'
+    printf '%s\n' '\toprule case & N & grid & beat & $t_c$ (s) & $V_{rev}$ & $V_{close}$ & $V_{leak}$ (ml) & $Q_{peak}$ (ml/s) & $\bar{\Delta P}$ (mmHg) & net (ml) & $A_o$ (cm$^2$) & open & $A_{min}$ & slack\\ \midrule\endhead'
     tail -n +2 "$results/fsi_metrics.tsv" | awk -F'\t' '{ c = $1; gsub(/_/, "\\_", c); b = $5 ($6 == 1 ? " (partial)" : "")
-      printf "%s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s\\\\\n", c, $2, $3, b, $7, $8, $9, $10, $11, $12, $14, $16, $17, $18 }'
+      printf "%s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s\\\\\n", c, $2, $3, b, $7, $8, $9, $10, $11, $12, $14, $16, $17, $18, $19 }'
     printf '%s\n' '\bottomrule\end{longtable}}'
   } >> "$build/fsi_runs.tex"
 else

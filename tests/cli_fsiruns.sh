@@ -90,6 +90,13 @@ got=$(sh tools/fsi_metrics.sh "$m" x | awk -F'\t' '$1 == 1 { print $3, $4, $5, $
 [ "$got" = "1.4000 4.000 3.500 0.500 1.000 2.5000 0.6250 0.8000" ] && ok "fsi_metrics: beat 1 row" || fail "fsi_metrics beat 1: '$got'"
 got=$(sh tools/fsi_metrics.sh "$m" x | awk -F'\t' '$1 == 0 { print $11, $12 }')
 [ "$got" = "- -" ] && ok "fsi_metrics: no frames in beat 0 -> -" || fail "fsi_metrics beat 0: '$got'"
+got=$(sh tools/fsi_metrics.sh "$m" x | awk -F'\t' '$1 == 1 { print $15 }')
+[ "$got" = "-" ] && ok "fsi_metrics: an orifice table without slack -> -" || fail "fsi_metrics slack without column: '$got'"
+# slack_diastole: the mean over beat 1's frames in [0.9, 1.3] s ((0.10 + 0.20 + 0.30) / 3), not 1.5 s's
+cp "$m/x_beats.tsv" "$m/y_beats.tsv"; cp "$m/x_beats_detail.tsv" "$m/y_beats_detail.tsv"
+printf 'frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tfree_edge_cm\tslack_mean\tslack_max\n6\t1\t0.9\t100\t1.0\t4\t0.25\t3.3\t0.10\t0.2\n7\t2\t1.0\t305\t2.5\t4\t0.625\t3.3\t0.20\t0.2\n8\t3\t1.2\t200\t3.0\t4\t0.75\t3.3\t0.30\t0.4\n9\t4\t1.5\t-5\t0.8\t4\t0.2\t3.3\t9.0\t9.0\n' > "$m/y_orifice.tsv"
+got=$(sh tools/fsi_metrics.sh "$m" y | awk -F'\t' '$1 == 1 { print $12, $15 }')
+[ "$got" = "2.5000 0.2000" ] && ok "fsi_metrics: slack_diastole, the mid-diastole mean" || fail "fsi_metrics slack: '$got'"
 
 # convergence/coarse_fine.sh on two hand-made traces: P_ao(t) = 100 + 10 t and 1 mmHg above it,
 # Q(t) = 50 t on both, rows 2.5 ms apart over [0.0025, 0.05]: the common 10 ms marks are 0.01 ..

@@ -1,6 +1,7 @@
-/* test_orifice.c -- the geometric orifice area (orifice.h) on synthetic valves with known
- * answers: every polygon below has an exact area, so the checks are to rounding (a few ulps of
- * the area times the number of terms), not a tolerance fitted to the result. */
+/* test_orifice.c -- the geometric orifice area and the free-edge slack (orifice.h) on synthetic
+ * valves with known answers: every polygon below has an exact area and every free edge an exact
+ * length, so the checks are to rounding (a few ulps times the number of terms), not a tolerance
+ * fitted to the result. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -113,6 +114,67 @@ START_TEST(crossed_closure_negative) {
 }
 END_TEST
 
+/* Free edges in 3-D at the height z_e: leaflet l from commissure A (radius R, angle 120 l deg)
+ * to C (radius rho on the leaflet's mid-angle, z_e - sag) to the next commissure B, m = N/3
+ * columns a leaflet; with kink > 0 the first piece goes A -> D -> C instead, D the midpoint of
+ * A C raised by kink along z. Rows below: the annulus circle (any finite values do). */
+static double *star3(int N, int K, double R, double rho, double sag, double kink) {
+  double *X = calloc(3 * (size_t)N * (size_t)K, sizeof *X);
+  const int m = N / 3;
+  const double ze = 1.5;
+  for (int j = 0; j < N; j++) {
+    for (int k = 0; k + 1 < K; k++) {
+      double *p = X + 3 * ((size_t)k * N + j);
+      p[0] = R * cos(2 * IBV_PI * j / N), p[1] = R * sin(2 * IBV_PI * j / N), p[2] = 1.5 * k / (K - 1);
+    }
+    int l = j / m, i = j % m;
+    double c0 = 2 * IBV_PI * l / 3, mid = c0 + IBV_PI / 3, c1 = c0 + 2 * IBV_PI / 3;
+    double A[3] = {R * cos(c0), R * sin(c0), ze}, C[3] = {rho * cos(mid), rho * sin(mid), ze - sag};
+    double B[3] = {R * cos(c1), R * sin(c1), ze}, D[3];
+    for (int a = 0; a < 3; a++) D[a] = 0.5 * (A[a] + C[a]) + (a == 2 ? kink : 0);
+    double s = 2.0 * i / m, *p = X + 3 * ((size_t)(K - 1) * N + j);
+    for (int a = 0; a < 3; a++) {
+      if (s <= 1 && kink > 0)
+        p[a] = s <= 0.5 ? A[a] + 2 * s * (D[a] - A[a]) : D[a] + (2 * s - 1) * (C[a] - D[a]);
+      else if (s <= 1)
+        p[a] = A[a] + s * (C[a] - A[a]);
+      else
+        p[a] = C[a] + (s - 1) * (B[a] - C[a]);
+    }
+  }
+  return X;
+}
+
+START_TEST(free_edge_straight_and_kinked) {
+  const int N = 96, K = 4;
+  const double R = 1.25, rho = 0.1, sag = 0.8;
+  ibv_err e;
+  double L[3], s[3];
+  /* straight pieces to the centre: the length is the path, slack 0 */
+  double *X = star3(N, K, R, rho, sag, 0);
+  ck_assert_int_eq(ibv_free_edge_slack(X, N, K, L, s, &e), IBV_OK);
+  double half = sqrt(R * R + rho * rho - 2 * R * rho * cos(IBV_PI / 3) + sag * sag); /* |A C| = |C B| */
+  for (int l = 0; l < 3; l++) {
+    ck_assert_double_eq_tol(L[l], 2 * half, TOL);
+    ck_assert_double_eq_tol(s[l], 0, TOL);
+  }
+  free(X);
+  /* a kink of 0.5 cm on the first piece: L = |A D| + |D C| + |C B|, slack L / (2 half) - 1;
+   * A D = A C / 2 + kink z and D C = A C / 2 - kink z, where A C has the z part -sag */
+  const double kink = 0.5;
+  X = star3(N, K, R, rho, sag, kink);
+  ck_assert_int_eq(ibv_free_edge_slack(X, N, K, L, s, &e), IBV_OK);
+  double ad = sqrt(0.25 * half * half + kink * kink - kink * sag);
+  double dc = sqrt(0.25 * half * half + kink * kink + kink * sag), want = ad + dc + half;
+  for (int l = 0; l < 3; l++) {
+    ck_assert_double_eq_tol(L[l], want, TOL);
+    ck_assert_double_eq_tol(s[l], want / (2 * half) - 1, TOL);
+    ck_assert(s[l] > 0.05); /* the kink is not small: a check that can fail */
+  }
+  free(X);
+}
+END_TEST
+
 START_TEST(bad_input) {
   double X[3 * 6] = {0}, Ao, Aa;
   ibv_err e;
@@ -123,7 +185,17 @@ START_TEST(bad_input) {
   double *M = mesh(6, 2, 1, 0.5, 1, edge_star);
   M[4] = NAN;
   ck_assert_int_eq(ibv_orifice_area(M, 6, 2, &Ao, &Aa, &e), IBV_EINPUT);
+  double L[3], sl[3];
+  ck_assert_int_eq(ibv_free_edge_slack(M, 6, 2, L, sl, &e), IBV_OK); /* the NaN is on the annulus: not read */
+  M[3 * 6 + 1] = NAN;                                                /* now on the free edge */
+  ck_assert_int_eq(ibv_free_edge_slack(M, 6, 2, L, sl, &e), IBV_EINPUT);
   free(M);
+  double *S = star3(12, 3, 1.25, 0.1, 0.5, 0);
+  ck_assert_int_eq(ibv_free_edge_slack(S, 12, 3, L, sl, &e), IBV_OK);
+  ck_assert_int_eq(ibv_free_edge_slack(S, 10, 3, L, sl, &e), IBV_EINPUT); /* not a multiple of 3 */
+  ck_assert_int_eq(ibv_free_edge_slack(S, 12, 1, L, sl, &e), IBV_EINPUT);
+  ck_assert_int_eq(ibv_free_edge_slack(NULL, 12, 3, L, sl, &e), IBV_EINPUT);
+  free(S);
 }
 END_TEST
 
@@ -134,6 +206,7 @@ static Suite *orifice_suite(void) {
   tcase_add_test(tc, open_circle);
   tcase_add_test(tc, star_partly_open_and_closed);
   tcase_add_test(tc, crossed_closure_negative);
+  tcase_add_test(tc, free_edge_straight_and_kinked);
   tcase_add_test(tc, bad_input);
   suite_add_tcase(s, tc);
   return s;

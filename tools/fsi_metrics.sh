@@ -20,6 +20,11 @@
 #   orifice_min_cm2      the smallest orifice area of the beat's frames: the closed valve's
 #                        floor, the coaptation gap the IB method keeps (about a mesh width
 #                        between coapting leaflets), a measure of resolution, not of a leak
+#   slack_diastole       the free edges' slack (orifice.h: length over the straight path from
+#                        commissure to the centre and back, less 1), the mean of the three
+#                        leaflets averaged over the beat's frames from k T + 0.1 s to k T + 0.5 s
+#                        (the closed valve in mid-diastole, before the opening at ~0.56 s of the
+#                        beat); - where the orifice table has no slack column or no such frame
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 cycle=${CYCLE:-0.8}
@@ -37,7 +42,7 @@ if [ "${1:-}" = --all ]; then
   done
   exit 0
 fi
-[ $# -eq 2 ] || { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+[ $# -eq 2 ] || { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 d=$1 p=$2
 for f in "$d/${p}_beats.tsv" "$d/${p}_beats_detail.tsv"; do
   [ -r "$f" ] || { echo "fsi_metrics: cannot read $f (ibvalve analyze PREFIX_bc.dat)" >&2; exit 2; }
@@ -55,13 +60,18 @@ awk -F'\t' -v OFS='\t' -v cycle="$cycle" '
   FILENAME == ARGV[3] && FNR == 1 { for (i = 1; i <= NF; i++) co[$i] = i; next }
   FILENAME == ARGV[3] { t = $co["t_s"]; k = int(t / cycle + 1e-9); q = $co["Q_ml_s"]; a = $co["orifice_cm2"]
                         if (!(k in qf) || q > qf[k]) { qf[k] = q; tf[k] = t; af[k] = a; ff[k] = $co["open_fraction"] }
-                        if (!(k in amin) || a < amin[k]) amin[k] = a; next }
+                        if (!(k in amin) || a < amin[k]) amin[k] = a
+                        if (("slack_mean" in co) && t >= k * cycle + 0.1 && t <= k * cycle + 0.5) {
+                          ss[k] += $co["slack_mean"]; sn[k]++ }
+                        next }
   END {
     print "beat", "partial", "t_close_s", "reverse_ml", "closing_ml", "leakage_ml", "Q_peak_ml_s", "dP_fwd_mmHg",
-          "forward_ml", "net_ml", "t_peak_frame_s", "orifice_peak_cm2", "open_fraction_peak", "orifice_min_cm2"
+          "forward_ml", "net_ml", "t_peak_frame_s", "orifice_peak_cm2", "open_fraction_peak", "orifice_min_cm2",
+          "slack_diastole"
     for (i = 1; i <= n; i++) { k = nb[i]
       print k, pa[k], sprintf("%.4f", tc[k]), sprintf("%.3f", rv[k]), sprintf("%.3f", cl[k]), sprintf("%.3f", lk[k]),
             sprintf("%.1f", Qp[k]), sprintf("%.2f", dp[k]), sprintf("%.3f", fw[k]), sprintf("%.3f", nt[k]),
             (k in tf) ? sprintf("%.3f", tf[k]) : "-", (k in af) ? sprintf("%.4f", af[k]) : "-",
-            (k in ff) ? sprintf("%.4f", ff[k]) : "-", (k in amin) ? sprintf("%.4f", amin[k]) : "-" }
+            (k in ff) ? sprintf("%.4f", ff[k]) : "-", (k in amin) ? sprintf("%.4f", amin[k]) : "-",
+            (k in sn) ? sprintf("%.4f", ss[k] / sn[k]) : "-" }
   }' "$d/${p}_beats.tsv" "$d/${p}_beats_detail.tsv" "$o"

@@ -1,4 +1,4 @@
-/* orifice.c -- the geometric orifice area (definition in orifice.h). */
+/* orifice.c -- the geometric orifice area and the free-edge slack (definitions in orifice.h). */
 #include "cardio/orifice.h"
 
 #include <math.h>
@@ -27,5 +27,38 @@ int ibv_orifice_area(const double *X, int N, int K, double *orifice, double *ann
   if (!(fabs(a) > 0)) return ibv_fail(err, IBV_EINPUT, "orifice: the annulus (row 0) has zero projected area");
   *annulus = fabs(a);
   *orifice = a > 0 ? f : -f;
+  return IBV_OK;
+}
+
+static double dist3(const double *a, const double *b) {
+  double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
+  return sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+int ibv_free_edge_slack(const double *X, int N, int K, double length[3], double slack[3], ibv_err *err) {
+  if (!X || !length || !slack) return ibv_fail(err, IBV_EINPUT, "free edge: no positions or no output given");
+  if (N < 6 || N % 3 || K < 2)
+    return ibv_fail(err, IBV_EINPUT,
+                    "free edge: a leaflet mesh of %d columns and %d rows; expected N >= 6, a multiple of 3, K >= 2", N, K);
+  const double *edge = X + 3 * (size_t)N * (size_t)(K - 1); /* row K - 1 */
+  for (size_t i = 0; i < 3 * (size_t)N; i++)
+    if (!isfinite(edge[i]))
+      return ibv_fail(err, IBV_EINPUT, "free edge: coordinate %zu of free-edge vertex %zu is not finite", i % 3, i / 3);
+  const int m = N / 3;
+  for (int l = 0; l < 3; l++) {
+    const double *a = edge + 3 * (size_t)(l * m), *b = edge + 3 * (size_t)(((l + 1) * m) % N);
+    double L = 0, r2min = INFINITY;
+    int c = l * m + 1;
+    for (int j = l * m; j < (l + 1) * m; j++) {
+      const double *p = edge + 3 * (size_t)j, *q = edge + 3 * (size_t)((j + 1) % N);
+      L += dist3(p, q);
+      double r2 = q[0] * q[0] + q[1] * q[1];
+      if (j + 1 < (l + 1) * m && r2 < r2min) r2min = r2, c = j + 1; /* interior vertices only */
+    }
+    const double *pc = edge + 3 * (size_t)c, C = dist3(a, pc) + dist3(pc, b);
+    if (!(C > 0)) return ibv_fail(err, IBV_EINPUT, "free edge: leaflet %d's commissures and centre coincide", l);
+    length[l] = L;
+    slack[l] = L / C - 1;
+  }
   return IBV_OK;
 }

@@ -15,7 +15,17 @@
  * inside its own free edge. A closed valve's free edges run from the commissures to the centre
  * and back, so A_o -> 0; where coapting leaflets cross in projection, the crossed lobes have
  * winding number -1 and A_o may be slightly negative (it is reported as it is, not clipped).
- * The annulus area |sum over A| / 2 gives the open fraction A_o / A_annulus. */
+ * The annulus area |sum over A| / 2 gives the open fraction A_o / A_annulus.
+ *
+ * Free-edge slack (the closed valve's shape, in 3-D, not projected). Leaflet l's free edge
+ * runs over the columns j = l N/3 ... (l + 1) N/3 (the next commissure, mod N) of row K - 1;
+ * its length is L_l = sum |X_{j+1} - X_j| over those pieces. Let c be its vertex nearest the
+ * axis (smallest x^2 + y^2; the centre of a closed valve, where the three edges meet). The
+ * shortest path from commissure to commissure through c is the two straight pieces
+ * C_l = |X_{lN/3} - X_c| + |X_c - X_{(l+1)N/3}|, and the slack is
+ *     s_l = L_l / C_l - 1   (>= 0; 0 for a straight, taut edge to the centre).
+ * A free edge with more material than the straight path bows or folds: on a closed valve a
+ * large slack means edges that do not run straight to the centre (a hole there, or a buckle). */
 #ifndef IBV_ORIFICE_H
 #define IBV_ORIFICE_H
 #include <stddef.h>
@@ -30,4 +40,10 @@ double ibv_polygon_area(const double *xy, size_t n, size_t stride);
  * row-major as above), by the definition above, cm^2. IBV_EINPUT for N < 3, K < 2, NULL
  * pointers, a non-finite coordinate or an annulus of zero area. */
 int ibv_orifice_area(const double *X, int N, int K, double *orifice, double *annulus, ibv_err *err);
+
+/* The free edges' lengths L_l (cm) and slacks s_l of the three leaflets (definition above), of
+ * one layer's mesh X as for ibv_orifice_area. IBV_EINPUT for N not a multiple of 3 or < 6,
+ * K < 2, NULL pointers, a non-finite coordinate, or a leaflet whose straight path has zero
+ * length. */
+int ibv_free_edge_slack(const double *X, int N, int K, double length[3], double slack[3], ibv_err *err);
 #endif
