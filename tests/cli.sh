@@ -101,13 +101,15 @@ expect 2 "--frames -1, expected T >= 0" run "$tmp/run_ok.cfg" --frames -1
 expect 0 "4 frames in" run "$tmp/run_ok.cfg" --frames 0.001
 grep -q 'ok_frames.h5:/frames/000003/markers/X' "$tmp/ok.xdmf" && grep -q 'TopologyType="Polyline"' "$tmp/ok.xdmf" &&
   echo "ok:   ibvalve run --frames: XDMF of markers and springs" || { echo "FAIL: run --frames: XDMF"; fails=$((fails+1)); }
-# every shell script of the repository prints its usage (its opening comment) for --help and runs nothing
+# every shell script of the repository parses as a whole (sh -n: --help below reads only its start),
+# prints its usage (its opening comment) for --help and runs nothing
 for s in tools/*.sh paper/*.sh verify/*.sh tests/*.sh convergence/*.sh; do
+  sh -n "$s" 2> "$tmp/syntax.txt" || { echo "FAIL: $s does not parse: $(cat "$tmp/syntax.txt")"; fails=$((fails+1)); }
   out=$(sh "$s" --help 2>&1); st=$?
   name=$(basename "$s")
   case $out in "$name "*|"$name:"*) [ "$st" -eq 0 ] && continue ;; esac
   echo "FAIL: $s --help -> status $st: $(printf '%s' "$out" | head -n 2)"; fails=$((fails+1))
 done
-echo "ok:   --help of every shell script"
+echo "ok:   every shell script parses and has --help"
 [ "$fails" -eq 0 ] || { echo "cli: $fails failures"; exit 1; }
 echo "cli: all passed"
