@@ -30,11 +30,6 @@ int ibv_orifice_area(const double *X, int N, int K, double *orifice, double *ann
   return IBV_OK;
 }
 
-static double dist3(const double *a, const double *b) {
-  double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
-  return sqrt(dx * dx + dy * dy + dz * dz);
-}
-
 int ibv_free_edge_slack(const double *X, int N, int K, double length[3], double slack[3], ibv_err *err) {
   if (!X || !length || !slack) return ibv_fail(err, IBV_EINPUT, "free edge: no positions or no output given");
   if (N < 6 || N % 3 || K < 2)
@@ -51,11 +46,11 @@ int ibv_free_edge_slack(const double *X, int N, int K, double length[3], double 
     int c = l * m + 1;
     for (int j = l * m; j < (l + 1) * m; j++) {
       const double *p = edge + 3 * (size_t)j, *q = edge + 3 * (size_t)((j + 1) % N);
-      L += dist3(p, q);
+      L += ibv_dist3(p, q);
       double r2 = q[0] * q[0] + q[1] * q[1];
       if (j + 1 < (l + 1) * m && r2 < r2min) r2min = r2, c = j + 1; /* interior vertices only */
     }
-    const double *pc = edge + 3 * (size_t)c, C = dist3(a, pc) + dist3(pc, b);
+    const double *pc = edge + 3 * (size_t)c, C = ibv_dist3(a, pc) + ibv_dist3(pc, b);
     if (!(C > 0)) return ibv_fail(err, IBV_EINPUT, "free edge: leaflet %d's commissures and centre coincide", l);
     length[l] = L;
     slack[l] = L / C - 1;
