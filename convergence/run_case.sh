@@ -46,6 +46,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 #   double_rate runs at half the coarse dt too: at 2.4e-5 it blew up at step 665 (t = 0.016 s,
 #   the closing jet from rest: CFL 9.9e5, largest spring strain 0.70; the doubled exponential
 #   rates make the leaflets far stiffer above the design strain).
+#   linear_hypotensive, half_rate_hypotensive: the two laws the paper reports leaking at the
+#   low load (its figures of the constitutive laws at three loads); the normal-load runs of
+#   both seal here where the paper's half_rate leaks.
 #   Variants run two beats (the second beat's peak flow and closure are what their figures
 #   show); the standard valve three beats at each load; the fine grid 0.8 s (first systole
 #   and closure), extended with --t-end as sessions allow (the paper runs four beats).
@@ -68,6 +71,8 @@ minus2mm_free_edge 48 192 2.4e-5 1.6 normal   standard    minus2mm_free_edge 0.0
 plus2mm_free_edge  48 192 2.4e-5 1.6 normal   standard    plus2mm_free_edge  0.01 0.1 0.02  1.3  fused
 minus2mm_height    48 192 2.4e-5 1.6 normal   standard    minus2mm_height    0.01 0.1 0.02  1.3  fused
 plus2mm_height     48 192 2.4e-5 1.6 normal   standard    plus2mm_height     0.01 0.1 0.02  1.3  fused
+linear_hypotensive    48 192 2.4e-5 1.6 hypotensive linear    standard   0.01 0.1 0.02  1.3  fused
+half_rate_hypotensive 48 192 2.4e-5 1.6 hypotensive half_rate standard   0.01 0.1 0.02  1.3  fused
 fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 11  fused
 small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4  fused
 '
@@ -96,7 +101,7 @@ done
 # the last line can be cut short; a row has 5 columns)
 last_t() { awk '!/^#/ && NF >= 5 { t = $1 } END { if (t != "") print t }' "$1" 2>/dev/null; }
 if [ "$status" = 1 ]; then # one line a case: the run folder (progress, speed) and the kept copy
-  printf '%-19s %-7s %-44s %s\n' case t_end "run folder ($runs)" "kept (convergence/data)"
+  printf '%-22s %-7s %-44s %s\n' case t_end "run folder ($runs)" "kept (convergence/data)"
   printf '%s\n' "$cases" | awk 'NF' | while read -r c nx N dt te rest; do
     d=$runs/$c r=$(last_t "$runs/$c/${c}_bc.dat") k=$(last_t "$root/convergence/data/$c/${c}_bc.dat")
     if [ -z "$r" ]; then run="-"
@@ -109,7 +114,7 @@ if [ "$status" = 1 ]; then # one line a case: the run folder (progress, speed) a
         run="$run stopped, resumable"
       fi
     fi
-    printf '%-19s %-7s %-44s %s\n' "$c" "$te" "$run" "${k:+t = $k s}"
+    printf '%-22s %-7s %-44s %s\n' "$c" "$te" "$run" "${k:+t = $k s}"
   done
   exit 0
 fi

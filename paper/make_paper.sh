@@ -94,6 +94,7 @@ done
 for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
              "laws:normal linear half_rate double_rate low_strain high_strain" \
              "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height" \
+             "laws_low:hypotensive linear_hypotensive half_rate_hypotensive" \
              "roundoff:normal normal_fused"; do
   g=${group%%:*} members=${group#*:} n=0
   for c in $members; do [ -f "$fsi_data/$c/PROVENANCE" ] && n=$((n + 1)); done
@@ -123,6 +124,15 @@ if [ "$n" -ge 2 ]; then
     printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{../../%s/fsi-diastole.pdf}\\caption{%s}\\label{fig:fsi-diastole}\\end{figure}\n' \
       "$out" 'The valve under the three loads in diastole, side by side: z-velocity w on the plane x = 0 (side view) at the frame \emph{closed} (mid-diastole) of each run'"'"'s last kept beat, with the leaflets'"'"' cut by the plane (black); one colour scale. The paper shows the same view in the third beat and reports slightly less curvature at low and slightly more at high pressure.' >> "$build/fsi_runs.tex"
   else echo "make_paper: figure fsi-diastole failed"; status=1; fi
+fi
+# the laws at the low load in diastole: the paper's linear and half-rate valves leak there
+n=0
+for c in hypotensive linear_hypotensive half_rate_hypotensive; do [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1)); done
+if [ "$n" -ge 2 ]; then
+  if gnuplot -e "data='$fsi_data'; cases='hypotensive linear_hypotensive half_rate_hypotensive'; peak=0; name='fsi-diastole-laws-low'; out='$out'" figures/fsi-peak.gp; then
+    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{../../%s/fsi-diastole-laws-low.pdf}\\caption{%s}\\label{fig:fsi-diastole-laws-low}\\end{figure}\n' \
+      "$out" 'The standard, linear and half-rate laws under the hypotensive load in diastole, side by side: z-velocity w on the plane x = 0 (side view) at the frame \emph{closed} (mid-diastole) of each run'"'"'s last kept beat, with the leaflets'"'"' cut by the plane (black); one colour scale. The paper reports that its linear and half-rate valves regurgitate at this load.' >> "$build/fsi_runs.tex"
+  else echo "make_paper: figure fsi-diastole-laws-low failed"; status=1; fi
 fi
 if [ -n "$fsi_cases" ]; then
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
