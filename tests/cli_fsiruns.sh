@@ -75,6 +75,8 @@ status 0 "$ib" frames "$f" --orifice
   fail "--orifice rows: $(cat "$tmp/out.txt")"
 awk -F'\t' 'NR == 2 { exit !($5 > 0 && $5 < $6 && $7 == sprintf("%.5f", $5 / $6)) }' "$tmp/out.txt" &&
   ok "frame 0: 0 < orifice < annulus" || fail "frame 0 orifice: $(sed -n 2p "$tmp/out.txt")"
+awk -F'\t' 'NR == 1 { h = $11 == "prolapse_cm" } NR == 2 { good = h && $11 < 0 && $11 > -1 } END { exit !good }' "$tmp/out.txt" &&
+  ok "frame 0: the designed valve's belly above its annulus (-1 < prolapse < 0)" || fail "frame 0 prolapse: $(sed -n 1,2p "$tmp/out.txt")"
 status 0 "$ib" frames "$f" --orifice --beat-peaks
 [ "$(tail -n +2 "$tmp/out.txt" | wc -l)" -eq 1 ] && head -n 1 "$tmp/out.txt" | grep -q '^beat' || fail "--beat-peaks: $(cat "$tmp/out.txt")"
 status 2 "$ib" frames "$f" --orifice --layer 3
@@ -97,6 +99,13 @@ cp "$m/x_beats.tsv" "$m/y_beats.tsv"; cp "$m/x_beats_detail.tsv" "$m/y_beats_det
 printf 'frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tfree_edge_cm\tslack_mean\tslack_max\n6\t1\t0.9\t100\t1.0\t4\t0.25\t3.3\t0.10\t0.2\n7\t2\t1.0\t305\t2.5\t4\t0.625\t3.3\t0.20\t0.2\n8\t3\t1.2\t200\t3.0\t4\t0.75\t3.3\t0.30\t0.4\n9\t4\t1.5\t-5\t0.8\t4\t0.2\t3.3\t9.0\t9.0\n' > "$m/y_orifice.tsv"
 got=$(sh tools/fsi_metrics.sh "$m" y | awk -F'\t' '$1 == 1 { print $12, $15 }')
 [ "$got" = "2.5000 0.2000" ] && ok "fsi_metrics: slack_diastole, the mid-diastole mean" || fail "fsi_metrics slack: '$got'"
+got=$(sh tools/fsi_metrics.sh "$m" y | awk -F'\t' '$1 == 1 { print $16 }')
+[ "$got" = "-" ] && ok "fsi_metrics: an orifice table without prolapse -> -" || fail "fsi_metrics prolapse without column: '$got'"
+# prolapse_max_cm: the largest of each beat's frames (beat 0: 0.4; beat 1, 0.9-1.5 s: 0.05)
+cp "$m/x_beats.tsv" "$m/z_beats.tsv"; cp "$m/x_beats_detail.tsv" "$m/z_beats_detail.tsv"
+printf 'frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tfree_edge_cm\tslack_mean\tslack_max\tprolapse_cm\n5\t0\t0.5\t0\t1.0\t4\t0.25\t3.3\t0.1\t0.1\t0.4\n6\t1\t0.9\t100\t1.0\t4\t0.25\t3.3\t0.10\t0.2\t-0.1\n7\t2\t1.0\t305\t2.5\t4\t0.625\t3.3\t0.20\t0.2\t0.05\n8\t3\t1.5\t200\t3.0\t4\t0.75\t3.3\t0.30\t0.4\t-0.02\n' > "$m/z_orifice.tsv"
+got=$(sh tools/fsi_metrics.sh "$m" z | awk -F'\t' '{ print $1, $16 }' | tr '\n' ' ')
+[ "$got" = "beat prolapse_max_cm 0 0.4000 1 0.0500 " ] && ok "fsi_metrics: prolapse_max_cm, the beat's largest" || fail "fsi_metrics prolapse: '$got'"
 
 # convergence/coarse_fine.sh on two hand-made traces: P_ao(t) = 100 + 10 t and 1 mmHg above it,
 # Q(t) = 50 t on both, rows 2.5 ms apart over [0.0025, 0.05]: the common 10 ms marks are 0.01 ..

@@ -1,6 +1,6 @@
-/* test_orifice.c -- the geometric orifice area and the free-edge slack (orifice.h) on synthetic
- * valves with known answers: every polygon below has an exact area and every free edge an exact
- * length, so the checks are to rounding (a few ulps times the number of terms), not a tolerance
+/* test_orifice.c -- the geometric orifice area, the free-edge slack and the prolapse depth
+ * (orifice.h) on synthetic valves with known answers: every polygon below has an exact area,
+ * every free edge an exact length and every mesh an exact lowest point, so the checks are to rounding (a few ulps times the number of terms), not a tolerance
  * fitted to the result. */
 #include <math.h>
 #include <stdlib.h>
@@ -199,6 +199,30 @@ START_TEST(bad_input) {
 }
 END_TEST
 
+/* Prolapse on the mesh() valve: the annulus at z = 0, every other row higher (row 1 the lowest,
+ * z = 1.5 / (K - 1); the free edge z = 1.5 + sin j >= 0.5), so the depth is -1.5 / (K - 1);
+ * then one belly vertex pushed to z = -0.3 (depth 0.3), then the annulus waved to
+ * z = 0.2 cos 3 theta (its lowest point -0.2: depth 0.1). */
+START_TEST(prolapse_depth_exact) {
+  const int N = 48, K = 7;
+  double *X = mesh(N, K, 1.25, 0.1, 1, edge_star), d;
+  ibv_err e;
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &e), IBV_OK);
+  ck_assert_double_eq_tol(d, -1.5 / (K - 1), TOL);
+  X[3 * (2 * N + 5) + 2] = -0.3;
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &e), IBV_OK);
+  ck_assert_double_eq_tol(d, 0.3, TOL);
+  for (int j = 0; j < N; j++) X[3 * j + 2] = 0.2 * cos(3 * 2 * IBV_PI * j / N);
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &e), IBV_OK);
+  ck_assert_double_eq_tol(d, 0.1, TOL);
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, 1, &d, &e), IBV_EINPUT);
+  ck_assert_int_eq(ibv_prolapse_depth(NULL, N, K, &d, &e), IBV_EINPUT);
+  X[3 * (3 * N) + 2] = INFINITY;
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &e), IBV_EINPUT);
+  free(X);
+}
+END_TEST
+
 static Suite *orifice_suite(void) {
   Suite *s = suite_create("orifice");
   TCase *tc = tcase_create("core");
@@ -208,6 +232,7 @@ static Suite *orifice_suite(void) {
   tcase_add_test(tc, crossed_closure_negative);
   tcase_add_test(tc, free_edge_straight_and_kinked);
   tcase_add_test(tc, bad_input);
+  tcase_add_test(tc, prolapse_depth_exact);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -25,6 +25,9 @@
 #                        leaflets averaged over the beat's frames from k T + 0.1 s to k T + 0.5 s
 #                        (the closed valve in mid-diastole, before the opening at ~0.56 s of the
 #                        beat); - where the orifice table has no slack column or no such frame
+#   prolapse_max_cm      the largest prolapse depth of the beat's frames (orifice.h: the
+#                        annulus's lowest z less the leaflets' lowest; > 0: a belly sags below
+#                        the annulus, the paper's prolapse); - without a prolapse column
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 cycle=${CYCLE:-0.8}
@@ -63,15 +66,16 @@ awk -F'\t' -v OFS='\t' -v cycle="$cycle" '
                         if (!(k in amin) || a < amin[k]) amin[k] = a
                         if (("slack_mean" in co) && t >= k * cycle + 0.1 && t <= k * cycle + 0.5) {
                           ss[k] += $co["slack_mean"]; sn[k]++ }
+                        if (("prolapse_cm" in co) && (!(k in pm) || $co["prolapse_cm"] + 0 > pm[k])) pm[k] = $co["prolapse_cm"] + 0
                         next }
   END {
     print "beat", "partial", "t_close_s", "reverse_ml", "closing_ml", "leakage_ml", "Q_peak_ml_s", "dP_fwd_mmHg",
           "forward_ml", "net_ml", "t_peak_frame_s", "orifice_peak_cm2", "open_fraction_peak", "orifice_min_cm2",
-          "slack_diastole"
+          "slack_diastole", "prolapse_max_cm"
     for (i = 1; i <= n; i++) { k = nb[i]
       print k, pa[k], sprintf("%.4f", tc[k]), sprintf("%.3f", rv[k]), sprintf("%.3f", cl[k]), sprintf("%.3f", lk[k]),
             sprintf("%.1f", Qp[k]), sprintf("%.2f", dp[k]), sprintf("%.3f", fw[k]), sprintf("%.3f", nt[k]),
             (k in tf) ? sprintf("%.3f", tf[k]) : "-", (k in af) ? sprintf("%.4f", af[k]) : "-",
             (k in ff) ? sprintf("%.4f", ff[k]) : "-", (k in amin) ? sprintf("%.4f", amin[k]) : "-",
-            (k in sn) ? sprintf("%.4f", ss[k] / sn[k]) : "-" }
+            (k in sn) ? sprintf("%.4f", ss[k] / sn[k]) : "-", (k in pm) ? sprintf("%.4f", pm[k]) : "-" }
   }' "$d/${p}_beats.tsv" "$d/${p}_beats_detail.tsv" "$o"

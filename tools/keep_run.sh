@@ -71,7 +71,7 @@ if [ -n "$frames" ]; then
     "$ib" frames "$f" --orifice > "$tmp/o.tsv" || { echo "keep_run: ibvalve frames --orifice failed on $f" >&2; exit 1; }
     tail -n +2 "$tmp/o.tsv" | awk -v s="$(basename "$f")" '{ print $0 "\t" s }' >> "$tmp/orifice.tsv"
   done
-  { printf 'frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tfree_edge_cm\tslack_mean\tslack_max\tseries\n'
+  { printf 'frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tfree_edge_cm\tslack_mean\tslack_max\tprolapse_cm\tseries\n'
     sort -t "$(printf '\t')" -k2,2n -s "$tmp/orifice.tsv" | awk -F'\t' '!seen[$2]++'; } > "$dest/${prefix}_orifice.tsv"
   # slices: the beat's frames of all the series read as one (a beat that a restart splits is
   # whole only so; ibvalve frames --help)

@@ -1,7 +1,15 @@
-/* orifice.c -- the geometric orifice area and the free-edge slack (definitions in orifice.h). */
+/* orifice.c -- the geometric orifice area, the free-edge slack and the prolapse depth
+ * (definitions in orifice.h). */
 #include "cardio/orifice.h"
 
 #include <math.h>
+
+static int all_finite(const double *X, size_t n, ibv_err *err, const char *what) {
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(X[i]))
+      return ibv_fail(err, IBV_EINPUT, "%s: coordinate %zu of vertex %zu is not finite", what, i % 3, i / 3);
+  return IBV_OK;
+}
 
 double ibv_polygon_area(const double *xy, size_t n, size_t stride) {
   if (n < 3) return 0;
@@ -19,9 +27,7 @@ int ibv_orifice_area(const double *X, int N, int K, double *orifice, double *ann
   if (N < 3 || K < 2)
     return ibv_fail(err, IBV_EINPUT, "orifice: a leaflet mesh of %d columns and %d rows; expected N >= 3, K >= 2", N,
                     K);
-  for (size_t i = 0; i < 3 * (size_t)N * (size_t)K; i++)
-    if (!isfinite(X[i]))
-      return ibv_fail(err, IBV_EINPUT, "orifice: coordinate %zu of vertex %zu is not finite", i % 3, i / 3);
+  if (all_finite(X, 3 * (size_t)N * (size_t)K, err, "orifice")) return IBV_EINPUT;
   double a = ibv_polygon_area(X, (size_t)N, 3);
   double f = ibv_polygon_area(X + 3 * (size_t)N * (size_t)(K - 1), (size_t)N, 3);
   if (!(fabs(a) > 0)) return ibv_fail(err, IBV_EINPUT, "orifice: the annulus (row 0) has zero projected area");
@@ -55,5 +61,21 @@ int ibv_free_edge_slack(const double *X, int N, int K, double length[3], double 
     length[l] = L;
     slack[l] = L / C - 1;
   }
+  return IBV_OK;
+}
+
+int ibv_prolapse_depth(const double *X, int N, int K, double *depth, ibv_err *err) {
+  if (!X || !depth) return ibv_fail(err, IBV_EINPUT, "prolapse: no positions or no output given");
+  if (N < 3 || K < 2)
+    return ibv_fail(err, IBV_EINPUT, "prolapse: a leaflet mesh of %d columns and %d rows; expected N >= 3, K >= 2", N,
+                    K);
+  if (all_finite(X, 3 * (size_t)N * (size_t)K, err, "prolapse")) return IBV_EINPUT;
+  double za = INFINITY, zb = INFINITY;
+  for (size_t i = 0; i < (size_t)N * (size_t)K; i++) {
+    double z = X[3 * i + 2];
+    if (i < (size_t)N) za = fmin(za, z);
+    else zb = fmin(zb, z);
+  }
+  *depth = za - zb;
   return IBV_OK;
 }

@@ -1,5 +1,6 @@
 /* orifice.h -- the geometric orifice area of the valve: the open area inside the free edges,
- * seen along the axis (the opening metric of the FSI results, model.md §S12; the leaflet mesh: §C1, §C8, §C13).
+ * seen along the axis (the opening metric of the FSI results, model.md §S12; the leaflet mesh: §C1, §C8, §C13),
+ * and the closed valve's shape: the free edges' slack and the prolapse.
  *
  * Definition. The leaflet mesh of one layer has N columns around the valve (j periodic, the
  * commissures at j = 0, N/3, 2N/3) and K rows from the annulus (k = 0) to the free edge
@@ -25,7 +26,12 @@
  * C_l = |X_{lN/3} - X_c| + |X_c - X_{(l+1)N/3}|, and the slack is
  *     s_l = L_l / C_l - 1   (>= 0; 0 for a straight, taut edge to the centre).
  * A free edge with more material than the straight path bows or folds: on a closed valve a
- * large slack means edges that do not run straight to the centre (a hole there, or a buckle). */
+ * large slack means edges that do not run straight to the centre (a hole there, or a buckle).
+ *
+ * Prolapse. The annulus's lowest point z_a = min_j z(j, 0); the leaflets' lowest point z_b,
+ * the minimum of z over rows k >= 1. The prolapse depth is z_a - z_b: > 0 when a belly sags
+ * below the lowest point of the annulus (the paper's prolapse), < 0 (the distance it stays
+ * above) otherwise; the axis z points downstream, from the ventricle to the aorta. */
 #ifndef IBV_ORIFICE_H
 #define IBV_ORIFICE_H
 #include <stddef.h>
@@ -46,4 +52,8 @@ int ibv_orifice_area(const double *X, int N, int K, double *orifice, double *ann
  * K < 2, NULL pointers, a non-finite coordinate, or a leaflet whose straight path has zero
  * length. */
 int ibv_free_edge_slack(const double *X, int N, int K, double length[3], double slack[3], ibv_err *err);
+
+/* The prolapse depth z_a - z_b (cm; definition above) of one layer's mesh X. IBV_EINPUT for
+ * N < 3, K < 2, NULL pointers or a non-finite coordinate. */
+int ibv_prolapse_depth(const double *X, int N, int K, double *depth, ibv_err *err);
 #endif

@@ -57,8 +57,10 @@ static void usage_frames(FILE *out) {
           "                 and their ratio; the free edges' mean length (cm) and their slack, mean\n"
           "                 and largest of the three: length over the straight path commissure ->\n"
           "                 vertex nearest the axis -> commissure, less 1 (0: taut and straight to\n"
-          "                 the centre; orifice.h); with --beat-peaks only the frame of largest Q\n"
-          "                 of each beat (the orifice at peak flow)\n"
+          "                 the centre; orifice.h); the prolapse depth: the annulus's lowest z\n"
+          "                 less the leaflets' lowest (cm; > 0: a belly below the annulus); with\n"
+          "                 --beat-peaks only the frame of largest Q of each beat (the orifice at\n"
+          "                 peak flow)\n"
           "  --layer L      the leaflet layer of --orifice: 0 outer, 1 middle (default), 2 inner\n"
           "  -h, --help     this text\n"
           "\n"
@@ -213,26 +215,29 @@ static int print_orifice(const frame_series *fs, const frame_info *fi, long n, d
     printf("beat\t");
   } else
     for (long i = 0; i < n; i++) which[m++] = i;
-  printf("frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tfree_edge_cm\tslack_mean\tslack_max\n");
+  printf("frame\tstep\tt_s\tQ_ml_s\torifice_cm2\tannulus_cm2\topen_fraction\tfree_edge_cm\tslack_mean\tslack_max\t"
+         "prolapse_cm\n");
   int status = 0;
   for (long w = 0; w < m && !status; w++) {
     long i = which[w];
     hid_t g = frame_group(fs, fi, i);
     double *X = g >= 0 ? read_d(g, "leaflet/X", 2, d) : NULL;
-    double Ao = 0, Aa = 0, L[3], sl[3];
+    double Ao = 0, Aa = 0, L[3], sl[3], pd = 0;
     ibv_err err;
     if (!X || d[0] != nv) {
       fprintf(stderr, "ibvalve frames: %s: frame %06ld has no leaflet positions of %zu vertices\n",
               fs->path[fi[i].src], fi[i].name, nv);
       status = 2;
     } else if (ibv_orifice_area(X + 3 * first, N, K, &Ao, &Aa, &err) ||
-               ibv_free_edge_slack(X + 3 * first, N, K, L, sl, &err)) {
+               ibv_free_edge_slack(X + 3 * first, N, K, L, sl, &err) ||
+               ibv_prolapse_depth(X + 3 * first, N, K, &pd, &err)) {
       fprintf(stderr, "ibvalve frames: %s: frame %06ld: %s\n", fs->path[fi[i].src], fi[i].name, err.msg);
       status = 2;
     } else {
       if (cycle > 0) printf("%ld\t", (long)floor(fi[i].t / cycle + 1e-9));
-      printf("%ld\t%ld\t%.6f\t%.4f\t%.6f\t%.6f\t%.5f\t%.5f\t%.5f\t%.5f\n", i, fi[i].step, fi[i].t, fi[i].Q, Ao, Aa,
-             Ao / Aa, (L[0] + L[1] + L[2]) / 3, (sl[0] + sl[1] + sl[2]) / 3, fmax(sl[0], fmax(sl[1], sl[2])));
+      printf("%ld\t%ld\t%.6f\t%.4f\t%.6f\t%.6f\t%.5f\t%.5f\t%.5f\t%.5f\t%.5f\n", i, fi[i].step, fi[i].t,
+             fi[i].Q, Ao, Aa, Ao / Aa, (L[0] + L[1] + L[2]) / 3, (sl[0] + sl[1] + sl[2]) / 3,
+             fmax(sl[0], fmax(sl[1], sl[2])), pd);
     }
     free(X);
     if (g >= 0) H5Gclose(g);
