@@ -1,7 +1,7 @@
 /* test_orifice.c -- the geometric orifice area, the free-edge slack and the prolapse depth
  * (orifice.h) on synthetic valves with known answers: every polygon below has an exact area,
- * every free edge an exact length and every mesh an exact lowest point, so the checks are to rounding (a few ulps times the number of terms), not a tolerance
- * fitted to the result. */
+ * every free edge an exact length and every mesh an exact lowest point, so the checks are to
+ * rounding (a few ulps times the number of terms), not a tolerance fitted to the result. */
 #include <math.h>
 #include <stdlib.h>
 
