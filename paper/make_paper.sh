@@ -94,7 +94,7 @@ done
 for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
              "laws:normal linear half_rate double_rate low_strain high_strain" \
              "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height" \
-             "laws_low:hypotensive linear_hypotensive half_rate_hypotensive" \
+             "lowload:hypotensive linear_hypotensive half_rate_hypotensive" \
              "roundoff:normal normal_fused"; do
   g=${group%%:*} members=${group#*:} n=0
   for c in $members; do [ -f "$fsi_data/$c/PROVENANCE" ] && n=$((n + 1)); done
