@@ -95,6 +95,7 @@ for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
              "laws:normal linear half_rate double_rate low_strain high_strain" \
              "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height" \
              "lowload:hypotensive linear_hypotensive half_rate_hypotensive" \
+             "highload:hypertensive linear_hypertensive" \
              "roundoff:normal normal_fused"; do
   g=${group%%:*} members=${group#*:} n=0
   for c in $members; do [ -f "$fsi_data/$c/PROVENANCE" ] && n=$((n + 1)); done
@@ -115,25 +116,25 @@ if [ "$n" -ge 2 ]; then
       "$out" "$(sed -n '1s/^# caption: //p' figures/fsi-peak.gp)" >> "$build/fsi_runs.tex"
   else echo "make_paper: figure fsi-peak failed"; status=1; fi
 fi
-# the three loads in diastole (panel 0, "closed", of each run's last kept beat): the paper's
-# figure of the valve under low, physiological and high pressure, once two have slices
-n=0
-for c in hypotensive normal hypertensive; do [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1)); done
-if [ "$n" -ge 2 ]; then
-  if gnuplot -e "data='$fsi_data'; cases='hypotensive normal hypertensive'; peak=0; name='fsi-diastole'; out='$out'" figures/fsi-peak.gp; then
-    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{../../%s/fsi-diastole.pdf}\\caption{%s}\\label{fig:fsi-diastole}\\end{figure}\n' \
-      "$out" 'The valve under the three loads in diastole, side by side: z-velocity w on the plane x = 0 (side view) at the frame \emph{closed} (mid-diastole) of each run'"'"'s last kept beat, with the leaflets'"'"' cut by the plane (black); one colour scale. The paper shows the same view in the third beat and reports slightly less curvature at low and slightly more at high pressure.' >> "$build/fsi_runs.tex"
-  else echo "make_paper: figure fsi-diastole failed"; status=1; fi
-fi
-# the laws at the low load in diastole: the paper's linear and half-rate valves leak there
-n=0
-for c in hypotensive linear_hypotensive half_rate_hypotensive; do [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1)); done
-if [ "$n" -ge 2 ]; then
-  if gnuplot -e "data='$fsi_data'; cases='hypotensive linear_hypotensive half_rate_hypotensive'; peak=0; name='fsi-diastole-laws-low'; out='$out'" figures/fsi-peak.gp; then
-    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{../../%s/fsi-diastole-laws-low.pdf}\\caption{%s}\\label{fig:fsi-diastole-laws-low}\\end{figure}\n' \
-      "$out" 'The standard, linear and half-rate laws under the hypotensive load in diastole, side by side: z-velocity w on the plane x = 0 (side view) at the frame \emph{closed} (mid-diastole) of each run'"'"'s last kept beat, with the leaflets'"'"' cut by the plane (black); one colour scale. The paper reports that its linear and half-rate valves regurgitate at this load.' >> "$build/fsi_runs.tex"
-  else echo "make_paper: figure fsi-diastole-laws-low failed"; status=1; fi
-fi
+# side views in diastole (panel 0, "closed", of each run's last kept beat, one colour scale),
+# drawn once two of the cases have slices: diastole_figure NAME 'CASES' CAPTION_START CAPTION_END
+diastole_figure() {
+  name=$1 cases=$2 n=0
+  for c in $cases; do [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1)); done
+  [ "$n" -ge 2 ] || return 0
+  if gnuplot -e "data='$fsi_data'; cases='$cases'; peak=0; name='$name'; out='$out'" figures/fsi-peak.gp; then
+    printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{../../%s/%s.pdf}\\caption{%s, side by side: z-velocity w on the plane x = 0 (side view) at the frame \\emph{closed} (mid-diastole) of each run'"'"'s last kept beat, with the leaflets'"'"' cut by the plane (black); one colour scale. %s}\\label{fig:%s}\\end{figure}\n' \
+      "$out" "$name" "$3" "$4" "$name" >> "$build/fsi_runs.tex"
+  else echo "make_paper: figure $name failed"; status=1; fi
+}
+diastole_figure fsi-diastole 'hypotensive normal hypertensive' 'The valve under the three loads in diastole' \
+  'The paper shows the same view in the third beat and reports slightly less curvature at low and slightly more at high pressure.'
+diastole_figure fsi-diastole-laws-low 'hypotensive linear_hypotensive half_rate_hypotensive' \
+  'The standard, linear and half-rate laws under the hypotensive load in diastole' \
+  'The paper reports that its linear and half-rate valves regurgitate at this load.'
+diastole_figure fsi-diastole-laws-high 'hypertensive linear_hypertensive' \
+  'The standard and linear laws under the hypertensive load in diastole' \
+  'The paper reports that its linear valve prolapses at this load (the prolapse column of the metrics table measures it).'
 if [ -n "$fsi_cases" ]; then
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
   {
