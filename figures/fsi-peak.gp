@@ -1,4 +1,4 @@
-# caption: The kept runs at peak flow, side by side: z-velocity w on the plane x = 0 (side view, y across, z up) at the frame of peak forward flow of each run's last kept beat, with the leaflets' cut by the plane (black). One colour scale for all panels. The paper's figure of its eight models at peak flow compares the same views.
+# caption: The kept runs at peak flow, side by side: z-velocity w on the plane x = 0 (side view, y across, z up) at the frame of peak forward flow of each run's last kept beat, with the leaflets' cut by the plane (black) and the level of the annulus's lowest point (dashed: a leaflet below it prolapses). One colour scale for all panels. The paper's figure of its eight models at peak flow compares the same views.
 #
 # gnuplot -e "data='convergence/data'; cases='normal linear half_rate'; out='DIR'" figures/fsi-peak.gp
 #   data   the folder of kept runs: data/CASE/slices/ as tools/keep_run.sh writes it (the
@@ -18,6 +18,7 @@ dir(c) = data.'/'.c.'/slices'
 have(c) = system(sprintf("test -s '%s/slices.gp' && echo 1 || echo 0", dir(c))) + 0
 # one value of a case's slices.gp (a line "panels = 8; wmax = ...; half_width = ...")
 val(c, key) = system(sprintf("sed -n 's/.*\\<%s = \\([-0-9.eE+]*\\).*/\\1/p' '%s/slices.gp' | head -n 1", key, dir(c))) + 0
+has(c, key) = system(sprintf("grep -c '\\<%s = ' '%s/slices.gp'", key, dir(c))) + 0
 label(c, p) = system(sprintf("sed -n 's/^label_%d = \"\\(.*\\)\";.*/\\1/p' '%s/slices.gp'", p, dir(c)))
 kept = ''
 missing = ''
@@ -66,7 +67,13 @@ do for [i = 1:n] {
     set colorbox user origin screen rm + 0.015, 0.08 size screen 0.012, 0.78
     set cblabel 'w (cm/s)'
   } else { unset colorbox }
+  # the annulus's lowest point (slices kept before 2026-12-17 have none)
+  if (has(c, sprintf('annulus_z_%d', peak))) {
+    za = val(c, sprintf('annulus_z_%d', peak))
+    set arrow 1 from -L, za to L, za nohead dt 2 lw 1 lc rgb '#444444' front
+  }
   plot sprintf('%s/side_%d.dat', dir(c), peak) using 1:2:3 with image, \
        sprintf('%s/side_cut_%d.dat', dir(c), peak) using 1:2 with lines lw 2 lc rgb 'black'
+  unset arrow 1
 }
 unset multiplot

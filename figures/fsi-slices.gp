@@ -1,4 +1,4 @@
-# caption: Slice views of a run of the valve in fluid at eight times of a beat picked from the flow (closed, unloading, opening, just open, peak flow, decelerating, closing, just closed). Top row: z-velocity w on the plane x = 0 (side view, y across, z up); bottom row: w on the plane z = 0 (top view) with the free edge of the middle leaflet layer seen from above (grey). Black: the leaflets' cut by the plane. One colour scale for all frames.
+# caption: Slice views of a run of the valve in fluid at eight times of a beat picked from the flow (closed, unloading, opening, just open, peak flow, decelerating, closing, just closed). Top row: z-velocity w on the plane x = 0 (side view, y across, z up); bottom row: w on the plane z = 0 (top view) with the free edge of the middle leaflet layer seen from above (grey). Black: the leaflets' cut by the plane; dashed: the level of the annulus's lowest point (a leaflet below it prolapses). One colour scale for all frames.
 #
 #   bin/ibvalve frames PREFIX_frames.h5 --out DIR [--beat K]     (the plain data, see --help)
 #   gnuplot -e "data='DIR'; out='FOLDER'" figures/fsi-slices.gp
@@ -61,8 +61,14 @@ do for [p = first:last] {
     set colorbox user origin screen rm + 0.015, 0.38 size screen 0.012, 0.48
     set cblabel 'w (cm/s)'
   } else { unset colorbox }
+  # the annulus's lowest point (slices.gp of data kept before 2026-12-17 has none)
+  if (exists(sprintf('annulus_z_%d', p))) {
+    za = value(sprintf('annulus_z_%d', p))
+    set arrow 1 from -L, za to L, za nohead dt 2 lw 1 lc rgb '#444444' front
+  }
   plot sprintf('%s/side_%d.dat', data, p) using 1:2:3 with image, \
        sprintf('%s/side_cut_%d.dat', data, p) using 1:2 with lines lw 2.5 lc rgb 'black'
+  unset arrow 1
   # top view: w on z = 0
   unset title
   set tmargin at screen 0.31; set bmargin at screen 0.07

@@ -5,6 +5,7 @@
 #     trace bitwise that of one 40-step run), then "already there" (nothing run);
 #   - tools/keep_run.sh: the decimated trace (first row, every 10th, rounded as documented), the
 #     analyze tables, the orifice table, PROVENANCE's sha256 of the source trace;
+#   - slices.gp's prolapse of panel 0 = the orifice table's for that frame;
 #   - ibvalve frames --orifice: one row a frame, the area of frame 0 inside (0, annulus);
 #     --beat-peaks one row for beat 0; refusals;
 #   - tools/fsi_metrics.sh on hand-made tables: the orifice of the frame of largest Q;
@@ -59,6 +60,12 @@ for f in small48_bc.dat small48_beats.tsv small48_beats_detail.tsv small48_run.t
          small48_metrics.tsv slices/slices.gp slices/side_0.dat PROVENANCE; do
   [ -s "$k/$f" ] || fail "keep_run did not write $f"
 done
+# the slices' prolapse depth of panel 0 is the orifice table's for the same frame
+fr0=$(awk -F'\t' '$1 == 0 { print $3 }' "$k/slices/frames.tsv")
+pr0=$(sed -n 's/^annulus_z_0 = -*[0-9.]*; prolapse_0 = \(.*\)$/\1/p' "$k/slices/slices.gp")
+awk -F'\t' -v f="$fr0" -v p="$pr0" 'NR > 1 && $1 == f { found = 1; ok = $11 == p } END { exit !(found && ok && p != "") }' \
+  "$k/small48_orifice.tsv" && ok "slices.gp: panel 0's prolapse ($pr0 cm) = the orifice table's, frame $fr0" ||
+  fail "slices.gp prolapse_0 '$pr0' against frame $fr0 of small48_orifice.tsv"
 ls "$k" | grep -q -e checkpoint -e state -e 'valve.h5' && fail "keep_run kept a checkpoint, state or design: $(ls "$k")"
 want=$(awk '!/^#/ { n++; if (n == 1 || n % 10 == 0) printf "%.8f %.3f %.3f %.3f %.3f\n", $1, $2, $3, $4, $5 }' "$d/small48_bc.dat")
 got=$(grep -v '^#' "$k/small48_bc.dat")

@@ -202,23 +202,25 @@ END_TEST
 /* Prolapse on the mesh() valve: the annulus at z = 0, every other row higher (row 1 the lowest,
  * z = 1.5 / (K - 1); the free edge z = 1.5 + sin j >= 0.5), so the depth is -1.5 / (K - 1);
  * then one belly vertex pushed to z = -0.3 (depth 0.3), then the annulus waved to
- * z = 0.2 cos 3 theta (its lowest point -0.2: depth 0.1). */
+ * z = 0.2 cos 3 theta (its lowest point -0.2, returned as annulus_z: depth 0.1). */
 START_TEST(prolapse_depth_exact) {
   const int N = 48, K = 7;
   double *X = mesh(N, K, 1.25, 0.1, 1, edge_star), d;
   ibv_err e;
-  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &e), IBV_OK);
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, NULL, &e), IBV_OK);
   ck_assert_double_eq_tol(d, -1.5 / (K - 1), TOL);
   X[3 * (2 * N + 5) + 2] = -0.3;
-  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &e), IBV_OK);
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, NULL, &e), IBV_OK);
   ck_assert_double_eq_tol(d, 0.3, TOL);
   for (int j = 0; j < N; j++) X[3 * j + 2] = 0.2 * cos(3 * 2 * IBV_PI * j / N);
-  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &e), IBV_OK);
+  double za = 0;
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &za, &e), IBV_OK);
   ck_assert_double_eq_tol(d, 0.1, TOL);
-  ck_assert_int_eq(ibv_prolapse_depth(X, N, 1, &d, &e), IBV_EINPUT);
-  ck_assert_int_eq(ibv_prolapse_depth(NULL, N, K, &d, &e), IBV_EINPUT);
+  ck_assert_double_eq_tol(za, -0.2, TOL); /* j = N/6: cos pi */
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, 1, &d, NULL, &e), IBV_EINPUT);
+  ck_assert_int_eq(ibv_prolapse_depth(NULL, N, K, &d, NULL, &e), IBV_EINPUT);
   X[3 * (3 * N) + 2] = INFINITY;
-  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, &e), IBV_EINPUT);
+  ck_assert_int_eq(ibv_prolapse_depth(X, N, K, &d, NULL, &e), IBV_EINPUT);
   free(X);
 }
 END_TEST

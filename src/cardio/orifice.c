@@ -64,7 +64,7 @@ int ibv_free_edge_slack(const double *X, int N, int K, double length[3], double 
   return IBV_OK;
 }
 
-int ibv_prolapse_depth(const double *X, int N, int K, double *depth, ibv_err *err) {
+int ibv_prolapse_depth(const double *X, int N, int K, double *depth, double *annulus_z, ibv_err *err) {
   if (!X || !depth) return ibv_fail(err, IBV_EINPUT, "prolapse: no positions or no output given");
   if (N < 3 || K < 2)
     return ibv_fail(err, IBV_EINPUT, "prolapse: a leaflet mesh of %d columns and %d rows; expected N >= 3, K >= 2", N,
@@ -77,5 +77,6 @@ int ibv_prolapse_depth(const double *X, int N, int K, double *depth, ibv_err *er
     else zb = fmin(zb, z);
   }
   *depth = za - zb;
+  if (annulus_z) *annulus_z = za;
   return IBV_OK;
 }

@@ -53,7 +53,8 @@ int ibv_orifice_area(const double *X, int N, int K, double *orifice, double *ann
  * length. */
 int ibv_free_edge_slack(const double *X, int N, int K, double length[3], double slack[3], ibv_err *err);
 
-/* The prolapse depth z_a - z_b (cm; definition above) of one layer's mesh X. IBV_EINPUT for
- * N < 3, K < 2, NULL pointers or a non-finite coordinate. */
-int ibv_prolapse_depth(const double *X, int N, int K, double *depth, ibv_err *err);
+/* The prolapse depth z_a - z_b (cm; definition above) of one layer's mesh X, and z_a itself
+ * into *annulus_z unless that is NULL (the level a figure draws the depth against). IBV_EINPUT
+ * for N < 3, K < 2, NULL X or depth, or a non-finite coordinate. */
+int ibv_prolapse_depth(const double *X, int N, int K, double *depth, double *annulus_z, ibv_err *err);
 #endif

@@ -8,7 +8,9 @@
  *   top_cut_P.dat   the same cut by z = 0: "x y"
  *   top_edge_P.dat  the free edge (middle layer, row K-1) seen from above: "x y" per column
  *   slices.gp       gnuplot variables: panels, wmax (the largest |w| of all panels: one colour
- *                   scale), half_width, z_lo, z_hi, label_P, time_P, q_P
+ *                   scale), half_width, z_lo, z_hi, label_P, time_P, q_P, and where the middle
+ *                   layer is a grid of N columns annulus_z_P (the annulus's lowest z, cm) and
+ *                   prolapse_P (the prolapse depth, cm: cardio/orifice.h)
  * The panels are eight times of one beat picked from the frames' Q (model of the choice in
  * usage_frames), or the frames named with --frames, or every frame (--all, for a movie). */
 #include <hdf5.h>
@@ -230,7 +232,7 @@ static int print_orifice(const frame_series *fs, const frame_info *fi, long n, d
       status = 2;
     } else if (ibv_orifice_area(X + 3 * first, N, K, &Ao, &Aa, &err) ||
                ibv_free_edge_slack(X + 3 * first, N, K, L, sl, &err) ||
-               ibv_prolapse_depth(X + 3 * first, N, K, &pd, &err)) {
+               ibv_prolapse_depth(X + 3 * first, N, K, &pd, NULL, &err)) {
       fprintf(stderr, "ibvalve frames: %s: frame %06ld: %s\n", fs->path[fi[i].src], fi[i].name, err.msg);
       status = 2;
     } else {
@@ -539,6 +541,16 @@ int cmd_frames(int argc, char **argv) {
           snprintf(lab, sizeof lab, "frame %d", pick[p]);
         fprintf(tsv, "%d\t%s\t%d\t%ld\t%.6f\t%.4f\n", p, lab, pick[p], fi[pick[p]].step, fi[pick[p]].t, fi[pick[p]].Q);
         fprintf(gp, "label_%d = \"%s\"; time_%d = %.6f; q_%d = %.3f\n", p, lab, p, fi[pick[p]].t, p, fi[pick[p]].Q);
+        double pd, za;
+        ibv_err err;
+        if (X && N >= 3 && per_layer % (size_t)N == 0 && per_layer / (size_t)N >= 2) {
+          if (ibv_prolapse_depth(X + 3 * first, N, (int)(per_layer / (size_t)N), &pd, &za, &err)) {
+            fprintf(stderr, "ibvalve frames: %s: frame %06ld: %s\n", fs.path[fi[pick[p]].src], fi[pick[p]].name,
+                    err.msg);
+            status = 2;
+          } else
+            fprintf(gp, "annulus_z_%d = %.6f; prolapse_%d = %.5f\n", p, za, p, pd);
+        }
       }
       for (int k = 0; k < 5; k++)
         if (o[k]) fclose(o[k]);
