@@ -50,6 +50,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 #   low load (its figures of the constitutive laws at three loads); the normal-load runs of
 #   both seal here where the paper's half_rate leaks. linear_hypertensive: the paper's linear
 #   valve prolapses at the high load; it runs at the hypertensive case's dt (1.2e-5).
+#   half_rate_hypertensive, double_rate_hypotensive: the paper's half-rate valve seals at the
+#   high load (and leaks at the low one, where ours seals), its double-rate valve works at every
+#   load; both at 1.2e-5 (the hypertensive dt, and double_rate's own).
 #   Variants run two beats (the second beat's peak flow and closure are what their figures
 #   show); the standard valve three beats at each load; the fine grid 0.8 s (first systole
 #   and closure), extended with --t-end as sessions allow (the paper runs four beats).
@@ -75,6 +78,8 @@ plus2mm_height     48 192 2.4e-5 1.6 normal   standard    plus2mm_height     0.0
 linear_hypotensive    48 192 2.4e-5 1.6 hypotensive linear    standard   0.01 0.1 0.02  1.3  fused
 half_rate_hypotensive 48 192 2.4e-5 1.6 hypotensive half_rate standard   0.01 0.1 0.02  1.3  fused
 linear_hypertensive   48 192 1.2e-5 1.6 hypertensive linear   standard   0.01 0.1 0.01  2.6  fused
+half_rate_hypertensive 48 192 1.2e-5 1.6 hypertensive half_rate standard 0.01 0.1 0.01 2.6  fused
+double_rate_hypotensive 48 192 1.2e-5 1.6 hypotensive double_rate standard 0.01 0.1 0.01 2.6 fused
 fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 11  fused
 small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4  fused
 '
