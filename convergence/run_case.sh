@@ -33,6 +33,7 @@ set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
 
 # The case table. Columns: case nx N dt t_end load law geometry frame_s field_s ckpt_s hours interp
+# [kernel] (the IB kernel, ibvalve fsi --kernel; IB_5, the paper's, where the row has none)
 #   hours: the expected wall time on the 2 cores of this machine with --threads 2 and no other
 #   load, from make bench (README, "The FSI step"): coarse (48x48x96, N = 192) 51-61 ms a step
 #   on two threads and 69-96 ms on one, quiet (100,000 steps for three beats); fine (96x96x192,
@@ -53,6 +54,14 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 #   half_rate_hypertensive, double_rate_hypotensive: the paper's half-rate valve seals at the
 #   high load (and leaks at the low one, where ours seals), its double-rate valve works at every
 #   load; both at 1.2e-5 (the hypertensive dt, and double_rate's own).
+#   normal_ib3, half_rate_ib3, minus2mm_free_edge_ib3: a diagnostic, not the paper's method: the
+#   3-point kernel (reach 1.5 h = 0.14 cm, near the paper's fine-grid IB_5 reach of 2.5 h_fine =
+#   0.12 cm; the coarse IB_5 reaches 0.23 cm), to test whether the coarse kernel's reach is what
+#   seals the two valves that leak in the paper (half_rate, minus2mm_free_edge) and seal here; the
+#   standard valve with the same kernel is the control. IB_3 always takes the exact sums. At the
+#   coarse dt 2.4e-5 both blew up in the closing jet from rest (normal_ib3 at step 663, t = 0.0159 s,
+#   CFL 1.16, largest spring strain 0.83; half_rate_ib3 at step 735, t = 0.0176 s, CFL 13.9, strain
+#   1.15): the narrower kernel smooths the spring forces less; they run at 1.2e-5.
 #   Variants run two beats (the second beat's peak flow and closure are what their figures
 #   show); the standard valve three beats at each load; the fine grid 0.8 s (first systole
 #   and closure), extended with --t-end as sessions allow (the paper runs four beats).
@@ -80,6 +89,9 @@ half_rate_hypotensive 48 192 2.4e-5 1.6 hypotensive half_rate standard   0.01 0.
 linear_hypertensive   48 192 1.2e-5 1.6 hypertensive linear   standard   0.01 0.1 0.01  2.6  fused
 half_rate_hypertensive 48 192 1.2e-5 1.6 hypertensive half_rate standard 0.01 0.1 0.01 2.6  fused
 double_rate_hypotensive 48 192 1.2e-5 1.6 hypotensive double_rate standard 0.01 0.1 0.01 2.6 fused
+normal_ib3    48  192 1.2e-5 1.6 normal       standard    standard          0.01 0.1  0.01  2.6  exact IB_3
+half_rate_ib3 48  192 1.2e-5 1.6 normal       half_rate   standard          0.01 0.1  0.01  2.6  exact IB_3
+minus2mm_free_edge_ib3 48 192 1.2e-5 1.6 normal standard minus2mm_free_edge 0.01 0.1 0.01 2.6 exact IB_3
 fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 11  fused
 small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4  fused
 '
@@ -129,7 +141,7 @@ fi
 row=$(printf '%s\n' "$cases" | awk -v c="$case" '$1 == c')
 [ -n "$row" ] || { echo "run_case: unknown case '$case'; the cases: $(printf '%s\n' "$cases" | awk 'NF {printf "%s ", $1}')" >&2; exit 2; }
 set -- $row
-nx=$2 N=$3 dt=$4 t_end=$5 load=$6 law=$7 geometry=$8 frame=$9 field=${10} ckpt=${11} hours=${12} interp=${13}
+nx=$2 N=$3 dt=$4 t_end=$5 load=$6 law=$7 geometry=$8 frame=$9 field=${10} ckpt=${11} hours=${12} interp=${13} kernel=${14:-IB_5}
 if [ -n "$t_end_opt" ]; then
   awk -v t="$t_end_opt" 'BEGIN { exit !(t + 0 > 0 && t ~ /^[0-9.eE+-]+$/) }' ||
     { echo "run_case: --t-end '$t_end_opt': expected a time > 0 (s)" >&2; exit 2; }
@@ -157,7 +169,7 @@ run() { # run LOG COMMAND...: in the run folder, appending stdout and stderr to 
 }
 
 echo "run_case: $case: ${nx}x${nx}x$((2 * nx)) cells, N = $N, dt $dt s, t_end $t_end s, load $load, law $law," \
-     "geometry $geometry, $interp sums, $threads threads; expected ~$hours h on 2 cores unloaded (case's full length)"
+     "geometry $geometry, kernel $kernel, $interp sums, $threads threads; expected ~$hours h on 2 cores unloaded (case's full length)"
 echo "run_case: folder $dir"
 [ "$dry" = 1 ] || mkdir -p "$dir" || exit 1
 reached=$(last_t "$dir/${case}_bc.dat")
@@ -177,7 +189,7 @@ else
   if [ ! -f "$dir/valve.h5" ]; then
     run - "$bin" design --N "$N" --law "$law" --geometry "$geometry" --no-png -q --out valve.h5 || exit 1
   fi
-  run "$dir/$case.log" "$bin" fsi --structure valve.h5 --nx "$nx" --dt "$dt" --load "$load" \
+  run "$dir/$case.log" "$bin" fsi --structure valve.h5 --nx "$nx" --dt "$dt" --load "$load" --kernel "$kernel" \
     --fftw-wisdom wisdom.txt $common
   rc=$?
 fi
