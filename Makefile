@@ -170,6 +170,7 @@ movie: $(BIN)/ibvalve
 RUNS ?= $(HOME)/runs
 fsi-case: $(BIN)/ibvalve
 	@test -n "$(CASE)" || { echo "usage: make fsi-case CASE=NAME [T_END=T] [THREADS=N] [RUNS=DIR]"; sh convergence/run_case.sh --list; exit 2; }
+	@sh tools/deps.sh h5dump
 	sh convergence/run_case.sh --runs $(RUNS) $(if $(T_END),--t-end $(T_END)) $(if $(THREADS),--threads $(THREADS)) --bin $(BIN)/ibvalve $(CASE); \
 	  rc=$$?; [ $$rc -eq 0 ] || exit $$rc; IBVALVE=$(BIN)/ibvalve sh tools/keep_run.sh $(CASE) $(RUNS)/$(CASE)
 

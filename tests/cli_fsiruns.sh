@@ -10,7 +10,9 @@
 #     --beat-peaks one row for beat 0; refusals;
 #   - tools/fsi_metrics.sh on hand-made tables: the orifice of the frame of largest Q;
 #   - convergence/coarse_fine.sh on hand-made traces with a known difference, at 10 ms and 1 ms;
-#   - tools/belly_depth.sh on a hand-made cut with a known sag and bulge; refusals.
+#   - tools/belly_depth.sh on a hand-made cut with a known sag and bulge; refusals;
+#   - tools/metrics_table.sh: convergence/README.md's per-beat table is the kept data's (--check); a
+#     hand-made metrics file's whole and partial beats; refusals.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 ib=$1
@@ -163,5 +165,18 @@ else fail "belly_depth.sh failed on a hand-made cut"; fi
 printf '1.2 0.0\n0.6 -0.3\n' > "$tmp/cut1.dat"
 status 2 sh tools/belly_depth.sh "$tmp/cut1.dat"
 status 2 sh tools/belly_depth.sh "$tmp/nosuch.dat"
+# tools/metrics_table.sh: the per-beat table of convergence/README.md is the kept data's; on a
+# hand-made metrics file, a whole beat, a partial one and a leak (bold); refusals
+status 0 sh tools/metrics_table.sh --check convergence/README.md
+h='case\tN\tgrid\tstatus\tbeat\tpartial\tt_close_s\treverse_ml\tclosing_ml\tleakage_ml\tQ_peak_ml_s\tdP_fwd_mmHg\tforward_ml\tnet_ml\tt_peak_frame_s\torifice_peak_cm2\topen_fraction_peak\torifice_min_cm2\tslack_diastole\tprolapse_max_cm\n'
+printf "$h"'a\t192\t48x48x96\tpartial (t = 1.14 s)\t0\t0\t0.7596\t11.006\t10.5\t0.506\t334.44\t-4.46\t55.4\t44.398\t0.62\t2.7243\t0.5734\t0.7202\t0.074\t0.5457\n' > "$tmp/m.tsv"
+printf 'a\t192\t48x48x96\tpartial (t = 1.14 s)\t1\t1\tnan\t0.478\t0.478\t0\t0.7\t-179\t0.15\t-0.33\t1.09\t0.61\t0.13\t0.6084\t0.0651\t0.1449\n' >> "$tmp/m.tsv"
+got=$(sh tools/metrics_table.sh "$tmp/m.tsv" | tail -n 2)
+want='| a | 0 (from rest) | 0.760 | 11.01 = 10.50 + **0.51** | 334.4 | -4.5 | 44.4 | 2.72 / 0.57 | 0.72 | 0.074 | 0.546 |
+| a | 1 (partial, to 1.140 s) | – | 0.48 = 0.48 + 0.000 | – | – | – | – | 0.61 | 0.065 | 0.145 |'
+[ "$got" = "$want" ] && ok "metrics_table: a whole and a partial beat" || fail "metrics_table: got '$got'"
+status 2 sh tools/metrics_table.sh "$tmp/nosuch.tsv"
+status 2 sh tools/metrics_table.sh tests/cli_fsiruns.sh
+status 2 sh tools/metrics_table.sh --check "$tmp/m.tsv"
 [ "$fails" -eq 0 ] && echo "cli_fsiruns: all passed" || echo "cli_fsiruns: $fails failed"
 [ "$fails" -eq 0 ]

@@ -2,7 +2,9 @@
 # deps.sh GROUP... : make sure the Debian packages that a build step needs are present.
 #
 #   build  compiler-side libraries of libibvalve (FFTW3, SuiteSparse, HDF5, libconfig)
-#   test   the Check unit-test framework
+#   test   the Check unit-test framework, and HDF5's command-line tools (the CLI tests read
+#          checkpoints with h5dump)
+#   h5dump HDF5's command-line tools alone (tools/keep_run.sh reads a design file's N with h5dump)
 #   plot   gnuplot (every figure is drawn with it)
 #   paper  a LaTeX set for `make paper`
 #   paraview  ParaView's pvbatch and a virtual X server (`make check-paraview`, opt-in: ~440 MB)
@@ -17,12 +19,13 @@ pkgs=""
 for group in "$@"; do
   case "$group" in
     build) pkgs="$pkgs gcc libc6-dev make pkg-config libfftw3-dev libsuitesparse-dev libhdf5-dev libconfig-dev libopenblas0-pthread" ;;
-    test)  pkgs="$pkgs check" ;;
+    test)  pkgs="$pkgs check hdf5-tools" ;;
+    h5dump) pkgs="$pkgs hdf5-tools" ;;
     plot)  pkgs="$pkgs gnuplot-nox" ;;
     paper) pkgs="$pkgs texlive-latex-base texlive-latex-recommended texlive-fonts-recommended gnuplot-nox" ;;
     paraview) pkgs="$pkgs paraview python3-paraview python3-numpy xvfb xauth libgl1-mesa-dri" ;;
     movie) pkgs="$pkgs ffmpeg gnuplot-nox" ;;
-    *) echo "deps.sh: unknown group '$group' (expected build, test, plot, paper, paraview or movie)" >&2; exit 2 ;;
+    *) echo "deps.sh: unknown group '$group' (expected build, test, h5dump, plot, paper, paraview or movie)" >&2; exit 2 ;;
   esac
 done
 missing=""

@@ -93,6 +93,8 @@ sh "$root/tools/fsi_metrics.sh" "$dest" "$prefix" > "$dest/${prefix}_metrics.tsv
 
 # the valve's N: the frames' leaflet mesh, else a design file in the run folder
 N=-
+command -v h5dump >/dev/null 2>&1 ||
+  echo "keep_run: no h5dump (Debian hdf5-tools: sh tools/deps.sh h5dump): PROVENANCE's valve line will say N = ?" >&2
 for f in $frames "$run"/valve*.h5; do
   [ -f "$f" ] || continue
   N=$(h5dump -a /mesh/leaflet/N "$f" 2>/dev/null | sed -n 's/^ *(0): //p')
