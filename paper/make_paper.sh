@@ -96,7 +96,8 @@ for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
              "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height" \
              "lowload:hypotensive linear_hypotensive half_rate_hypotensive" \
              "highload:hypertensive linear_hypertensive" \
-             "roundoff:normal normal_fused"; do
+             "roundoff:normal normal_fused" \
+             "kernel:normal normal_ib3 half_rate half_rate_ib3"; do
   g=${group%%:*} members=${group#*:} n=0
   for c in $members; do [ -f "$fsi_data/$c/PROVENANCE" ] && n=$((n + 1)); done
   [ "$n" -ge 2 ] || continue
