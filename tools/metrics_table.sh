@@ -42,7 +42,7 @@ table() {
     NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
     function v(name) { return $(col[name]) }
     function num(name, fmt) { x = v(name); return (x == "nan" || x == "-" || x == "") ? "–" : sprintf(fmt, x) }
-    NF < 20 { printf "metrics_table: %s:%d: expected 20 columns, found %d\n", file, NR, NF > "/dev/stderr"; bad = 1; exit 2 }
+    NF < 20 { printf "metrics_table: %s:%d: expected 20 columns, found %d\n", file, NR, NF > "/dev/stderr"; exit 2 }
     {
       beat = v("beat") == 0 ? "0 (from rest)" : v("beat")
       partial = v("partial") == 1
