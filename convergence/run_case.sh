@@ -120,7 +120,7 @@ done
 # the last line can be cut short; a row has 5 columns)
 last_t() { awk '!/^#/ && NF >= 5 { t = $1 } END { if (t != "") print t }' "$1" 2>/dev/null; }
 if [ "$status" = 1 ]; then # one line a case: the run folder (progress, speed) and the kept copy
-  printf '%-22s %-7s %-44s %s\n' case t_end "run folder ($runs)" "kept (convergence/data)"
+  printf '%-24s %-7s %-44s %s\n' case t_end "run folder ($runs)" "kept (convergence/data)"
   printf '%s\n' "$cases" | awk 'NF' | while read -r c nx N dt te rest; do
     d=$runs/$c r=$(last_t "$runs/$c/${c}_bc.dat") k=$(last_t "$root/convergence/data/$c/${c}_bc.dat")
     if [ -z "$r" ]; then run="-"
@@ -133,7 +133,7 @@ if [ "$status" = 1 ]; then # one line a case: the run folder (progress, speed) a
         run="$run stopped, resumable"
       fi
     fi
-    printf '%-22s %-7s %-44s %s\n' "$c" "$te" "$run" "${k:+t = $k s}"
+    printf '%-24s %-7s %-44s %s\n' "$c" "$te" "$run" "${k:+t = $k s}"
   done
   exit 0
 fi

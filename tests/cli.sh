@@ -33,6 +33,10 @@ expect 2 "law variant 'stiff'" design --law stiff --out "$tmp/h.h5" --no-png
 expect 2 "geometry variant 'tall'" design --geometry tall --out "$tmp/i.h5" --no-png
 expect 2 "--tune needs two values" design --tune 3.5
 expect 2 "expected lengths > 0" design --tune 3.5 -1 --out "$tmp/j.h5" --no-png
+expect 2 "comma-separated" design --static-load 20,,40 --out "$tmp/s1.h5" --no-png
+expect 2 "'abc': expected a number" design --static-load 20,abc --out "$tmp/s2.h5" --no-png
+expect 2 "pressure 0 mmHg: expected > 0 and <= 1000" design --static-load 40,0 --out "$tmp/s3.h5" --no-png
+expect 2 "not --loaded-only" design --N 24 --loaded-only --static-load 60 --out "$tmp/s4.h5" --no-png
 printf 'version = 1;\ndesign = { law = 3; };\n' > "$tmp/lawtype.scene"
 printf 'version = 1;\ndesign = { law = "soft"; };\n' > "$tmp/lawname.scene"
 printf 'version = 1;\ndesign = { tune_height = 1.9; };\n' > "$tmp/tune.scene"
@@ -52,6 +56,11 @@ for f in loaded.dat open.dat vertex_maps.dat constitutive_curves.dat figures.gp;
   [ -s "$tmp/data/$f" ] || { echo "FAIL: --data did not write $f"; fails=$((fails+1)); }
 done
 expect 0 "tuning" design --N 24 --tune 3.45 1.8 --out "$tmp/tuned.h5" --no-png
+expect 0 "static load" design --N 24 --static-load 30,60,90 --out "$tmp/static.h5" --no-png --data "$tmp/sdata"
+[ "$(grep -vc '^#' "$tmp/sdata/static_load.dat" 2>/dev/null)" = 3 ] &&
+  awk '!/^#/ && $1 == 60 { ok = ($3 - 0.15) ^ 2 < 1e-12 } END { exit !ok }' "$tmp/sdata/static_load.dat" &&
+  echo "ok:   design --static-load: three rows, the design strain at the design pressure" ||
+  { echo "FAIL: design --static-load data"; fails=$((fails+1)); }
 expect 0 "Newton" design --N 24 --loaded-only --out "$tmp/loaded.h5" --no-png
 if command -v gnuplot >/dev/null 2>&1; then # the PNG view, drawn by the script compiled into the program
   ib_abs=$(cd "$(dirname "$ib")" && pwd)/$(basename "$ib") # run from elsewhere: no script path is needed

@@ -7,14 +7,17 @@
  * the PNG view and the figure data (design_figures.h). Every input is checked
  * before anything is written. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "args.h"
 #include "cardio/boxforce.h"
+#include "cardio/orifice.h"
 #include "cardio/scene.h"
 #include "commands.h"
 #include "design_figures.h"
 #include "valve/h5io.h"
+#include "valve/static_load.h"
 #include "valve/tuning.h"
 #include "valve/valve.h"
 #include "valve/variants.h"
@@ -43,6 +46,11 @@ static void usage_design(FILE *out) {
           "                     and height H, cm, coarse to fine from N = 96\n"
           "  --loaded-only      stop after the loaded configuration (its report, /loaded only)\n"
           "  --data DIR         write plain-column figure data into DIR (gnuplot reads them)\n"
+          "  --static-load LIST after the design, the closed valve under each pressure of LIST\n"
+          "                     (mmHg, comma-separated, e.g. 20,40,60,80,120,200): the design's\n"
+          "                     links, Newton with continuation outwards from the design\n"
+          "                     pressure; a table of strains, free edge, reach past the axis,\n"
+          "                     slack and prolapse (and static_load.dat with --data)\n"
           "  --out FILE         HDF5 design file to write (default valve.h5)\n"
           "  --png FILE         PNG view of the loaded leaflets (default valve.png)\n"
           "  --no-png           do not draw the PNG (no gnuplot needed)\n"
@@ -52,11 +60,51 @@ static void usage_design(FILE *out) {
 }
 
 /* The command line of `ibvalve design`. */
+#define STATIC_LOAD_MAX 32
 typedef struct design_args {
   const char *scene_path, *out, *png, *law, *geometry, *data_dir;
   int quiet, loaded_only, N, have_N, have_pressure, have_tune;
   double pressure, tune_fe, tune_h;
+  int n_static;                        /* --static-load: how many pressures */
+  double static_mmHg[STATIC_LOAD_MAX]; /* and which */
 } design_args;
+
+static int compare_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* --static-load's list (kept sorted ascending): comma-separated pressures in mmHg, each > 0 and <= 1000. 0 or 2 (reported). */
+static int parse_pressures(const char *list, design_args *o) {
+  const char *s = list;
+  o->n_static = 0;
+  for (;;) {
+    char item[64];
+    size_t n = strcspn(s, ",");
+    double p;
+    if (n == 0 || n >= sizeof item || o->n_static == STATIC_LOAD_MAX) {
+      fprintf(stderr,
+              "ibvalve design: command line: --static-load '%s': expected up to %d pressures in mmHg, "
+              "comma-separated (e.g. 20,40,60,80)\n",
+              list, STATIC_LOAD_MAX);
+      return 2;
+    }
+    memcpy(item, s, n);
+    item[n] = 0;
+    if (arg_number("design", "--static-load", item, &p)) return 2;
+    if (!(p > 0) || !(p <= 1000)) {
+      fprintf(stderr, "ibvalve design: command line: --static-load: pressure %s mmHg: expected > 0 and <= 1000\n",
+              item);
+      return 2;
+    }
+    o->static_mmHg[o->n_static++] = p;
+    if (!s[n]) {
+      qsort(o->static_mmHg, (size_t)o->n_static, sizeof(double), compare_double);
+      return 0;
+    }
+    s += n + 1;
+  }
+}
 
 /* 0: parsed; 1: --help or --print-scene done; 2: bad input (reported). */
 static int parse_args(int argc, char **argv, design_args *o) {
@@ -91,7 +139,8 @@ static int parse_args(int argc, char **argv, design_args *o) {
       i += 2;
       o->have_tune = 1;
     } else if ((!strcmp(a, "--N") || !strcmp(a, "--pressure") || !strcmp(a, "--out") || !strcmp(a, "--png") ||
-                !strcmp(a, "--law") || !strcmp(a, "--geometry") || !strcmp(a, "--data")) &&
+                !strcmp(a, "--law") || !strcmp(a, "--geometry") || !strcmp(a, "--data") ||
+                !strcmp(a, "--static-load")) &&
                !has_val) {
       fprintf(stderr, "ibvalve design: command line: %s needs a value (see ibvalve design --help)\n", a);
       return 2;
@@ -111,7 +160,9 @@ static int parse_args(int argc, char **argv, design_args *o) {
       o->geometry = argv[++i];
     else if (!strcmp(a, "--data"))
       o->data_dir = argv[++i];
-    else if (a[0] == '-') {
+    else if (!strcmp(a, "--static-load")) {
+      if (parse_pressures(argv[++i], o)) return 2;
+    } else if (a[0] == '-') {
       fprintf(stderr, "ibvalve design: command line: unknown option '%s' (see ibvalve design --help)\n", a);
       return 2;
     } else if (!o->scene_path)
@@ -222,6 +273,108 @@ static int design_loaded(const ibv_scene *scene, const design_args *o) {
   return rc ? 1 : 0;
 }
 
+/* One row of the --static-load table. */
+typedef struct static_row {
+  int solved, its;
+  ibv_static_shape shape;
+  double slack, prolapse;
+} static_row;
+
+/* The rows of one side of the design pressure: pressures p[i0], p[i0 + step], ... while inside
+ * [0, n), each solved from the previous one's solution (the first from the reference). After a
+ * pressure without an equilibrium the farther ones on this side are not tried: the way to them
+ * passes it. 0, or 1 on an error other than a failed solve (reported). */
+static int static_side(const ibv_leaflet *ref, const double *p, int n, int i0, int step, const ibv_newton_opts *no,
+                       static_row *row) {
+  ibv_leaflet prev = {0};
+  const ibv_leaflet *from = ref;
+  int rc = 0;
+  for (int i = i0; i >= 0 && i < n; i += step) {
+    ibv_leaflet lf;
+    ibv_err err;
+    int solve_rc = ibv_static_load(&lf, from, p[i], no, &row[i].its, &err);
+    if (solve_rc) {
+      fprintf(stderr, "ibvalve design: %s\n", err.msg);
+      if (solve_rc != IBV_ESOLVE) rc = 1;
+      break;
+    }
+    double len[3], slack[3];
+    ibv_static_shape_measure(&lf, &row[i].shape);
+    if (ibv_free_edge_slack(lf.X, lf.N, lf.K, len, slack, &err) ||
+        ibv_prolapse_depth(lf.X, lf.N, lf.K, &row[i].prolapse, NULL, &err)) {
+      fprintf(stderr, "ibvalve design: static load at %g mmHg: %s\n", p[i], err.msg);
+      ibv_leaflet_free(&lf);
+      rc = 1;
+      break;
+    }
+    row[i].slack = (slack[0] + slack[1] + slack[2]) / 3;
+    row[i].solved = 1;
+    ibv_leaflet_free(&prev);
+    prev = lf;
+    from = &prev;
+  }
+  ibv_leaflet_free(&prev);
+  return rc;
+}
+
+/* --static-load: the closed valve of the design under each pressure of the list (static_load.h),
+ * swept outwards from the design pressure on both sides; a table on stdout and, with --data,
+ * DIR/static_load.dat. 0, or 1 if a pressure had no equilibrium or on an error (reported). */
+static int static_load_table(const ibv_valve *v, const design_args *o) {
+  ibv_newton_opts no;
+  ibv_newton_opts_default(&no);
+  no.tol = v->loaded.params.tol;
+  no.extra_iterations = v->loaded.params.extra_iterations;
+  int n = o->n_static;
+  const double *p = o->static_mmHg; /* ascending (parse_pressures) */
+  static_row row[STATIC_LOAD_MAX] = {{0}};
+  int above = 0; /* the first pressure above the design's */
+  while (above < n && p[above] <= v->loaded.params.pressure_mmHg) above++;
+  if (static_side(&v->reference, p, n, above - 1, -1, &no, row) || static_side(&v->reference, p, n, above, 1, &no, row))
+    return 1;
+  FILE *dat = NULL;
+  char path[4096];
+  if (o->data_dir) {
+    snprintf(path, sizeof path, "%s/static_load.dat", o->data_dir);
+    if (!(dat = fopen(path, "w"))) {
+      fprintf(stderr, "ibvalve design: cannot write %s\n", path);
+      return 1;
+    }
+    fprintf(dat,
+            "# ibvalve design --static-load: the closed valve (N = %d, law %s) under pressure p, design p* = %.4g "
+            "mmHg\n# p_mmHg newton_its strain_circ strain_radial free_edge_cm slack centre_reach_cm prolapse_cm\n",
+            v->reference.N, v->constitutive.linear ? "linear" : "exponential", v->loaded.params.pressure_mmHg);
+  }
+  if (!o->quiet)
+    printf(
+        "  static load (the design's links, free edge free, no contact; reach > 0: past the axis)\n"
+        "    p (mmHg)  Newton  strain circ  radial  free edge (cm)   slack  reach (cm)  prolapse (cm)\n");
+  int failed = 0;
+  for (int i = 0; i < n; i++) {
+    const static_row *r = &row[i];
+    if (!r->solved) {
+      failed++;
+      if (!o->quiet) printf("    %8.4g  no equilibrium on the way from the design pressure\n", p[i]);
+      if (dat) fprintf(dat, "# %g: no equilibrium on the way from the design pressure\n", p[i]);
+      continue;
+    }
+    if (!o->quiet)
+      printf("    %8.4g  %6d  %11.4f  %6.4f  %14.4f  %6.4f  %10.4f  %13.4f\n", p[i], r->its, r->shape.strain_circ,
+             r->shape.strain_radial, r->shape.free_edge, r->slack, r->shape.centre_reach, r->prolapse);
+    if (dat)
+      fprintf(dat, "%g %d %.6f %.6f %.6f %.6f %.6f %.6f\n", p[i], r->its, r->shape.strain_circ, r->shape.strain_radial,
+              r->shape.free_edge, r->slack, r->shape.centre_reach, r->prolapse);
+  }
+  if (dat && fclose(dat)) {
+    fprintf(stderr, "ibvalve design: cannot write %s\n", path);
+    return 1;
+  }
+  if (dat && !o->quiet) printf("  wrote       %s\n", path);
+  if (failed)
+    fprintf(stderr, "ibvalve design: --static-load: no equilibrium at %d of %d pressures (exit status 1)\n", failed, n);
+  return failed ? 1 : 0;
+}
+
 /* The whole pipeline: report, design file, figure data, PNG. */
 static int design_valve(const ibv_scene *scene, const design_args *o) {
   ibv_valve_params vp;
@@ -256,6 +409,7 @@ static int design_valve(const ibv_scene *scene, const design_args *o) {
           "              %s/{annulus,leaflet0,leaflet0_mesh8,loaded_mesh8,setup}.dat, numbers.tsv\n",
           o->data_dir, o->data_dir);
   }
+  if (!rc && o->n_static) rc = static_load_table(&v, o);
   if (!rc && o->png) rc = plot_png(&v.loaded.leaflet, o->png, &v.loaded.params, o->quiet);
   ibv_valve_free(&v);
   return rc ? 1 : 0;
@@ -265,6 +419,10 @@ int cmd_design(int argc, char **argv) {
   design_args o;
   int rc = parse_args(argc, argv, &o);
   if (rc) return rc == 1 ? 0 : 2;
+  if (o.loaded_only && o.n_static) {
+    fprintf(stderr, "ibvalve design: command line: --static-load needs the whole design, not --loaded-only\n");
+    return 2;
+  }
   ibv_scene scene;
   if (read_scene(&scene, &o)) return 2;
   if (!o.quiet) fprintf(stderr, "designing N = %d from %s ...\n", scene.design.N, scene.source);
