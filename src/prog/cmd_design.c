@@ -74,7 +74,8 @@ static int compare_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-/* --static-load's list (kept sorted ascending): comma-separated pressures in mmHg, each > 0 and <= 1000. 0 or 2 (reported). */
+/* --static-load's list: comma-separated pressures in mmHg, each > 0 and <= 1000, kept sorted
+ * ascending. 0 or 2 (reported). */
 static int parse_pressures(const char *list, design_args *o) {
   const char *s = list;
   o->n_static = 0;
