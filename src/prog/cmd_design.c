@@ -286,7 +286,8 @@ typedef struct static_row {
  * pressure without an equilibrium the farther ones on this side are not tried: the way to them
  * passes it. 0, or 1 on an error other than a failed solve (reported). */
 static int static_side(const ibv_leaflet *ref, const double *p, int n, int i0, int step, const ibv_newton_opts *no,
-                       static_row *row) {
+                       int quiet, static_row *row) {
+  double t0 = ibv_wall();
   ibv_leaflet prev = {0};
   const ibv_leaflet *from = ref;
   int rc = 0;
@@ -310,6 +311,9 @@ static int static_side(const ibv_leaflet *ref, const double *p, int n, int i0, i
     }
     row[i].slack = (slack[0] + slack[1] + slack[2]) / 3;
     row[i].solved = 1;
+    if (!quiet)
+      fprintf(stderr, "  static %6.4g mmHg: Newton %d its, reach %.4f cm  (%.2f s)\n", p[i], row[i].its,
+              row[i].shape.centre_reach, ibv_wall() - t0);
     ibv_leaflet_free(&prev);
     prev = lf;
     from = &prev;
@@ -331,7 +335,8 @@ static int static_load_table(const ibv_valve *v, const design_args *o) {
   static_row row[STATIC_LOAD_MAX] = {{0}};
   int above = 0; /* the first pressure above the design's */
   while (above < n && p[above] <= v->loaded.params.pressure_mmHg) above++;
-  if (static_side(&v->reference, p, n, above - 1, -1, &no, row) || static_side(&v->reference, p, n, above, 1, &no, row))
+  if (static_side(&v->reference, p, n, above - 1, -1, &no, o->quiet, row) ||
+      static_side(&v->reference, p, n, above, 1, &no, o->quiet, row))
     return 1;
   FILE *dat = NULL;
   char path[4096];
