@@ -2,7 +2,8 @@
  * the design pressure gives back the loaded configuration, the continuation is reversible,
  * every solution is an equilibrium, the strains grow with the pressure, the linear law gives
  * up more strain below the design pressure than the exponential law (the paper's "stiffer at
- * lower strains"), and bad input and a failing solve are reported. N = 48. */
+ * lower strains"), the solutions depend on p / p* alone, and bad input and a failing solve are
+ * reported. N = 48. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,11 +14,13 @@
 #include "valve/loaded.h"
 #include "valve/static_load.h"
 
-/* The reference leaflet of a law variant at N = 48: loaded positions, collagen-law links. */
-static ibv_leaflet reference(const char *law, ibv_loaded *d) {
+/* The reference leaflet of a law variant at N = 48, designed at design_mmHg: loaded
+ * positions, collagen-law links. */
+static ibv_leaflet reference_at(const char *law, double design_mmHg, ibv_loaded *d) {
   ibv_loaded_params p;
   ibv_loaded_params_default(&p);
   p.N = 48;
+  p.pressure_mmHg = design_mmHg;
   ibv_err e;
   ck_assert_msg(ibv_loaded_solve(d, &p, NULL, &e) == IBV_OK, "%s", e.msg);
   ibv_constitutive_params lp;
@@ -26,6 +29,8 @@ static ibv_leaflet reference(const char *law, ibv_loaded *d) {
   ck_assert_msg(ibv_reference_from_loaded(&ref, &d->leaflet, &lp, &e) == IBV_OK, "%s", e.msg);
   return ref;
 }
+
+static ibv_leaflet reference(const char *law, ibv_loaded *d) { return reference_at(law, 60, d); }
 
 static double max_distance(const ibv_leaflet *a, const ibv_leaflet *b) {
   double m = 0;
@@ -115,6 +120,28 @@ START_TEST(strains_with_pressure) {
 }
 END_TEST
 
+/* The static problem depends on p / p* alone: the loaded geometry does not depend on the design
+ * pressure p*, and every link's kappa scales with it (both laws), so the valve designed at 80 mmHg
+ * under 40 mmHg is the valve designed at 60 under 30, to Newton's tolerance. */
+START_TEST(depends_on_pressure_ratio) {
+  const char *laws[] = {"standard", "linear"};
+  for (int l = 0; l < 2; l++) {
+    ibv_loaded d60, d80;
+    ibv_leaflet r60 = reference_at(laws[l], 60, &d60), r80 = reference_at(laws[l], 80, &d80);
+    ibv_leaflet a = solve(&r60, 30), b = solve(&r80, 40);
+    double moved = max_distance(&a, &r60), gap = max_distance(&a, &b);
+    ck_assert_msg(moved > 1e-3 && gap < 1e-6 * moved, "%s: 30/60 and 40/80 differ by %g cm (moved %g)", laws[l], gap,
+                  moved);
+    ibv_leaflet_free(&a);
+    ibv_leaflet_free(&b);
+    ibv_leaflet_free(&r60);
+    ibv_leaflet_free(&r80);
+    ibv_loaded_free(&d60);
+    ibv_loaded_free(&d80);
+  }
+}
+END_TEST
+
 START_TEST(bad_input) {
   ibv_loaded d;
   ibv_leaflet ref = reference("standard", &d), out;
@@ -143,6 +170,7 @@ static Suite *static_load_suite(void) {
   tcase_set_timeout(tc, 120);
   tcase_add_test(tc, design_pressure_and_round_trip);
   tcase_add_test(tc, strains_with_pressure);
+  tcase_add_test(tc, depends_on_pressure_ratio);
   tcase_add_test(tc, bad_input);
   suite_add_tcase(s, tc);
   return s;
