@@ -4,19 +4,23 @@
 # --static-load`, src/valve/static_load.h). A few minutes a variant (the design at N = 192, the
 # coarse runs' valve, then one Newton continuation a pressure); not part of make test or verify.
 #
-#   sh convergence/static_load.sh                  the paper's six laws and four shapes into
-#                                                  convergence/data/static_load
+#   sh convergence/static_load.sh                  the paper's six laws and four shapes, and the
+#                                                  checks (below), into convergence/data/static_load
 #   sh convergence/static_load.sh linear           one variant: a law (standard, linear, half_rate,
 #                                                  double_rate, low_strain, high_strain) or a shape
 #                                                  (minus2mm_free_edge, ..., plus2mm_height; the
-#                                                  standard law)
+#                                                  standard law); VARIANT.N384 at another mesh
+#                                                  (N = 3 2^k), VARIANT.p80 designed at another
+#                                                  pressure (mmHg). The checks: linear.N96,
+#                                                  linear.N384, standard.N384, half_rate.N384 (the
+#                                                  paper's mesh, about 5 min each), linear.p80
 #
 # Writes DIR/VARIANT.dat (the columns of static_load.dat: p_mmHg newton_its strain_circ strain_radial
 # free_edge_cm slack centre_reach_cm prolapse_cm; a pressure without an equilibrium is a comment
 # line), DIR/VARIANT.txt (the design report and the table) and DIR/loads.dat (the diastolic pressure
 # differences of the kept runs at the three loads). figures/static-load.gp draws them.
-# Exit status: 0, or 1 if a design failed (a pressure without an equilibrium is not a failure:
-# it is what the law does, and the .dat says so).
+# Exit status: 0; 1 if a design failed; 2 for a malformed VARIANT. A pressure without an
+# equilibrium is not a failure: it is what the law does, and the .dat says so.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,25 +36,33 @@ while [ $# -gt 0 ]; do
 done
 laws="standard linear half_rate double_rate low_strain high_strain"
 shapes="minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height"
-[ $# -gt 0 ] || set -- $laws $shapes
+# the checks quoted in convergence/README: the mesh (N = 96, 384) and the linear law designed at 80 mmHg
+checks="linear.N96 linear.N384 standard.N384 half_rate.N384 linear.p80"
+[ $# -gt 0 ] || set -- $laws $shapes $checks
 [ -x "$bin" ] || { (cd "$root" && make -s bin/ibvalve) || exit 1; }
 # the diastolic pressure differences of the three loads (P_ao - P_lv in diastole, convergence/README)
 # and around them; 60 mmHg is the design pressure
-pressures=20,25,30,35,40,45,50,60,70,80,90,100,110,120,140,160,180,200
+pressures=20,25,30,35,40,45,50,60,70,80,85,90,100,110,120,140,160,180,200
 mkdir -p "$out"
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 1' INT TERM
 status=0
 for law in "$@"; do
-  case " $laws " in *" $law "*) variant="--law $law" ;; *) variant="--geometry $law" ;; esac
+  name=${law%%.*} extra=
+  case $law in
+    *.N[0-9]*) extra="--N ${law##*.N}" ;;     # VARIANT.N384: another mesh
+    *.p[0-9]*) extra="--pressure ${law##*.p}" ;; # VARIANT.p80: another design pressure (mmHg)
+    *.*) echo "static_load: '$law': expected VARIANT, VARIANT.N<N> or VARIANT.p<mmHg>" >&2; status=2; continue ;;
+  esac
+  case " $laws " in *" $name "*) variant="--law $name" ;; *) variant="--geometry $name" ;; esac
   echo "static_load: $law ..."
-  "$bin" design $variant --no-png --out "$tmp/$law.h5" --data "$tmp/$law" --static-load $pressures > "$tmp/$law.txt" 2>&1
+  "$bin" design $variant $extra --no-png --out "$tmp/$law.h5" --data "$tmp/$law" --static-load $pressures > "$tmp/$law.txt" 2>&1
   rc=$?
   if [ -s "$tmp/$law/static_load.dat" ]; then
     cp "$tmp/$law/static_load.dat" "$out/$law.dat"
-    # the report and the table, without the Newton progress and the temporary paths
-    grep -v -e '^ *\(loaded\|open\) *Newton' -e 'wrote' -e "$tmp" "$tmp/$law.txt" > "$out/$law.txt"
+    # the report and the table, without the progress lines and the temporary paths
+    grep -v -e '^ *\(loaded\|open\) *Newton' -e '^  static .* mmHg: Newton' -e 'wrote' -e "$tmp" "$tmp/$law.txt" > "$out/$law.txt"
     [ $rc -eq 0 ] || echo "static_load: $law: some pressures have no equilibrium (see $out/$law.txt)"
   else
     echo "static_load: $law: the design failed:"; tail -n 5 "$tmp/$law.txt"; status=1
