@@ -94,7 +94,7 @@ done
 for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
              "laws:normal linear half_rate double_rate low_strain high_strain" \
              "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height" \
-             "lowload:hypotensive linear_hypotensive half_rate_hypotensive" \
+             "lowload:hypotensive linear_hypotensive half_rate_hypotensive double_rate_hypotensive" \
              "highload:hypertensive linear_hypertensive" \
              "roundoff:normal normal_fused" \
              "kernel:normal normal_ib3 half_rate half_rate_ib3"; do
@@ -130,9 +130,9 @@ diastole_figure() {
 }
 diastole_figure fsi-diastole 'hypotensive normal hypertensive' 'The valve under the three loads in diastole' \
   'The paper shows the same view in the third beat and reports slightly less curvature at low and slightly more at high pressure.'
-diastole_figure fsi-diastole-laws-low 'hypotensive linear_hypotensive half_rate_hypotensive' \
-  'The standard, linear and half-rate laws under the hypotensive load in diastole' \
-  'The paper reports that its linear and half-rate valves regurgitate at this load.'
+diastole_figure fsi-diastole-laws-low 'hypotensive linear_hypotensive half_rate_hypotensive double_rate_hypotensive' \
+  'The standard, linear, half-rate and double-rate laws under the hypotensive load in diastole' \
+  'The paper reports that its linear and half-rate valves regurgitate at this load and that its double-rate valve functions well.'
 diastole_figure fsi-diastole-laws-high 'hypertensive linear_hypertensive' \
   'The standard and linear laws under the hypertensive load in diastole' \
   'The paper reports that its linear valve prolapses at this load (the prolapse column of the metrics table measures it).'
