@@ -51,9 +51,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 #   low load (its figures of the constitutive laws at three loads); the normal-load runs of
 #   both seal here where the paper's half_rate leaks. linear_hypertensive: the paper's linear
 #   valve prolapses at the high load; it runs at the hypertensive case's dt (1.2e-5).
-#   half_rate_hypertensive, double_rate_hypotensive: the paper's half-rate valve seals at the
-#   high load (and leaks at the low one, where ours seals), its double-rate valve works at every
-#   load; both at 1.2e-5 (the hypertensive dt, and double_rate's own).
+#   half_rate_hypertensive, double_rate_hypotensive, double_rate_hypertensive: the paper's
+#   half-rate valve seals at the high load (and leaks at the low one, where ours seals), its
+#   double-rate valve works at every load; all at 1.2e-5 (the hypertensive dt, and double_rate's own).
 #   normal_ib3, half_rate_ib3, minus2mm_free_edge_ib3: a diagnostic, not the paper's method: the
 #   3-point kernel (reach 1.5 h = 0.14 cm, near the paper's fine-grid IB_5 reach of 2.5 h_fine =
 #   0.12 cm; the coarse IB_5 reaches 0.23 cm), to test whether the coarse kernel's reach is what
@@ -89,6 +89,7 @@ half_rate_hypotensive 48 192 2.4e-5 1.6 hypotensive half_rate standard   0.01 0.
 linear_hypertensive   48 192 1.2e-5 1.6 hypertensive linear   standard   0.01 0.1 0.01  2.6  fused
 half_rate_hypertensive 48 192 1.2e-5 1.6 hypertensive half_rate standard 0.01 0.1 0.01 2.6  fused
 double_rate_hypotensive 48 192 1.2e-5 1.6 hypotensive double_rate standard 0.01 0.1 0.01 2.6 fused
+double_rate_hypertensive 48 192 1.2e-5 1.6 hypertensive double_rate standard 0.01 0.1 0.01 2.6 fused
 normal_ib3    48  192 1.2e-5 1.6 normal       standard    standard          0.01 0.1  0.01  2.6  exact IB_3
 half_rate_ib3 48  192 1.2e-5 1.6 normal       half_rate   standard          0.01 0.1  0.01  2.6  exact IB_3
 minus2mm_free_edge_ib3 48 192 1.2e-5 1.6 normal standard minus2mm_free_edge 0.01 0.1 0.01 2.6 exact IB_3
