@@ -97,7 +97,7 @@ for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
              "lowload:hypotensive linear_hypotensive half_rate_hypotensive double_rate_hypotensive" \
              "highload:hypertensive linear_hypertensive" \
              "roundoff:normal normal_fused" \
-             "kernel:normal normal_ib3 half_rate half_rate_ib3"; do
+             "kernel:normal normal_ib3 half_rate half_rate_ib3 minus2mm_free_edge minus2mm_free_edge_ib3"; do
   g=${group%%:*} members=${group#*:} n=0
   for c in $members; do [ -f "$fsi_data/$c/PROVENANCE" ] && n=$((n + 1)); done
   [ "$n" -ge 2 ] || continue
