@@ -95,7 +95,7 @@ for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
              "laws:normal linear half_rate double_rate low_strain high_strain" \
              "shapes:normal minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height" \
              "lowload:hypotensive linear_hypotensive half_rate_hypotensive double_rate_hypotensive" \
-             "highload:hypertensive linear_hypertensive" \
+             "highload:hypertensive linear_hypertensive half_rate_hypertensive double_rate_hypertensive" \
              "roundoff:normal normal_fused" \
              "kernel:normal normal_ib3 half_rate half_rate_ib3 minus2mm_free_edge minus2mm_free_edge_ib3"; do
   g=${group%%:*} members=${group#*:} n=0
