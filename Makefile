@@ -164,7 +164,7 @@ movie: $(BIN)/ibvalve
 	  -pix_fmt yuv420p $(RUN)_movie.mp4
 	@echo "movie: wrote $(RUN)_movie.mp4"
 
-# Opt-in, hours a case (never part of test, verify or paper): the paper's FSI runs of issue 12.
+# Opt-in, hours a case (never part of test, verify or paper): the paper's FSI runs (convergence/README.md).
 # The run is resumable (run it again after an interruption); T_END=T stops early, THREADS=N.
 # make paper only draws from convergence/data, which this target fills.
 RUNS ?= $(HOME)/runs

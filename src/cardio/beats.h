@@ -36,8 +36,8 @@
  *   t_close  its end, the downward crossing;
  * interpolated linearly between rows, NaN where the ejection runs into the
  * start or end of the trace's part of the beat, or the beat has no Q >= q_thr.
- * Issue 10 asks for the first and last crossing of the beat; on a real run
- * those are not the valve's opening and closing: the closing vibration (and
+ * The first and last crossings of the beat would be the obvious choice; on a
+ * real run those are not the valve's opening and closing: the closing vibration (and
  * the initial closure at t = 0) swings Q through any small threshold at the
  * start of the next beat (the coarse standard run's initial closure swings
  * to 179 ml/s forward at t = 0.018 s), so the crossings around the peak are
