@@ -20,8 +20,9 @@
  * explicit midpoint rule, so the start is second order too.
  *
  * Forcing f (dyn/cm^3) is the sum of what the caller supplies:
- *   - forcing->body[3]: a uniform body force, evaluated by the caller at t^{n+1/2}
- *     (the pressure-difference drive of model.md §S5 is body[2] = (P_lv - P_ao) / H);
+ *   - forcing->body[3]: a uniform body force for the step, as the caller evaluates it
+ *     (the pressure-difference drive of model.md §S5 is body[2] = (P_lv - P_ao) / H, with
+ *     P_lv at t^n and the previous step's P_ao, cardio/fsi.c);
  *   - forcing->face[c]: any field on the faces of component c (the IB force), at t^{n+1/2};
  *   - a state force set with ibv_fluid_set_state_force: a face force computed from u^n by a
  *     callback (a relaxation or damping term; the FSI box's start-up clamp and flow

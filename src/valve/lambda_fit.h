@@ -4,9 +4,10 @@
  *
  * The paper fits sigma(E) = A (exp(lambda E) - 1) to the stress-strain points
  * of specimen P35 (May-Newman et al. 2009, Fig. 4) by nonlinear least
- * squares, separately for the circumferential and the radial curve, with the
- * first point of each curve replaced by (E, sigma) = (0, 0), and uses the
- * rates lambda_c = 57.46, lambda_r = 22.40. The data are
+ * squares (Matlab's fit), separately for the circumferential and the radial
+ * curve, and uses the rates lambda_c = 57.46, lambda_r = 22.40; the authors'
+ * fitting script first replaces the first point of each curve by
+ * (E, sigma) = (0, 0) (model.md §C6). The data are
  * verify/data/may_newman_2009_P35_digitized.txt (stretch, stress in Pa; E =
  * stretch - 1).
  *
@@ -19,7 +20,7 @@
  * and RSS(A(lambda), lambda) is minimised over lambda by a grid scan
  * followed by golden-section refinement to a relative bracket of 1e-12. This
  * finds the global minimum over the scanned range; it does not depend on a
- * starting guess, unlike the trust-region iteration the paper's fit used. */
+ * starting guess, as an iterative fit does. */
 #ifndef IBV_LAMBDA_FIT_H
 #define IBV_LAMBDA_FIT_H
 #include "base/ibv.h"

@@ -7,7 +7,7 @@
  * find the decreasing-tension parameters that reach them. There are three
  * (a at the annulus, a at the free edge, b) and two targets, so a_annulus is
  * held at its given value (36 = 20 x 1.8, the paper's value for the standard
- * valve and most variants) and the unknowns are x = (log a_free_edge, log b)
+ * valve, which the authors' published variants keep too, model.md §C14) and the unknowns are x = (log a_free_edge, log b)
  * (logarithms keep them positive). The map x -> m(x) = (FE, H) is one loaded
  * Newton solve (loaded.h). We solve m(x) = (FE*, H*) by a quasi-Newton
  * iteration:
