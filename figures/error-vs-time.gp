@@ -1,4 +1,4 @@
-# caption: Error against run time across the suite: each point is one resolution of a convergence study (the valve design's self-convergence, the fluid cases, the pressurised membranes with IB\_5, the Windkessel).
+# caption: Error against run time across the suite: each point is one resolution of a convergence study, each line one series (a case, or one scheme or kernel of it): the valve design's self-convergence, the fluid cases (Taylor--Green, the shear layer, the duct, the walls), the pressurised and oscillating membranes, the target penalty, the Windkessel, and the FSI circulation's difference between two runs (dyn/cm$^2$); each case's error as its table defines it.
 set terminal pdfcairo size 5.5in,3.5in font ',8' noenhanced
 set output out.'/error-vs-time.pdf'
 set logscale xy

@@ -38,9 +38,15 @@ if (n == 0) {
   plot [0:1][0:1] NaN notitle
   exit
 }
-# one colour scale: the largest |w| of the kept runs' slices
+# one colour scale: the largest |w| in the panels drawn (not over all eight panels of a case,
+# whose peak flow would wash out a diastolic view)
 wmax = 0
-do for [c in kept] { w = val(c, 'wmax'); if (w > wmax) { wmax = w } }
+do for [c in kept] {
+  stats sprintf('%s/side_%d.dat', dir(c), peak) using 3 nooutput name 'W'
+  w = abs(W_min) > abs(W_max) ? abs(W_min) : abs(W_max)
+  if (w > wmax) { wmax = w }
+}
+if (wmax <= 0) { wmax = 1 }
 set palette defined (-1 '#2166ac', -0.5 '#92c5de', 0 '#f7f7f7', 0.5 '#f4a582', 1 '#b2182b')
 set cbrange [-wmax:wmax]
 unset key

@@ -39,7 +39,7 @@ if (!have_bc) {
 stats bc using 1 nooutput name 'T'
 stats bc using 3 nooutput name 'Q'
 t_lo = 0
-t_hi = ceil(T_max / cycle - 1e-9) * cycle
+t_hi = ceil(T_max / cycle - 1e-4) * cycle  # a trace ends a step past a beat: not a new beat
 if (t_hi < T_max) t_hi = T_max
 set xrange [t_lo:t_hi]
 set for [k = 1:int(t_hi / cycle + 0.5) - 1] arrow from k * cycle, graph 0 to k * cycle, graph 1 nohead dt 3 lc rgb '#999999'

@@ -59,18 +59,27 @@ sh paper/paper_numbers.sh paper/paper_values.tsv "$build/design384/numbers.tsv" 
   "$results/paper_numbers.tsv" "$build/paper_numbers.tex" "${FSI_BEATS:-}" "${FSI_N:--}" "$fsi_data" ||
   { echo "make_paper: side-by-side table failed"; status=1; }
 
-# error against run time: one block per case, for figures/error-vs-time.gp
-cases=$(tail -n +2 "$results/error_time.tsv" 2>/dev/null | cut -f1 | awk '!seen[$0]++' | tr '\n' ' ')
+# error against run time: one block per case, for figures/error-vs-time.gp; a case that runs two
+# series (two schemes or kernels) gets a blank line where the resolution turns back, so that the
+# figure does not join them. Left out: the rows that are not errors (stiff-stability records the
+# ratio of its measured to its estimated step limit, valve-closure a regurgitation ratio).
+cases=$(tail -n +2 "$results/error_time.tsv" 2>/dev/null | cut -f1 | awk '!seen[$0]++' |
+  grep -v -x -e stiff-stability -e valve-closure | tr '\n' ' ')
 : > "$results/error_time_blocks.dat"
 for c in $cases; do
-  awk -F'\t' -v c="$c" '$1 == c {print $2, $3, $4}' "$results/error_time.tsv" >> "$results/error_time_blocks.dat"
+  awk -F'\t' -v c="$c" '$1 == c { r = $2 + 0
+      if (n >= 2 && (r - p) * dir <= 0) { print ""; n = 0 }
+      else if (n == 1) { if (r == p) { print ""; n = 0 } else dir = r > p ? 1 : -1 }
+      print $2, $3, $4; p = r; n++ }' "$results/error_time.tsv" >> "$results/error_time_blocks.dat"
   printf '\n\n' >> "$results/error_time_blocks.dat"
 done
 
 # the kept FSI runs: figures and the metrics table (fsi_runs.tex); nothing is simulated here
 : > "$build/fsi_runs.tex"
 fsi_cases=
-for d in "$fsi_data"/*/; do [ -f "$d/PROVENANCE" ] && fsi_cases="$fsi_cases $(basename "$d")"; done
+for d in "$fsi_data"/*/; do  # a kept FSI run has a trace (static_load, the runs without fluid, has none)
+  [ -f "$d/PROVENANCE" ] && ls "$d"/*_bc.dat > /dev/null 2>&1 && fsi_cases="$fsi_cases $(basename "$d")"
+done
 for c in $fsi_cases; do
   d=$fsi_data/$c; prov=$d/PROVENANCE
   valve=$(sed -n 's/^valve: *//p' "$prov"); st=$(sed -n 's/^status: *//p' "$prov")
