@@ -78,9 +78,10 @@ START_TEST(lv_pressure_mean) {
   ck_assert_int_eq(ibv_fourier_lv_pressure(&f, IBV_LOAD_NORMAL, 50, 0, &e), IBV_OK);
   double t[] = {0, 0.02, 0.06, 0.40, 0.53, 0.58, 0.75, 0.8}, p[] = {0, -4, 2, 6, 14, 120, 130, 8}, area = 0;
   for (int i = 0; i < 7; i++) area += 0.5 * (p[i] + p[i + 1]) * (t[i + 1] - t[i]);
-  /* the rectangle rule on the linear samples misses the trapezoid rule by
-     (p_end - p_start) dt / 2 / T at most */
-  ck_assert_double_eq_tol(f.a0, area / 0.8, 8 * 5e-6);
+  /* the mean of the samples at t = 0, dt, ..., T - dt (the left-point rule on the linear
+     interpolant) misses the trapezoid rule's by exactly -(p_end - p_start) dt / 2 / T =
+     -8 x 5e-6 / 2 / 0.8 = -2.5e-5 mmHg (the interpolant's other errors cancel: it is linear) */
+  ck_assert_double_eq_tol(f.a0 - area / 0.8, -8 * 5e-6 / 2 / 0.8, 1e-9);
   ibv_fourier_free(&f);
 }
 END_TEST

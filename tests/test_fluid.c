@@ -185,6 +185,7 @@ START_TEST(test_simd_same) {
   const int pers[2][3] = {{0, 0, 1}, {1, 0, 0}};
   const int convs[2] = {IBV_CONV_UPWIND3, IBV_CONV_CENTRED};
   ibv_err err;
+  if (!ibv_fluid_has_avx2()) printf("test_simd_same: no AVX2 on this CPU: both runs are SSE2 (a self-comparison)\n");
   for (int q = 0; q < 2; q++)
     for (int v = 0; v < 2; v++) {
       double *res[2][4];

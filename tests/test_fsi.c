@@ -116,6 +116,9 @@ START_TEST(test_structure_leaves_box) {
   ibv_fsi_state st;
   ibv_fsi_state_get(f, &st);
   ck_assert_int_eq(st.step, 0);
+  const double *X = ibv_fsi_positions(f); /* kept at X^0 = the structure's own */
+  ck_assert_ptr_nonnull(X);
+  ck_assert_int_eq(memcmp(X, s.X, 9 * sizeof(double)), 0);
   ibv_fsi_free(f);
   ibv_structure_free(&s);
 }

@@ -76,6 +76,12 @@ START_TEST(test_rest_and_advection) {
   double d = 0;
   for (size_t q = 0; q < 3 * s.n; q++) d = fmax(d, fabs(ibv_ib_positions(ib)[q] - s.X[q]));
   ck_assert_double_le(d, 1e-15);
+  double umax = 0; /* and the fluid stays at rest: the relaxed springs pull on nothing */
+  for (int c = 0; c < 3; c++) {
+    const double *u = ibv_fluid_velocity(fl, c);
+    for (size_t q = 0; q < ibv_grid_size(ibv_fluid_grid(fl), c); q++) umax = fmax(umax, fabs(u[q]));
+  }
+  ck_assert_double_le(umax, 1e-12);
   /* uniform flow */
   const ibv_grid *g = ibv_fluid_grid(fl);
   const double U[3] = {0.3, -0.2, 0.1};
@@ -112,10 +118,16 @@ START_TEST(test_guard) {
   ck_assert_int_eq(ibv_ib_create(&ib, fl, &s, &k, &err), IBV_OK);
   int st = IBV_OK;
   long t;
-  for (t = 0; t < 50 && st == IBV_OK; t++) st = ibv_ib_step(ib, 1e-2, NULL, &err);
+  double *Xn = malloc(3 * s.n * sizeof(double)); /* X^n before each step */
+  for (t = 0; t < 50 && st == IBV_OK; t++) {
+    memcpy(Xn, ibv_ib_positions(ib), 3 * s.n * sizeof(double));
+    st = ibv_ib_step(ib, 1e-2, NULL, &err);
+  }
   ck_assert_int_eq(st, IBV_EBLOWUP);
   ck_assert_msg(strstr(err.msg, "step") && strstr(err.msg, "max |u|") && strstr(err.msg, "marker"), "%s", err.msg);
-  for (size_t q = 0; q < 3 * s.n; q++) ck_assert(isfinite(ibv_ib_positions(ib)[q]));
+  /* the failed step left the positions at X^n, bit for bit */
+  ck_assert_int_eq(memcmp(Xn, ibv_ib_positions(ib), 3 * s.n * sizeof(double)), 0);
+  free(Xn);
   ck_assert_int_eq(ibv_ib_step(ib, -1.0, NULL, &err), IBV_EINPUT);
   ibv_ib_free(ib);
   ibv_structure_free(&s);

@@ -41,6 +41,7 @@ START_TEST(test_moments) {
       m3 += d * d * d * w[m];
       sq += w[m] * w[m];
       if ((f + m) % 2 == 0) ev += w[m];
+      ck_assert_double_eq_tol(ibv_kernel_phi(&k, d), w[m], 1e-13); /* phi agrees with the weights */
     }
     ck_assert_double_eq_tol(m0, 1.0, 1e-13);
     ck_assert_double_eq_tol(m1, 0.0, 1e-13);

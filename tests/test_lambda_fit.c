@@ -50,6 +50,7 @@ START_TEST(may_newman_rates) {
   ck_assert_double_eq_tol(fr.lambda / IBV_LAMBDA_RADIAL, 1.0, 1e-5);
   /* the constants are no better a fit than ours */
   ck_assert(ibv_exp_fit_profile(circ.E, circ.stress, circ.n, 1, IBV_LAMBDA_CIRC, NULL) >= fc.rss * (1 - 1e-12));
+  ck_assert(ibv_exp_fit_profile(rad.E, rad.stress, rad.n, 1, IBV_LAMBDA_RADIAL, NULL) >= fr.rss * (1 - 1e-12));
   ck_assert(fc.r2 > 0.95 && fr.r2 > 0.99);
 }
 END_TEST

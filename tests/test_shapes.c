@@ -2,8 +2,8 @@
  *
  *  - perimeter: the polygon of n markers on a circle of radius R has perimeter
  *    2 n R sin(pi/n) (exact); on an ellipse the polygon's perimeter converges to the
- *    ellipse's at second order, checked against Ramanujan's second formula (error ~ 1e-12 for
- *    b/a = 1/2) at n = 64, 128, 256: observed order in [1.9, 2.1];
+ *    ellipse's at second order, checked against Ramanujan's second formula (error ~ 2e-9 for
+ *    b/a = 1/2, far below the polygon's 1e-4) at n = 64, 128, 256: observed order in [1.9, 2.1];
  *  - tension: a circle under tension T (per unit depth) with markers of depth D loads each
  *    marker with the inward normal force 2 T D sin(pi/n); per unit length (2 pi R / n) and
  *    depth that is T/R (1 - pi^2/(6 n^2) + ...): checked to be within pi^2/(6 n^2) of T/R,

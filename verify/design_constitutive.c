@@ -25,7 +25,7 @@
  *
  * Case design-open. The zero-pressure solve with the free edge held (model.md
  * §C7) starts from straight radial rays at strain E_r. We print its Newton
- * history (it must converge, |F| < 1e-3 dyn, with a final quadratic phase),
+ * history (it must converge, |F| < 1e-3 dyn; the quadratic final phase is printed, not asserted),
  * and compare the iteration count (16 at N = 192, 18 at N = 384), the initial
  * residual (9.17e6 dyn at N = 192) and, at N = 384, the strain statistics and
  * the distance of the leaflets from the axis with the re-computation. Then
@@ -39,10 +39,11 @@
  * Case design-tuning. The automatic tuning (src/valve/tuning.h) must recover the
  * standard valve's parameters (a_free_edge = 91.6, b = 24, a_annulus held at
  * 36) from its own loaded free edge and height, starting from (75, 30), to
- * relative 1e-3 (the targets are met to 1e-6 cm); and it must produce the
- * +2 mm height valve (free edge 3.5 cm, height 1.95 cm), for which the paper
- * published no parameters, from the re-computation's rough N = 192 trial
- * (a_free_edge = 82.32, b = 28.66). Both use coarse-to-fine levels from
+ * relative 1e-3 (the tuning stops when the targets are met to 1e-6 cm); and it
+ * must produce the +2 mm height valve (free edge 3.5 cm, height 1.95 cm), for
+ * which the paper published no parameters, from the re-computation's rough
+ * N = 192 trial (a_free_edge = 82.32, b = 28.66), its tuned parameters
+ * reproducing the targets from a cold start to 1e-5 cm. Both use coarse-to-fine levels from
  * N = 96. With SCALE=full the standard is also recovered at N = 384 from the
  * published 5-digit targets 3.5006 / 1.7429 (bound 1e-2: a 1e-4 cm rounding of
  * the targets moves b by up to ~0.1 near the fold of the map, see tuning.h).

@@ -50,7 +50,9 @@
  * = 3/(8 1600) (each component is a single |k|^2 = 3 mode, and the flow is laminar and
  * resolved at t = 0): |eps(0+)/eps_exact - 1| <= 0.05 (the O(h^2) error of the 64^3 grid
  * on |k| = sqrt 3, (k h)^2 / 12 ~ 0.2%, plus the one-sided difference of the first
- * interval). The peak value and time are reported against the reference (INFO): at 64^3
+ * interval); and the order of the excess eps(0+) - 6 nu E0 between N/2 and N,
+ * 3 +- 0.5 (upwind3's own dissipation, O(h^3), dominates the excess). The peak
+ * value and time are reported against the reference (INFO): at 64^3
  * the upwind3 scheme adds numerical dissipation at the grid scale, and the resolved
  * dissipation is not the DNS's.
  *

@@ -120,11 +120,11 @@ int main(void) {
     char name[96];
     double ratio = r[1].leak / r[0].leak, wall = r[0].wall + r[1].wall;
     snprintf(name, sizeof name, "N=%d leak 3 layers / 1 layer", Ns[q]);
-    ok &= vh_check(cs, name, ratio, "< 1", ratio < 1.0 && r[1].leak > 0, wall);
+    ok &= vh_check(cs, name, ratio, "< 1, both leaks > 0", ratio < 1.0 && r[0].leak > 0 && r[1].leak > 0, wall);
     snprintf(name, sizeof name, "N=%d umax 3 layers / 1 layer", Ns[q]);
     vh_check(cs, name, r[1].umax / r[0].umax, "(reported)", 1, wall);
     snprintf(name, sizeof name, "N=%d leak/Poiseuille 1 layer", Ns[q]);
-    ok &= vh_check(cs, name, r[0].leak_rel, "< 1e-2", fabs(r[0].leak_rel) < 1e-2, wall);
+    ok &= vh_check(cs, name, r[0].leak_rel, "in (0, 1e-2)", r[0].leak_rel > 0 && r[0].leak_rel < 1e-2, wall);
   }
   if (tab) fclose(tab);
   return ok ? 0 : 1;

@@ -45,11 +45,13 @@
  * Then, on a 12 x 10 x 14 grid with no-slip walls in x, y and periodic z
  * (the paper's layout) and on a 3-cell slab in z:
  *   adjointness  |<J u, F> - h^3 <u, S F>| / sum |U F|  for random u, F;
- *   linear exactness  max |J u - u(X)|  for u linear, markers inside;
+ *   linear exactness  max |J u - u(X)|  for u linear, markers inside (on the
+ *     walled grid only: the slab is too thin for a support inside it);
  *   conservation  |h^3 sum S F - sum F|  on a periodic box.
  * Failure: any identity above off by more than 1e-12 (1e-6 for the printed
- * 6-digit IB_5 constant), or any spreading identity off by more than 1e-12
- * relative.
+ * 6-digit IB_5 constant; 1e-13 where the table says so), adjointness off by
+ * more than 1e-13 relative, linear exactness or conservation by more than
+ * 1e-12.
  *
  * Output: verify/results/kernels.dat, one row per kernel. */
 #include <math.h>

@@ -9,7 +9,7 @@
  * circle and rest length zero, so each spring's tension is proportional to its
  * length: per unit Lagrangian angle theta the force is the linear
  *     F(theta) = k X_theta_theta,   k = T0 / R   (dyn per radian, per unit depth).
- * Fluid rho = 1 g/cm^3, mu = 0.05 poise, at rest. At t = 0 the markers are moved to
+ * Fluid rho = 1 g/cm^3, mu = 0.02 poise (below), at rest. At t = 0 the markers are moved to
  *     X = c + (R + eps cos n theta) e_r + eps B sin n theta e_theta,  B = -1/n,
  * (n = 3, eps = 0.02 R), and released.
  *

@@ -297,7 +297,8 @@ static int duct(void) {
     QP = sc.body[1] * pow(sc.size[0], 3) / (12 * sc.mu);
   }
   double wall = vh_now() - t0;
-  int ok = vh_check("scenes", "duct leak 3 layers / 1 layer", leak[1] / leak[0], "< 1", leak[1] < leak[0], wall);
+  int ok = vh_check("scenes", "duct leak 3 layers / 1 layer", leak[1] / leak[0], "< 1, both > 0",
+                    leak[1] > 0 && leak[1] < leak[0], wall);
   ok &= vh_check("scenes", "duct leak 1 layer / Poiseuille flux", leak[0] / QP, "< 1e-2", leak[0] / QP < 1e-2, wall);
   row("duct", "leak1", leak[0], wall);
   row("duct", "leak3", leak[1], wall);

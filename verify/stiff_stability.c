@@ -43,11 +43,16 @@
  * With the links dominant dt_max ~ h^{3/2} T0^{-1/2}; with targets alone
  * dt_max ~ (rho h / (c s_t))^{1/2}. (The viscous limit mu h / T0 is 2e-8 s
  * here: the regime is inertial, sqrt(rho h T0) >> mu.) For the valve at the
- * paper's h = 0.046875 cm, a 3-D sheet carries tension in two directions
- * (q^2 = 2 pi^2/h^2 for the diagonal mode) and its stiffest links have the
- * largest kappa_c and kappa_r; the estimate for that sheet is compared with
- * the paper's "dt = 5e-6 s is the largest value that we found to be stable"
- * (model.md §S10).
+ * paper's h = 0.046875 cm, a 3-D sheet carries the tension T_c along one
+ * direction and T_r along the other; its stiffest grid mode is the diagonal
+ * one, q = (pi/h, pi/h), with restoring force (T_c + T_r) pi^2/h^2 per unit
+ * area (each tension acts on the curvature along its own direction), and its
+ * stiffest links have the largest kappa_c and kappa_r. The estimate for that
+ * sheet is compared with the paper's "dt = 5e-6 s is the largest value that
+ * we found to be stable" (model.md §S10). (An earlier version counted the
+ * tension twice, 2 (T_c + T_r) pi^2/h^2, as if each direction carried the
+ * sum, and found the estimate within a factor 2 of 5e-6 s; with the tension
+ * counted once it is not, below.)
  *
  * Measured. dt_max: the largest dt for which N_b steps (500 CI, 10000
  * full) finish with the guard (ibstep.h: non-finite, CFL > 1) silent, by
@@ -60,10 +65,16 @@
  * all runs 1 +- 0.15 (the exponents in h and stiffness are the estimate's);
  * the paper's 5e-6 s at most the measured sheet limit at h = 0.046875 (the
  * valve has the sheet's links and more, so it cannot be more stable); and
- * the 3-D stiffest-link estimate within a factor 2 of 5e-6 s. Observed (2
- * loaded cores): ratios 1.02-1.11 (0.94 at x16, 0.98 targets alone), slope
- * 1.006, sheet dt_max 2.6e-5 s at h = 0.046875 (5e-6 is 0.19 of it), 3-D
- * stiffest-link estimate 9.2e-6 s (1.8 x 5e-6).
+ * the paper's 5e-6 s at most the 3-D stiffest-link estimate (the paper ran
+ * stably at 5e-6 s, so a limit below it would mean the estimate is wrong).
+ * Observed (2 loaded cores): ratios 1.02-1.11 (0.94 at x16, 0.98 targets
+ * alone), slope 1.006, sheet dt_max 2.6e-5 s at h = 0.046875 (5e-6 is 0.19
+ * of it), 3-D stiffest-link estimate 1.26e-5 s: the paper's 5e-6 s is 0.40 of
+ * it. So the paper's "largest stable" step lies a factor 2.5 below the
+ * linear limit of the stiffest links; what this estimate leaves out (the
+ * curved, layered leaflet and its free edge, the nonlinear closing) or how
+ * finely the paper searched (its next step up is not reported) would account
+ * for that, and this program does not decide which.
  *
  * The guard, independently of the bisection. At every point of the sweeps:
  *  - at 0.5 dt_max, a run of 4 N_b steps at 80 and at 120 mmHg must finish
@@ -233,10 +244,11 @@ static double bisect(const char *cs, const sheet_params *p, double lo, double hi
   return lo;
 }
 
-/* dt_est = 2/omega, omega^2 = c (T0 d pi^2/h^2 + s_t) / (rho h), d the
- * number of in-plane directions that carry the tension T0. */
-static double estimate(double h, double T0, double st, double c, int d) {
-  return 2.0 / sqrt(c * (d * T0 * IBV_PI * IBV_PI / (h * h) + st) / (RHO * h));
+/* dt_est = 2/omega, omega^2 = c (T_sum pi^2/h^2 + s_t) / (rho h), T_sum the
+ * sum of the tensions along the in-plane directions the stiffest grid mode
+ * bends (a line sheet: T0; a 3-D sheet's diagonal mode: T_c + T_r). */
+static double estimate(double h, double T_sum, double st, double c) {
+  return 2.0 / sqrt(c * (T_sum * IBV_PI * IBV_PI / (h * h) + st) / (RHO * h));
 }
 
 int main(void) {
@@ -290,7 +302,7 @@ int main(void) {
     for (int q = 0; q < (sw == 0 ? nh : 3); q++) {
       double tw = vh_now(), m = sw == 0 ? 1 : mult[q];
       sheet_params p = {sw == 0 ? hs[q] : hs[1], m * Tk, st, 120 * IBV_MMHG, nb, 0};
-      double est = estimate(p.h, m * T0, st, c, 1);
+      double est = estimate(p.h, m * T0, st, c);
       int steps_hi = 0;
       double dtmax = bisect(cs, &p, est / 4, est * 4, &steps_hi, &ok);
       if (!(dtmax > 0)) {
@@ -343,14 +355,14 @@ int main(void) {
   double sl = vh_loglog_slope(de, dm, nr);
   ok &= vh_check(cs, "slope dlog dt_max / dlog dt_est over h and stiffness", sl, "1 +- 0.15", fabs(sl - 1) <= 0.15, 0);
   ok &= vh_check(cs, "ratio dt_max/dt_est spread max/min", rmax / rmin, "<= 1.4", rmax / rmin <= 1.4, 0);
-  /* the paper's valve at h = 0.046875: a 3-D sheet carries tension in two
-   * directions (d = 2) and its stiffest links are kappa_c max */
-  double e3 = estimate(0.046875, T0max + T0rmax, st, c, 2);
+  /* the paper's valve at h = 0.046875: a 3-D sheet's diagonal mode bends
+   * both tensions, T_c + T_r, of its stiffest links */
+  double e3 = estimate(0.046875, T0max + T0rmax, st, c);
   ok &= vh_check(cs, "paper's 5e-6 s / sheet dt_max at h = 0.046875", DT_PAPER / dt_paper_h,
                  "<= 1 (the valve is no more stable than its mean sheet)", DT_PAPER / dt_paper_h <= 1, 0);
-  ok &= vh_check(cs, "dt_est 3-D sheet, stiffest links, h = 0.046875 / paper's 5e-6 s", e3 / DT_PAPER, "in [0.5, 2]",
-                 e3 / DT_PAPER >= 0.5 && e3 / DT_PAPER <= 2, 0);
-  vh_check(cs, "dt_est 3-D sheet, mean links (circ + radial), h = 0.046875, s", estimate(0.046875, T0 + T0r, st, c, 2),
+  ok &= vh_check(cs, "paper's 5e-6 s / dt_est 3-D sheet, stiffest links, h = 0.046875", DT_PAPER / e3,
+                 "<= 1 (the paper ran stably at 5e-6 s)", DT_PAPER / e3 <= 1, 0);
+  vh_check(cs, "dt_est 3-D sheet, mean links (circ + radial), h = 0.046875, s", estimate(0.046875, T0 + T0r, st, c),
            "reported", 1, 0);
   printf("total %.1f s\n", vh_now() - t0);
   if (tab) fclose(tab);

@@ -18,8 +18,9 @@
  * measures the kernel's departure from translation invariance. It is
  * tabulated per kernel, maximised over ten fractional shifts; kernels with
  * a constant sum of squares and more moment conditions (IB_5, IB_6) are
- * expected to do better than IB_3 and the B-splines. The final enclosed area
- * is compared too.
+ * expected to do better than IB_3 and the B-splines. The spread of the final
+ * enclosed area over the fractional shifts is tabulated beside D (not
+ * asserted).
  * Failure: D > 1e-9 for an integer shift (any kernel), or D > 0.05 for a
  * fractional one (a gross error, not a property).
  *
