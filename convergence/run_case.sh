@@ -11,7 +11,8 @@
 #
 # Options:
 #   --runs DIR     parent of the run folders (default $IBV_RUNS, else $HOME/runs); the case runs
-#                  in DIR/CASE, outside the work tree (checkpoints and 3-D fields are large)
+#                  in DIR/CASE, outside the work tree or under a folder git ignores (checkpoints
+#                  and 3-D fields are large and never tracked)
 #   --t-end T      stop at T s instead of the case's end (a test, or a run in pieces: a later
 #                  call with a larger T, or without --t-end, resumes from the checkpoint)
 #   --threads N    OpenMP/FFTW threads (default 2). A restart is bitwise identical to an
@@ -38,8 +39,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 #   load, from make bench (README, "The FSI step"): coarse (48x48x96, N = 192) 51-61 ms a step
 #   on two threads and 69-96 ms on one, quiet (100,000 steps for three beats); fine (96x96x192,
 #   N = 384) 0.30 s a step on two threads and 0.37 s on one (BENCH=full), 160,000 steps for
-#   0.8 s. Two cases side by side on one thread each ran 11-12 (coarse) and 1.9-2.4 (fine)
-#   steps a second; with other work on the machine expect up to 3x more.
+#   0.8 s (13 h; the run of 2026-12-18 made 2.1-2.6 steps a second on two threads alone, 17-21 h).
+#   Two cases side by side on one thread each ran 7-18 (coarse) and 1.8-2.4 (fine) steps a
+#   second (their _run.txt records); with other work on the machine expect up to 3x more.
 #   hypertensive runs at half the coarse dt: at 2.4e-5 it blew up at step 601 (t = 0.0144 s,
 #   just after the start-up clamp, while the closing jet ran to -740 ml/s against 240 mmHg:
 #   CFL 583, largest spring strain 0.83); at 1.2e-5 the same start closes and seals
@@ -93,8 +95,8 @@ double_rate_hypertensive 48 192 1.2e-5 1.6 hypertensive double_rate standard 0.0
 normal_ib3    48  192 1.2e-5 1.6 normal       standard    standard          0.01 0.1  0.01  2.6  exact IB_3
 half_rate_ib3 48  192 1.2e-5 1.6 normal       half_rate   standard          0.01 0.1  0.01  2.6  exact IB_3
 minus2mm_free_edge_ib3 48 192 1.2e-5 1.6 normal standard minus2mm_free_edge 0.01 0.1 0.01 2.6 exact IB_3
-fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 11  fused
-small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4  fused
+fine          96  384 5e-6   0.8 normal       standard    standard          0.01 0.1  0.005 13  fused
+small48       24  48  2.4e-5 1.6 normal       standard    standard          0.01 0.1  0.05  0.4  exact
 '
 # small48: the small valve of the teaching scenes (N = 48 on 24x24x48), not the paper's
 # resolution; it runs in minutes and exercises the whole chain (frames, checkpoints, keep).
@@ -104,7 +106,7 @@ runs=${IBV_RUNS:-$HOME/runs} t_end_opt= threads=2 bin= dry=0 status=0 case=
 while [ $# -gt 0 ]; do
   case $1 in
     -h|--help) usage; exit 0 ;;
-    --list) printf 'case nx N dt t_end load law geometry frame_s field_s checkpoint_s hours_2cores interp\n'
+    --list) printf 'case nx N dt t_end load law geometry frame_s field_s checkpoint_s hours_2cores interp [kernel]\n'
             printf '%s\n' "$cases" | awk 'NF' ; exit 0 ;;
     --status) status=1 ;;
     --dry-run) dry=1 ;;

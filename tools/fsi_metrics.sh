@@ -45,7 +45,7 @@ if [ "${1:-}" = --all ]; then
   done
   exit 0
 fi
-[ $# -eq 2 ] || { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+[ $# -eq 2 ] || { sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0" >&2; exit 2; }
 d=$1 p=$2
 for f in "$d/${p}_beats.tsv" "$d/${p}_beats_detail.tsv"; do
   [ -r "$f" ] || { echo "fsi_metrics: cannot read $f (ibvalve analyze PREFIX_bc.dat)" >&2; exit 2; }

@@ -16,14 +16,14 @@
 #   PREFIX_metrics.tsv       per beat: the sealing and opening metrics (tools/fsi_metrics.sh)
 #   slices/                  `ibvalve frames --beat B --out` of the last full beat (beat 0 if
 #                            none is full): eight panels, w to 4 digits
-#   PROVENANCE               where it came from: folder, host, date, sizes and sha256 of the
+#   PROVENANCE               where it came from: folder, date, sizes and sha256 of the
 #                            source files, the time reached and whether the run is done/partial
 # Environment: IBVALVE (default bin/ibvalve), CYCLE (0.8 s), KEEP_DIR (instead of
 # convergence/data: the tests), NOTE (a line for PROVENANCE: what
 # the record lacks, e.g. a run by an older binary without PREFIX_run.txt).
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -u
-[ $# -ge 2 ] && [ $# -le 3 ] || { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+[ $# -ge 2 ] && [ $# -le 3 ] || { sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0" >&2; exit 2; }
 case=$1 run=$2 prefix=${3:-$1}
 root=$(cd "$(dirname "$0")/.." && pwd)
 ib=${IBVALVE:-$root/bin/ibvalve} cycle=${CYCLE:-0.8}

@@ -14,7 +14,7 @@
 # Columns: the beat (0 is the closure from rest), the closure time, the reverse volume split
 # into the closing jet and the leak after closure (bold from 0.1 ml), peak forward flow, mean
 # forward pressure difference, net volume, the geometric orifice at peak flow and its fraction
-# of the annulus, the smallest orifice of the open valve, the free edges' slack in
+# of the annulus, the smallest orifice over the beat's frames (the closed valve's floor), the free edges' slack in
 # mid-diastole and the prolapse depth (> 0: a belly below the annulus's lowest point). A
 # partial beat, cut by the end of a kept run, shows only what such a beat measures: its
 # reverse volume, smallest orifice, slack and prolapse (and, for a run cut in its first beat,

@@ -1,6 +1,6 @@
 #!/bin/sh
 # movies.sh IBVALVE : `make movies` -- run every teaching scene of scenes/ (not the valve) in
-# build/movies/ and render its markers as NAME.mp4 (gnuplot PNG frames, scenes/movie.gp, then
+# build/movies/ ($IBV_MOVIES moves it) and render its markers as NAME.mp4 (gnuplot PNG frames, scenes/movie.gp, then
 # ffmpeg; tools/deps.sh movie installs both). Opt-in: about a minute of CPU in all.
 case ${1:-} in -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac # the comment above
 set -eu
