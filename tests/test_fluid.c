@@ -11,6 +11,7 @@
  *  - bad input is refused.
  * (The FSI box's clamp and straightener, a state force, are tested in test_boxforce.c.) */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 

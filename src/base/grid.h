@@ -34,7 +34,7 @@ typedef struct ibv_grid {
   int periodic[3]; /* 1: periodic axis, 0: no-slip walls at both ends */
 } ibv_grid;
 
-/* Fill g; fails on non-positive counts or width. */
+/* Fill g; fails on non-positive counts or width, and on a wall-bounded axis of one cell. */
 int ibv_grid_init(ibv_grid *g, const int n[3], double h, const double lo[3], const int periodic[3], ibv_err *err);
 
 /* Number of stored points of component c (0,1,2 faces; IBV_CELL centres) along axis a. */

@@ -3,6 +3,7 @@
 #include "base/h5util.h"
 
 #include <fcntl.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -36,10 +37,12 @@ int ibv_h5_write_file(const char *path, ibv_h5_fill fill, const void *ctx, const
   }
   /* the data on disk before the name: a crash after the rename finds a complete file */
   int fd = open(tmp, O_RDONLY);
-  if (fd >= 0) {
-    fsync(fd);
-    close(fd);
+  if (fd < 0 || fsync(fd) != 0) {
+    if (fd >= 0) close(fd);
+    remove(tmp);
+    return ibv_fail(err, IBV_EIO, "%s: cannot flush %s to disk", path, tmp);
   }
+  close(fd);
   if (rename(tmp, path) != 0) {
     remove(tmp);
     return ibv_fail(err, IBV_EIO, "%s: cannot rename %s into place", path, tmp);
@@ -89,8 +92,13 @@ void *ibv_h5_read_dataset(hid_t loc, const char *name, hid_t type, size_t elem, 
   if (space >= 0 && H5Sget_simple_extent_ndims(space) == rank) {
     H5Sget_simple_extent_dims(space, dims, NULL);
     size_t count = 1;
-    for (int r = 0; r < rank; r++) count *= (size_t)dims[r];
-    buf = malloc(count ? count * elem : 1);
+    int fits = 1; /* count * elem must fit a size_t: a crafted file's dimensions may not */
+    for (int r = 0; r < rank; r++) {
+      if (dims[r] && count > SIZE_MAX / (size_t)dims[r]) fits = 0;
+      count *= (size_t)dims[r];
+    }
+    if (elem && count > SIZE_MAX / elem) fits = 0;
+    buf = fits ? malloc(count ? count * elem : 1) : NULL;
     if (buf && count && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0) {
       free(buf);
       buf = NULL;

@@ -53,6 +53,7 @@ int ibv_h5_write_attr(hid_t obj, const char *name, hid_t type, hsize_t n, const 
 /* Read the whole dataset name under loc, which must have the given rank,
  * into a malloc'ed buffer of elements of memory type type (elem bytes each);
  * dims receives its extent. Returns NULL on any failure (missing, wrong
- * rank, out of memory, read error). The caller frees the buffer. */
+ * rank, a size that does not fit memory, out of memory, read error). The
+ * caller frees the buffer. */
 void *ibv_h5_read_dataset(hid_t loc, const char *name, hid_t type, size_t elem, int rank, hsize_t *dims);
 #endif

@@ -98,7 +98,7 @@ typedef struct ibv_beat {
   double regurgitant_fraction;   /* reverse / forward, 0 when forward = 0 */
   double q_threshold;            /* ml/s, the threshold used for t_open, t_close */
   double t_open, t_close;        /* s, NaN if none */
-  double dp_forward_mmHg;        /* mean P_lv - P_ao while Q > 0, NaN if never */
+  double dp_forward_mmHg;        /* mean P_lv - P_ao over [t_open, t_close], NaN if never open */
   double closing_ml, leakage_ml; /* reverse = closing + leakage */
 } ibv_beat;
 

@@ -103,7 +103,7 @@ static int fill(hid_t file, const void *vctx, ibv_err *err) {
   if (g < 0) return -1;
   const char *load = p->load == IBV_LOAD_HYPO ? "hypotensive" : p->load == IBV_LOAD_HYPER ? "hypertensive" : "normal";
   fail |= put_i(g, "nx", p->nx) | put_i(g, "straightener", p->straightener) | put_i(g, "threads", p->threads) |
-          put_i(g, "fft_estimate", p->fft_estimate);
+          put_i(g, "fft_estimate", p->fft_estimate) | put_i(g, "interp_fused", p->interp_fused);
   fail |= put_d(g, "half_width", p->half_width) | put_d(g, "z_lo", p->z_lo) |
           put_d(g, "meter_radius", p->meter_radius) | put_d(g, "meter_z", p->meter_z) | put_d(g, "dt", p->dt) |
           put_d(g, "rho", p->rho) | put_d(g, "mu", p->mu);
@@ -205,6 +205,8 @@ static int read_header(hid_t file, const char *path, ibv_checkpoint *ck, ibv_err
   NEED(get_num(g, "straightener", H5T_NATIVE_INT, 1, &p->straightener), "/run straightener");
   NEED(get_num(g, "threads", H5T_NATIVE_INT, 1, &p->threads), "/run threads");
   NEED(get_num(g, "fft_estimate", H5T_NATIVE_INT, 1, &p->fft_estimate), "/run fft_estimate");
+  if (g >= 0 && H5Aexists(g, "interp_fused") > 0) /* absent before 2026-12-18: the default, fused */
+    NEED(get_num(g, "interp_fused", H5T_NATIVE_INT, 1, &p->interp_fused), "/run interp_fused");
   NEED(get_num(g, "half_width", H5T_NATIVE_DOUBLE, 1, &p->half_width), "/run half_width");
   NEED(get_num(g, "z_lo", H5T_NATIVE_DOUBLE, 1, &p->z_lo), "/run z_lo");
   NEED(get_num(g, "meter_radius", H5T_NATIVE_DOUBLE, 1, &p->meter_radius), "/run meter_radius");

@@ -16,8 +16,10 @@
  *     imports the wisdom before planning and so plans as the first run did;
  *   - the run's parameters (the scene's fsi group) and its identity: the
  *     structure's hash (ib/structure.h, ibv_structure_hash) and marker count,
- *     the grid, dt and kernel, which a restart compares with what it is asked
- *     to run (ibv_checkpoint_check) before anything is written.
+ *     the grid, dt and kernel (written to /identity; a restart compares the
+ *     /run values of grid, dt and kernel and the /identity hash and marker
+ *     count with what it is asked to run, ibv_checkpoint_check) before
+ *     anything is written.
  * Everything else a step touches (work arrays, kernel weights, padded copies)
  * is rewritten from these before it is read.
  *
@@ -29,7 +31,8 @@
  *                      layout_version = 1 (int), program (string: the
  *                      program version that wrote it, or "")
  *   /run               the scene, attributes: nx, straightener, threads,
- *                      fft_estimate (int); half_width, z_lo, meter_radius,
+ *                      fft_estimate, interp_fused (int; the last absent in
+ *                      checkpoints before 2026-12-18, read as 1); half_width, z_lo, meter_radius,
  *                      meter_z (cm), dt (s), rho (g/cm^3), mu (poise), t_end,
  *                      output_interval, checkpoint_interval (s) (double);
  *                      load, kernel, structure (the design file as given, ""

@@ -334,7 +334,8 @@ static int read_config(ibv_ibscene *sc, config_setting_t *root, const char *src,
 
 int ibv_ibscene_check(const ibv_ibscene *sc, ibv_err *err) {
   if (!(sc->dt > 0)) return ibv_fail(err, IBV_EINPUT, "time: dt = %g, expected dt > 0 (s)", sc->dt);
-  if (!(sc->t_end >= 0)) return ibv_fail(err, IBV_EINPUT, "time: t_end = %g, expected t_end >= 0 (s)", sc->t_end);
+  if (!(sc->t_end >= 0) || !isfinite(sc->t_end))
+    return ibv_fail(err, IBV_EINPUT, "time: t_end = %g, expected t_end >= 0 (s), finite", sc->t_end);
   if (!(sc->stiffness_factor > 0))
     return ibv_fail(err, IBV_EINPUT, "stiffness factor %g, expected > 0", sc->stiffness_factor);
   ibv_kernel k;

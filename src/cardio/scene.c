@@ -121,9 +121,11 @@ static int read_fsi(ibv_scene *sc, config_setting_t *g, const char *src, ibv_err
 int ibv_scene_fsi_check(const ibv_scene *sc, ibv_err *err) {
   int rc = ibv_fsi_params_check(&sc->fsi, err);
   if (rc) return rc;
-  if (!(sc->fsi_t_end >= 0)) return ibv_fail(err, IBV_EINPUT, "t_end = %g, expected t_end >= 0 (s)", sc->fsi_t_end);
-  if (!(sc->fsi_output_interval > 0))
-    return ibv_fail(err, IBV_EINPUT, "output_interval = %g, expected output_interval > 0 (s)", sc->fsi_output_interval);
+  if (!(sc->fsi_t_end >= 0) || !isfinite(sc->fsi_t_end))
+    return ibv_fail(err, IBV_EINPUT, "t_end = %g, expected t_end >= 0 (s), finite", sc->fsi_t_end);
+  if (!(sc->fsi_output_interval > 0) || !isfinite(sc->fsi_output_interval))
+    return ibv_fail(err, IBV_EINPUT, "output_interval = %g, expected output_interval > 0 (s), finite",
+                    sc->fsi_output_interval);
   if (!(sc->fsi_checkpoint_interval > 0) || !isfinite(sc->fsi_checkpoint_interval))
     return ibv_fail(err, IBV_EINPUT, "checkpoint_interval = %g, expected checkpoint_interval > 0 (s)",
                     sc->fsi_checkpoint_interval);

@@ -5,7 +5,10 @@
  * x and is padded to R doubles (R a multiple of 8, 64 bytes), a plane to P = R m1, so that
  * every row and every plane starts with the alignment of the array itself and one FFTW plan
  * serves them all through fftw_execute_r2r (FFTW's new-array interface). The padding holds
- * 0 for ever: no pass writes it with anything else.
+ * 0 for ever in a solve: no pass of it writes anything else there (the benchmarks'
+ * reference transforms, ibv_fastsolve_transforms_only with opts.reference, run FFTW's 3-D
+ * plans over the unpadded layout and do write it; a later solve is unaffected: the padding
+ * is transformed on its own and never copied out).
  *
  * One solve is one OpenMP parallel region of three passes, each a loop over independent
  * pieces handed out one at a time (schedule dynamic: a thread that the machine's other

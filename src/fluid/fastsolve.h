@@ -48,7 +48,7 @@
  * grids, and threads spinning on a shared machine cost far more. The value 2^16 came in with
  * the duct verification (verify/fluid_duct.c, "serial loops on small grids"); it keeps grids
  * such as the 24 x 24 x 48 box of the short fsi runs (27648 cells) serial and runs the
- * paper's 48 x 48 x 96 box (221184 cells) threaded (paper/model.md §I). The threaded loops
+ * paper's coarse 48 x 48 x 96 grid (221184 cells) threaded (paper/model.md §I). The threaded loops
  * are element-wise or write disjoint rows; only FFTW's choice of plan can depend on the
  * thread count. */
 #define IBV_FLUID_OMP_MIN_POINTS 65536

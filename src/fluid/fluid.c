@@ -575,9 +575,11 @@ int ibv_fluid_step(ibv_fluid *fl, double dt, const ibv_fluid_forcing *forcing, i
   fl->times.steps++;
   fl->t += dt;
   fl->dt_old = dt;
-  for (int c = 0; c < 3; c++) /* a cheap finiteness check on one value per component */
-    if (!isfinite(fl->u[c][fl->size[c] / 2]))
-      return ibv_fail(err, IBV_EBLOWUP, "fluid: velocity not finite at t = %g", fl->t);
+  for (int c = 0; c < 3; c++) { /* a cheap finiteness check on one interior value per component */
+    const ibv_grid *g = &fl->g;
+    size_t mid = ibv_grid_index(g, c, ibv_grid_count(g, c, 0) / 2, ibv_grid_count(g, c, 1) / 2, ibv_grid_count(g, c, 2) / 2);
+    if (!isfinite(fl->u[c][mid])) return ibv_fail(err, IBV_EBLOWUP, "fluid: velocity not finite at t = %g", fl->t);
+  }
   return IBV_OK;
 }
 

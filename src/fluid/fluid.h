@@ -53,7 +53,7 @@ typedef struct ibv_fluid_params {
 } ibv_fluid_params;
 
 typedef struct ibv_fluid_forcing {
-  double body[3];        /* uniform body force at t^{n+1/2}, dyn/cm^3 */
+  double body[3];        /* uniform body force for the step (as the caller evaluates it), dyn/cm^3 */
   const double *face[3]; /* NULL or a face field of component c at t^{n+1/2}, dyn/cm^3 */
 } ibv_fluid_forcing;
 
@@ -127,7 +127,7 @@ double ibv_fluid_kinetic_energy(const ibv_fluid *fl);
 
 /* Wall-clock seconds of the parts of ibv_fluid_step, summed over the steps since creation
  * (or the last reset): the convection term N^n (padded copies and differences; the first
- * step's two are in viscous), the viscous part (right-hand sides, the state force and the
+ * step's two evaluations are in none of them), the viscous part (right-hand sides, the state force and the
  * three Helmholtz solves) and the projection (divergence, Poisson solve, gradient, pressure
  * update). For profiles; two clock reads a part. */
 typedef struct ibv_fluid_times {
@@ -145,7 +145,9 @@ int ibv_fluid_has_avx2(void);
 int ibv_fluid_set_simd(ibv_fluid *fl, int avx2);
 int ibv_fluid_simd(const ibv_fluid *fl);
 
-/* Bytes held by the fluid's arrays (fields, work arrays, FFTW work arrays). */
+/* Bytes held by the fluid's arrays, approximately: fields, work arrays and one field-sized
+ * FFTW work array per solver (the padded arrays, the eigenvalues and the first step's copies
+ * differ by a few per cent). */
 size_t ibv_fluid_bytes(const ibv_fluid *fl);
 
 void ibv_fluid_free(ibv_fluid *fl);

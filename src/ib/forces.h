@@ -31,6 +31,7 @@ double ibv_spring_energy(int law, double kappa, double rest, double L);
 enum { IBV_FORCE_SPRINGS = 1, IBV_FORCE_TARGETS = 2, IBV_FORCE_ALL = 3 };
 int ibv_structure_forces(const ibv_structure *s, const double *X, int which, double *F, double *energy, ibv_err *err);
 
-/* The spring with the largest |L/R - 1| at X (for diagnostics); -1 if none. */
+/* The spring with the largest |L/R - 1| at X (for diagnostics); -1 if none. A spring of
+ * rest length 0 ranks by its length L (cm) instead, and *strain then holds that length. */
 long ibv_structure_worst_spring(const ibv_structure *s, const double *X, double *strain);
 #endif

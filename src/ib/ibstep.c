@@ -324,7 +324,8 @@ static int blowup(ibv_ib *ib, double dt, const char *why, size_t out, const doub
                   "(CFL %.3g) at component %d face (%d,%d,%d); fastest marker %zu (u^{n+1} at X^{n+1/2}) at "
                   "(%.5g, %.5g, %.5g) moving %.4g cm/s; largest spring strain %.4g (spring %ld)",
                   ib->step + 1, ibv_fluid_time(ib->fl), dt, why, umax, umax * dt / g->h, wc, wijk[0], wijk[1], wijk[2],
-                  m, ib->Xh[3 * m], ib->Xh[3 * m + 1], ib->Xh[3 * m + 2], vmax, strain, e);
+                  m, ib->n ? ib->Xh[3 * m] : NAN, ib->n ? ib->Xh[3 * m + 1] : NAN, ib->n ? ib->Xh[3 * m + 2] : NAN,
+                  vmax, strain, e);
 }
 
 int ibv_ib_step(ibv_ib *ib, double dt, const double body[3], ibv_err *err) {

@@ -9,14 +9,17 @@
  *                             (plus any uniform body force), giving u^{n+1}
  *   X^{n+1}   = X^n + dt J(X^{n+1/2}) (u^n + u^{n+1})/2.
  *
- * Blow-up guard: after the fluid step the step is refused (IBV_EBLOWUP, X
- * keeps X^n) when a velocity or a position is not finite, when the CFL number
- * max|u^{n+1}| dt / h exceeds 1, or when a marker would leave the box through
- * a wall. The message names the step, the time, the largest velocity and
- * where it is, the marker that moves fastest (or is not finite) and the
- * spring with the largest strain. The fluid has already advanced by then:
- * a program that must keep the last good state writes it before each step
- * or on every output (the positions here are still X^n).
+ * Blow-up guard: the step is refused (IBV_EBLOWUP, X keeps X^n) when a
+ * velocity or a position is not finite, when the CFL number max|u^{n+1}| dt / h
+ * exceeds 1, or when a marker would leave the box through a wall. The message
+ * names the step, the time, the largest velocity and where it is, the marker
+ * that moves fastest (or is not finite) and the spring with the largest strain
+ * (a blow-up the fluid step itself finds passes on the fluid's shorter
+ * message). Most of these are found after the fluid step, and the fluid has
+ * then already advanced (a half-step position that leaves the box is found
+ * before it, the fluid untouched); a program that must keep the last good
+ * state writes it before each step or on every output (the positions here are
+ * still X^n).
  *
  * The structure record is borrowed (not copied) and must outlive the
  * integrator; the fluid is borrowed too. Units CGS.
@@ -64,7 +67,8 @@ double *ibv_ib_positions(ibv_ib *ib);
 long ibv_ib_steps(const ibv_ib *ib);
 double ibv_ib_last_cfl(const ibv_ib *ib);
 /* Set both (a restart from a checkpoint): they name the step in blow-up messages and
- * reports; the step itself reads only the positions and the fluid. */
+ * reports, and the step count also sets the markers' re-sort schedule (every 10,000 steps),
+ * which orders the spreading sums: a restart sets it to keep the run's bits. */
 void ibv_ib_set_counters(ibv_ib *ib, long steps, double cfl);
 
 /* The markers' cell order (ibstep.c: interpolation and spreading run over the markers
@@ -85,7 +89,8 @@ double ibv_ib_energy(const ibv_ib *ib);
  * X^{n+1/2} and the final update. For profiles; they cost two clock reads
  * per phase.
  *
- * Threads: the fluid's (ibv_fluid_threads at creation) at most. In every 200 steps, 20
+ * Threads: the fluid's (ibv_fluid_threads at creation) at most (the one-shot operators of
+ * ibv_ib_set_oneshot, a test path, use OpenMP's default count). In every 200 steps, 20
  * trial steps alternate 1 thread and that count, and the other steps run on the faster
  * (ibstep.c): on a shared machine 2 threads are then not slower than 1 by more than the
  * trials. The results do not depend on it, bit for bit. */

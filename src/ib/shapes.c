@@ -68,6 +68,7 @@ int ibv_shape_curve(ibv_structure *s, const ibv_curve_params *p, ibv_err *err) {
 int ibv_shape_cylinder(ibv_structure *s, const ibv_cylinder_params *p, int **faces, size_t *nf, ibv_err *err) {
   if (faces) *faces = NULL;
   if (nf) *nf = 0;
+  if (faces && !nf) return ibv_fail(err, IBV_EINPUT, "cylinder: faces asked for without a count (nf)");
   if (p->nz < 1 || !(p->dz > 0) || !isfinite(p->dz))
     return ibv_fail(err, IBV_EINPUT, "cylinder: nz = %d rings, dz = %g cm, expected nz >= 1 and dz > 0", p->nz, p->dz);
   if (!(p->axial_modulus >= 0) || !isfinite(p->axial_modulus))
@@ -186,6 +187,7 @@ int ibv_shape_icosphere(ibv_structure *s, const double centre[3], double R, int 
                         int **faces_out, size_t *nf_out, ibv_err *err) {
   if (level < 0 || level > 8 || !(R > 0))
     return ibv_fail(err, IBV_EINPUT, "icosphere: level %d (0..8), R %g", level, R);
+  if (faces_out && !nf_out) return ibv_fail(err, IBV_EINPUT, "icosphere: faces asked for without a count (nf)");
   size_t nvmax = 10 * ((size_t)1 << (2 * level)) + 2, nfmax = 20 * ((size_t)1 << (2 * level));
   double *X = malloc(3 * nvmax * sizeof(double));
   int *F = malloc(3 * nfmax * sizeof(int)), *G = malloc(3 * nfmax * sizeof(int));
@@ -337,6 +339,8 @@ int ibv_shape_line(ibv_structure *s, const ibv_line_params *p, ibv_err *err) {
   if (!(len > 0)) return ibv_fail(err, IBV_EINPUT, "line: 'from' and 'to' coincide");
   if (!(p->modulus >= 0) || !(p->bend_modulus >= 0) || !(p->kt >= 0))
     return ibv_fail(err, IBV_EINPUT, "line: moduli and kt must be >= 0");
+  if (p->layers > 1 && p->bend_modulus > 0 && !(p->offset > 0) && !(p->offset < 0))
+    return ibv_fail(err, IBV_EINPUT, "line: %d layers with a bending modulus need an offset != 0 (cm)", p->layers);
   tx /= len;
   ty /= len;
   const size_t n = (size_t)p->n, L = (size_t)p->layers;

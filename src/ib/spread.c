@@ -430,8 +430,11 @@ static void set_marker_pair(const ibv_grid *g, const ibv_kernel *k, int W, const
  * folded into the one pass over the positions; the message comes from a second pass,
  * only when a marker is bad, and then the workspace holds no position set). */
 int ibv_stencil_set_order(ibv_stencil *st, size_t nm, const double *X, const size_t *order, ibv_err *err) {
-  if (nm > st->cap) return ibv_fail(err, IBV_EINPUT, "stencil: %zu markers, capacity %zu", nm, st->cap);
-  if (nm > 0 && !X) return ibv_fail(err, IBV_EINPUT, "marker positions missing");
+  if (nm > st->cap || (nm > 0 && !X)) {
+    st->nm = 0; /* a refusal leaves no position set (spread.h) */
+    if (nm > st->cap) return ibv_fail(err, IBV_EINPUT, "stencil: %zu markers, capacity %zu", nm, st->cap);
+    return ibv_fail(err, IBV_EINPUT, "marker positions missing");
+  }
   const ibv_grid *g = &st->g;
   const ibv_kernel *k = &st->k;
   const size_t W = (size_t)k->width;

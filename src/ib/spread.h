@@ -30,8 +30,9 @@
  * from walls sum_i (S F)_i h^3 = sum_m F_m.
  *
  * Markers: X and F are arrays of nm rows (x, y, z), row-major. Markers must
- * lie inside the box along every wall axis; along periodic axes any finite
- * position is taken modulo the period.
+ * lie inside the box along every wall axis; along periodic axes a finite
+ * position within 1e8 h of the box is taken modulo the period (farther is
+ * IBV_EINPUT: its cell index would lose its digits).
  *
  * Threads (OpenMP): interpolation is parallel over markers; in spreading each
  * thread owns a block of y rows of the grid and adds only there, visiting the

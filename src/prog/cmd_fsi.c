@@ -3,7 +3,9 @@
  * Reads the scene's fsi group (scene.h) and the /structure of a design file,
  * runs fsi.h's loop and writes
  *   <output>_bc.dat    one line per step: t (s), P_ao, Q (ml/s), P_wk, P_lv (mmHg),
- *                      the columns of the authors' bc_data files;
+ *                      the columns of the authors' bc_data files; P_ao, Q, P_wk
+ *                      at the row's t = t^{n+1}, P_lv the one that drove the step,
+ *                      P_lv(t^n) (model.md §S5);
  *   <output>_state.h5  the marker positions and circulation state, rewritten
  *                      every output_interval (temporary name, then renamed);
  *   <output>_checkpoint.h5  everything the next step reads (cardio/checkpoint.h),
@@ -75,7 +77,8 @@ static void usage_fsi(FILE *out) {
           "  --t-end T          end time, s (>= 0)\n"
           "  --load NAME        normal, hypotensive, hypertensive\n"
           "  --kernel NAME      IB_3, IB_4, IB_5, IB_6, BSPLINE_3 ... BSPLINE_6\n"
-             "  --threads N        OpenMP threads, the most (a run tries 1 and N and uses the faster)\n"
+          "  --threads N        OpenMP threads, the most (a run with a structure tries 1 and N and\n"
+          "                     uses the faster; the empty channel runs on N)\n"
           "  --out PREFIX       output prefix (default fsi): PREFIX_bc.dat, PREFIX_state.h5,\n"
           "                     PREFIX_checkpoint.h5, PREFIX_run.txt\n"
           "  --output-interval T  seconds between snapshots (default 0.01)\n"
@@ -96,7 +99,8 @@ static void usage_fsi(FILE *out) {
           "                     bit for bit (the runs before this option). The two agree to\n"
           "                     round-off (make bench shows both and their difference). A\n"
           "                     3-point kernel (IB_3, BSPLINE_3) always gets the exact sums;\n"
-          "                     the run record's interp line says which sums ran\n"
+          "                     the run record's interp line says which sums ran; a restart\n"
+          "                     keeps its checkpoint's sums unless --interp is given\n"
           "  -q, --quiet        no progress lines\n"
           "  -h, --help         this text\n"
           "\n");
@@ -111,10 +115,12 @@ static void usage_fsi(FILE *out) {
           "Checkpoint PREFIX_checkpoint.h5 (HDF5, layout in src/cardio/checkpoint.h): /run (the\n"
           "scene), /identity (structure hash, markers, grid, dt, kernel), /state (step, t,\n"
           "pressures, flux, Windkessel, fluid time, AB2 step), /fluid/{u,v,w,p,N_u,N_v,N_w}\n"
-          "(velocity, pressure, convection history), /ib/X (markers), /fftw_wisdom. Written as\n"
+          "(velocity, pressure, convection history), /ib/X and /ib/order (markers and their cell\n"
+          "order), /fftw_wisdom. Written as\n"
           "PREFIX_checkpoint.h5.tmp and renamed: the previous one stays until the new one is\n"
           "complete. A restart continues PREFIX_bc.dat from the checkpoint's step and is bitwise\n"
-          "identical to an uninterrupted run with the same thread count and --interp.\n"
+          "identical to an uninterrupted run with the same thread count (and the checkpoint's\n"
+          "sums: /run interp_fused; a checkpoint written before it existed restarts fused).\n"
           "\n"
           "Exit status: 0 done, 1 run-time failure, 2 bad input or a checkpoint that does not\n"
           "match (nothing written), 6 the run blew up (the last good state is kept in\n"
@@ -191,7 +197,7 @@ int cmd_fsi(int argc, char **argv) {
   int opt_nx = 0, opt_threads = 0, have_nx = 0, have_threads = 0, have_dt = 0, have_t_end = 0, have_interval = 0,
       have_ckpt_interval = 0;
   double opt_dt = 0, opt_t_end = 0, opt_interval = 0, opt_ckpt_interval = 0;
-  int quiet = 0, fused = 1;
+  int quiet = 0, fused = 1, have_interp = 0;
   ibv_frames_params frp; /* frames.h: off unless --frame-interval or --field-interval */
   ibv_frames_params_default(&frp);
   frp.frame_interval = 0;
@@ -234,6 +240,7 @@ int cmd_fsi(int argc, char **argv) {
         return 2;
       }
       fused = !strcmp(val, "fused");
+      have_interp = 1;
     }
     else if (!strcmp(a, "--nx")) {
       if (arg_int("fsi", a, val, &opt_nx)) return 2;
@@ -322,7 +329,7 @@ int cmd_fsi(int argc, char **argv) {
   }
   if (have_nx) p->nx = opt_nx;
   if (have_threads) p->threads = opt_threads;
-  p->interp_fused = fused;
+  if (have_interp || !opt_restart) p->interp_fused = fused; /* a restart keeps its checkpoint's sums */
   if (have_dt) p->dt = opt_dt;
   if (have_t_end) sc.fsi_t_end = opt_t_end;
   if (have_interval) sc.fsi_output_interval = opt_interval;
@@ -379,22 +386,50 @@ int cmd_fsi(int argc, char **argv) {
   }
   const int simd = ibv_fsi_simd(f);
   const char *sums = simd < 0                ? "none (no structure)"
-                     : !fused                ? "exact"
+                     : !p->interp_fused      ? "exact"
                      : simd == IBV_SIMD_FMA  ? "fused (FMA)"
                      : !ibv_kernel_has_fma() ? "exact (no FMA on this CPU)"
                                              : "exact (the kernel is narrower than the fused sums' 4 points)";
-  ibv_frames *frames = NULL; /* frames.h: created once the trace is open */
+  ibv_frames *frames = NULL; /* frames.h: created before the trace is opened */
   char bc_path[600], state_path[600], ckpt_path[600], src_path[600];
   snprintf(bc_path, sizeof bc_path, "%s_bc.dat", sc.fsi_output);
   snprintf(state_path, sizeof state_path, "%s_state.h5", sc.fsi_output);
   snprintf(ckpt_path, sizeof ckpt_path, "%s_checkpoint.h5", sc.fsi_output);
   FILE *bc = NULL;
-  if (opt_restart) { /* restore, then continue the trace from the checkpoint's row */
+  if (opt_restart) { /* restore the state first; the trace is continued once the frames are open */
     restart_trace(ck.run.output, opt_restart, bc_path, src_path, sizeof src_path);
-    rc = ibv_checkpoint_restore(opt_restart, &ck, f, &err);
-    if (!rc) rc = runlog_bc_continue(src_path, bc_path, ck.st.step, ck.st.t, &err);
-    if (rc) {
+    if ((rc = ibv_checkpoint_restore(opt_restart, &ck, f, &err))) {
       fprintf(stderr, "ibvalve fsi: --restart %s: %s\n", opt_restart, err.msg);
+      ibv_fsi_free(f);
+      ibv_checkpoint_free(&ck);
+      ibv_structure_free(&s);
+      return rc == IBV_EINPUT ? 2 : 1;
+    }
+  }
+  /* Frames (frames.h), before the trace is touched: a frames setting or a structure file
+   * that frames refuse stops the run with the old trace intact. A frames file is never
+   * overwritten: a restart starts a new series, PREFIX_rSTEP_frames.h5 and PREFIX_rSTEP.xdmf,
+   * from the checkpoint's step. */
+  if (frp.frame_interval == 0 && frp.field_interval > 0) frp.frame_interval = frp.field_interval;
+  if (frp.frame_interval > 0) {
+    char frames_prefix[620];
+    if (opt_restart)
+      snprintf(frames_prefix, sizeof frames_prefix, "%s_r%06ld", sc.fsi_output, ck.st.step);
+    else
+      snprintf(frames_prefix, sizeof frames_prefix, "%s", sc.fsi_output);
+    frp.design_path = have_structure ? sc.fsi_structure : NULL;
+    if ((rc = ibv_frames_create(&frames, frames_prefix, &frp, f, &err))) {
+      fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
+      ibv_fsi_free(f);
+      ibv_checkpoint_free(&ck);
+      ibv_structure_free(&s);
+      return rc == IBV_EINPUT ? 2 : 1;
+    }
+  }
+  if (opt_restart) { /* continue the trace from the checkpoint's row */
+    if ((rc = runlog_bc_continue(src_path, bc_path, ck.st.step, ck.st.t, &err))) {
+      fprintf(stderr, "ibvalve fsi: --restart %s: %s\n", opt_restart, err.msg);
+      ibv_frames_free(frames);
       ibv_fsi_free(f);
       ibv_checkpoint_free(&ck);
       ibv_structure_free(&s);
@@ -411,25 +446,6 @@ int cmd_fsi(int argc, char **argv) {
     ibv_checkpoint_free(&ck);
     ibv_structure_free(&s);
     return 1;
-  }
-  /* Frames (frames.h). A frames file is never overwritten: a restart starts a new series,
-   * PREFIX_rSTEP_frames.h5 and PREFIX_rSTEP.xdmf, from the checkpoint's step. */
-  if (frp.frame_interval == 0 && frp.field_interval > 0) frp.frame_interval = frp.field_interval;
-  if (frp.frame_interval > 0) {
-    char frames_prefix[620];
-    if (opt_restart)
-      snprintf(frames_prefix, sizeof frames_prefix, "%s_r%06ld", sc.fsi_output, ck.st.step);
-    else
-      snprintf(frames_prefix, sizeof frames_prefix, "%s", sc.fsi_output);
-    frp.design_path = have_structure ? sc.fsi_structure : NULL;
-    if ((rc = ibv_frames_create(&frames, frames_prefix, &frp, f, &err))) {
-      fprintf(stderr, "ibvalve fsi: %s\n", err.msg);
-      fclose(bc);
-      ibv_fsi_free(f);
-      ibv_checkpoint_free(&ck);
-      ibv_structure_free(&s);
-      return rc == IBV_EINPUT ? 2 : 1;
-    }
   }
   long per_output = (long)fmax(1, floor(sc.fsi_output_interval / p->dt + 0.5));
   long per_ckpt = (long)fmax(1, floor(sc.fsi_checkpoint_interval / p->dt + 0.5));

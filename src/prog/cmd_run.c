@@ -72,7 +72,7 @@ static void write_row(FILE *f, ibv_ibrun *r, double *row) {
 int cmd_run(int argc, char **argv) {
   const char *scene_path = NULL, *opt_out = NULL, *opt_kernel = NULL;
   double opt_dt = 0, opt_t_end = -1, opt_stiff = 0, opt_frames = -1;
-  int quiet = 0;
+  int quiet = 0, have_dt = 0, have_t_end = 0, have_stiff = 0; /* given values are all checked */
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
     int takes = !strcmp(a, "--out") || !strcmp(a, "--dt") || !strcmp(a, "--t-end") || !strcmp(a, "--kernel") ||
@@ -96,10 +96,13 @@ int cmd_run(int argc, char **argv) {
       opt_kernel = val;
     else if (!strcmp(a, "--dt")) {
       if (arg_number("run", a, val, &opt_dt)) return 2;
+      have_dt = 1;
     } else if (!strcmp(a, "--t-end")) {
       if (arg_number("run", a, val, &opt_t_end)) return 2;
+      have_t_end = 1;
     } else if (!strcmp(a, "--stiffness")) {
       if (arg_number("run", a, val, &opt_stiff)) return 2;
+      have_stiff = 1;
     } else if (!strcmp(a, "--frames")) {
       if (arg_number("run", a, val, &opt_frames)) return 2;
       if (!(opt_frames >= 0)) {
@@ -128,9 +131,9 @@ int cmd_run(int argc, char **argv) {
   }
   if (opt_out) snprintf(sc.prefix, sizeof sc.prefix, "%s", opt_out);
   if (opt_kernel) snprintf(sc.kernel, sizeof sc.kernel, "%s", opt_kernel);
-  if (opt_dt != 0) sc.dt = opt_dt;
-  if (opt_t_end >= 0) sc.t_end = opt_t_end;
-  if (opt_stiff != 0) sc.stiffness_factor = opt_stiff;
+  if (have_dt) sc.dt = opt_dt; /* ibv_ibscene_check below refuses a bad one */
+  if (have_t_end) sc.t_end = opt_t_end;
+  if (have_stiff) sc.stiffness_factor = opt_stiff;
   if (opt_frames >= 0) sc.frames_interval = opt_frames;
   if (sc.frames_interval == 0) sc.fields_interval = 0;
   if (ibv_ibscene_check(&sc, &err)) {

@@ -5,9 +5,11 @@
  *                                      paper's standard valve at N = 192)
  *   ibvalve fsi [SCENE] [options]      run the valve in fluid
  *   ibvalve run SCENE [options]        a general IB scene (scenes/, cardio/ibscene.h)
+ *   ibvalve analyze, ibvalve frames    a run's trace and frames, after the run
  *
  * Exit status: 0 success, 1 run-time failure (solver, I/O, plotting),
- * 2 bad input (nothing is written). */
+ * 2 bad input (nothing is written), 6 a blow-up (fsi, run), 75 fsi stopped by
+ * a signal with a checkpoint. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,7 +35,7 @@ static void usage_main(FILE *out) {
           "  help      this text; `ibvalve COMMAND --help` describes a command's options\n"
           "\n"
           "Exit status: 0 success, 1 run-time failure, 2 bad input (nothing written),\n"
-          "6 a simulation blew up (fsi).\n");
+          "6 a simulation blew up (fsi, run), 75 fsi stopped by a signal with a checkpoint.\n");
 }
 
 /* OpenMP threads that wait at the end of a parallel region or at a barrier spin by default

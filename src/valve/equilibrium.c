@@ -74,7 +74,7 @@ static double pressure_stencil(const ibv_leaflet *lf, int j, int k, double *A, d
   double m = 0.25;
   *up = (k < lf->K - 1) ? ibv_pt(lf, j, k + 1) : ibv_pt(lf, j, k);
   *down = (k > 0) ? ibv_pt(lf, j, k - 1) : ibv_pt(lf, j, k);
-  if (k == lf->K - 1 || k == 0) m *= 2;
+  if (k == lf->K - 1 || k == 0) m *= 2; /* one-sided B (k = 0 is held in every solve: no effect there) */
   sub3(B, X + 3 * *up, X + 3 * *down);
   return m;
 }

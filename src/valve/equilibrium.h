@@ -33,8 +33,9 @@ void ibv_link_force(const ibv_link *link, double du, double L, double *g, double
 /* Residual F (3 per unknown point) of the current positions lf->X. */
 void ibv_equilibrium_residual(const ibv_leaflet *lf, double *F);
 
-/* Number of Jacobian triplets ibv_equilibrium_jacobian writes (an upper bound
- * that is exact for the mesh: 9 per nonzero block). */
+/* An upper bound on the number of Jacobian triplets ibv_equilibrium_jacobian
+ * writes: 12 blocks of 9 per unknown point (free-edge points and blocks of held
+ * neighbours write fewer). */
 long ibv_equilibrium_nnz(const ibv_leaflet *lf);
 
 /* Jacobian dF/dx at lf->X as triplets (row, col, value), always written in

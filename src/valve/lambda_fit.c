@@ -26,7 +26,7 @@ int ibv_may_newman_read(const char *path, ibv_stress_curve *radial, ibv_stress_c
     double stretch, stress;
     char extra;
     int got = sscanf(line, "%lf %lf %c", &stretch, &stress, &extra);
-    if (got <= 0) continue; /* blank line */
+    if (got == EOF) continue; /* a blank line */
     if (got != 2) {
       rc = ibv_fail(err, IBV_EINPUT, "%s:%d: expected two numbers (stretch, stress)", path, lineno);
       break;

@@ -20,7 +20,9 @@
  * and RSS(A(lambda), lambda) is minimised over lambda by a grid scan
  * followed by golden-section refinement to a relative bracket of 1e-12. This
  * finds the global minimum over the scanned range; it does not depend on a
- * starting guess, as an iterative fit does. */
+ * starting guess, as an iterative fit does. A minimum at either end of the
+ * range is refused (IBV_ESOLVE, the fit still written to *out): the true
+ * minimum may lie outside it. */
 #ifndef IBV_LAMBDA_FIT_H
 #define IBV_LAMBDA_FIT_H
 #include "base/ibv.h"

@@ -27,8 +27,11 @@ void ibv_loaded_params_default(ibv_loaded_params *p) {
 static int is_power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
 int ibv_loaded_params_check(const ibv_loaded_params *p, ibv_err *err) {
-  if (p->N % 3 != 0 || !is_power_of_two(p->N / 3) || p->N < 12)
-    return ibv_fail(err, IBV_EINPUT, "N = %d: expected 3*2^k with k >= 2 (12, 24, 48, 96, 192, 384, ...)", p->N);
+  if (p->N % 3 != 0 || !is_power_of_two(p->N / 3) || p->N < 12 || p->N > 49152)
+    return ibv_fail(err, IBV_EINPUT,
+                    "N = %d: expected 3*2^k with 2 <= k <= 14 (12, 24, 48, 96, 192, 384, ..., 49152: the int indices "
+                    "of its 3 N (N/6 + 1) coordinates)",
+                    p->N);
   if (!(p->pressure_mmHg > 0) || !(p->pressure_mmHg <= IBV_LOADED_PRESSURE_MAX))
     return ibv_fail(err, IBV_EINPUT, "pressure_mmHg = %g: the loaded solve needs a pressure > 0 and <= %g mmHg",
                     p->pressure_mmHg, IBV_LOADED_PRESSURE_MAX);

@@ -44,7 +44,8 @@ void ibv_loaded_params_default(ibv_loaded_params *p);
 /* Limits. N: N = 384 designs in seconds; N = 768 did not finish within 5
  * minutes of wall time (31 s of CPU) on the two cores shared ~5-fold when it
  * was measured, so `ibvalve design` refuses larger N rather than
- * run for hours (the library itself builds any N = 3*2^k: test_loaded's
+ * run for hours (the library itself builds any N = 3*2^k up to 49152, where its int
+ * indices end: test_loaded's
  * annulus at N = 3072). Pressure (ibv_loaded_params_check): the solve's absolute
  * tolerance (tol, dyn) meets the round-off of forces that scale with the
  * pressure (a Newton line search fails at 1e9 mmHg); 1000 mmHg is five times

@@ -51,7 +51,11 @@ int ibv_tangent_moduli_diagonal(const ibv_leaflet *ref, double thickness, ibv_mo
         out->radial_count++;
       }
     }
-  if (!out->circ_count) return ibv_fail(err, IBV_EINPUT, "tangent moduli (diagonal estimator): no unknown points");
+  if (!out->circ_count || !out->radial_count)
+    return ibv_fail(err, IBV_EINPUT,
+                    "tangent moduli (diagonal estimator): no unknown point with a collagen-law link (%ld circumferential, "
+                    "%ld radial)",
+                    (long)out->circ_count, (long)out->radial_count);
   out->circ_mean = sum_c / (double)out->circ_count;
   out->radial_mean = sum_r / (double)out->radial_count;
   out->ratio = out->circ_mean / out->radial_mean;

@@ -167,7 +167,11 @@ int ibv_newton_solve(ibv_leaflet *lf, const ibv_newton_opts *o, ibv_newton_repor
       }
     }
     if (!accepted) {
-      if (have_best) break;
+      if (have_best) { /* an extra iteration at round-off that finds no decrease: counted, no step */
+        rep->residual[rep->iterations] = r;
+        rep->step[rep->iterations - 1] = 0;
+        break;
+      }
       rc = ibv_fail(err, IBV_ESOLVE, "newton: line search failed at iteration %d (|F| = %.3e dyn after %d halvings)",
                     rep->iterations, r, o->max_halvings);
       goto done;

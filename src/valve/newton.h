@@ -41,7 +41,8 @@ typedef struct ibv_newton_report {
   int converged;
   int n_unknowns;
   double residual[IBV_NEWTON_HISTORY]; /* |F|_2 before the first and after every step */
-  double step[IBV_NEWTON_HISTORY];     /* accepted step factor of every step */
+  double step[IBV_NEWTON_HISTORY];     /* accepted step factor of every step (0: an extra
+                                          iteration past the tolerance found no decrease) */
   double t_assemble, t_symbolic, t_numeric, t_solve, t_residual, t_total; /* seconds */
 } ibv_newton_report;
 

@@ -9,7 +9,9 @@
  * commissure columns held, the free edge free, no contact: the leaflets may pass through
  * each other as in the design solve). The equilibrium
  *
- *   F(X; p) = p m (A x B) + sum over links g(|Y - X|) (Y - X)/|Y - X| = 0     (equilibrium.h)
+ *   F(X; p) = p0 m (A x B) + sum over links g(|Y - X|) (Y - X)/|Y - X| = 0,  p0 = -p
+ *
+ * (equilibrium.h's sign convention, model.md §C3: the load p > 0 enters as p0 = -p)
  *
  * is solved by Newton (newton.h) with continuation in p: from X* at p*, in steps of the
  * pressure ratio r <= 1.25, each starting from the last converged positions; a step whose

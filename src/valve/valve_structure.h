@@ -35,7 +35,8 @@
  * both ends are held. A link of law IBV_LINK_EXP becomes a spring of law
  * IBV_SPRING_EXP_CIRC (circumferential) or IBV_SPRING_EXP_RADIAL (radial),
  * kappa/layers, rest length R; a link of law IBV_LINK_LINEAR becomes
- * IBV_SPRING_LINEAR with kappa_written = kappa/(layers R) dyn/cm (a linear
+ * IBV_SPRING_LINEAR with kappa_written = kappa/(layers R_sub) dyn/cm, R_sub the
+ * rest length of each piece of a split link (R itself unsplit; a linear
  * spring that also acts in compression, as the paper's FSI).
  * Splitting: a link of current length L >= 2 ds (ds = 2 pi r / N) becomes
  * n = floor(L/ds) equal springs through n-1 new vertices on the segment,
