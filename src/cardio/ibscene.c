@@ -328,7 +328,7 @@ static int read_config(ibv_ibscene *sc, config_setting_t *root, const char *src,
   if ((sc->trace & IBV_TRACE_FLUX) && sc->flux_axis < 0)
     return ibv_fail(err, IBV_EINPUT, "%s:1: output: trace \"flux\" needs flux_axis (or a pressure_jump axis)", src);
   ibv_err e2;
-  if (ibv_ibscene_check(sc, &e2)) return ibv_fail(err, IBV_EINPUT, "%s:1: %s", src, e2.msg);
+  if (ibv_ibscene_check(sc, &e2)) return ibv_fail(err, IBV_EINPUT, "%s: %s", src, e2.msg);
   return IBV_OK;
 }
 

@@ -1,8 +1,9 @@
 /* ibscene.h -- general immersed-boundary scene files (`ibvalve run`, the teaching scenes of scenes/).
  *
  * A scene is a libconfig file with a version and the groups below; every key of a group is
- * checked by name (an unknown key, a wrong type or a value out of range is an error naming the
- * file, the line and what was expected, as scene.h's valve scenes). Nothing here is valve-specific.
+ * checked by name (an unknown key or a wrong type is an error naming the file, the line and what
+ * was expected, as scene.h's valve scenes; a value out of range, checked once the whole file is
+ * read, names the file, the group and key, and what was expected). Nothing here is valve-specific.
  *
  *   version = 1;
  *   box = {

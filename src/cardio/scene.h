@@ -52,7 +52,8 @@
  *
  * Every key is optional (its default is the paper's standard valve); an
  * unknown key, a value of the wrong type or out of range is an error whose
- * message names the file, the line and what was expected. */
+ * message names the file, the line (for a value out of range, its group's
+ * line, and the key) and what was expected. */
 #ifndef IBV_SCENE_H
 #define IBV_SCENE_H
 #include "cardio/fsi.h"
