@@ -30,7 +30,7 @@ CC      ?= cc
 ifeq ($(origin CC),default)
 CC = gcc
 endif
-OPT     ?= -O2 -march=x86-64-v2
+OPT     ?= -O2 $(if $(filter x86_64,$(shell uname -m)),-march=x86-64-v2)
 SAN     ?=
 CFLAGS  = -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) -g -fopenmp -Wall -Wextra -Wpedantic $(SAN) \
           -Isrc -I/usr/include/suitesparse $(shell pkg-config --cflags hdf5 2>/dev/null)
@@ -62,7 +62,7 @@ VERSION_STAMP = $(BUILD)/gen/version.txt
 .PHONY: FORCE
 TDEPS_OK = $(BUILD)/.deps-test
 
-.PHONY: all run test verify bench asan paper movies clean deps check-paraview movie fsi-case
+.PHONY: all run test verify bench asan paper movies clean deps check-paraview movie fsi-case movie-args fsi-case-args
 all: $(BIN)/ibvalve
 
 deps: $(DEPS_OK)
@@ -121,7 +121,7 @@ verify: test $(VERIFY) $(BIN)/ibvalve
 
 bench: $(BENCH) $(BIN)/ibvalve
 	@mkdir -p $(BUILD)/tmp
-	@sh verify/run_bench.sh $(BENCH)
+	@IBV_TMP=$${IBV_TMP:-$(BUILD)/tmp} sh verify/run_bench.sh $(BENCH)
 
 asan:
 	$(MAKE) BUILD=build-asan BIN=build-asan/bin OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" test
@@ -132,6 +132,7 @@ paper: $(BIN)/ibvalve
 
 movies: $(BIN)/ibvalve
 	@sh tools/deps.sh movie
+	@mkdir -p $(BUILD)/tmp
 	@sh tools/movies.sh $(BIN)/ibvalve
 
 # Opt-in, never part of verify: installs Debian's paraview (~440 MB, tools/deps.sh) and
@@ -139,7 +140,7 @@ movies: $(BIN)/ibvalve
 PV_DIR = $(BUILD)/check-paraview
 check-paraview: $(BIN)/ibvalve
 	@sh tools/deps.sh paraview
-	@rm -rf $(PV_DIR) && mkdir -p $(PV_DIR)
+	@rm -rf $(PV_DIR) && mkdir -p $(PV_DIR) $(BUILD)/tmp
 	$(BIN)/ibvalve design --N 48 --no-png -q --out $(PV_DIR)/valve.h5
 	$(BIN)/ibvalve fsi --structure $(PV_DIR)/valve.h5 --nx 16 --t-end 0.00264 --frame-interval 0.00024 \
 	  --field-interval 0.00048 --threads 1 -q --out $(PV_DIR)/pv
@@ -153,8 +154,7 @@ check-paraview: $(BIN)/ibvalve
 
 # Opt-in: every frame of RUN_frames.h5 drawn by figures/fsi-slices.gp (side over top), joined
 # by ffmpeg into RUN_movie.mp4 (10 frames per second).
-movie: $(BIN)/ibvalve
-	@test -n "$(RUN)" || { echo "usage: make movie RUN=PREFIX (the prefix of PREFIX_frames.h5)"; exit 2; }
+movie: movie-args $(BIN)/ibvalve
 	@sh tools/deps.sh movie
 	@rm -rf $(RUN)_movie && $(BIN)/ibvalve frames $(RUN)_frames.h5 --all --out $(RUN)_movie
 	@n=$$(awk 'NR>1' $(RUN)_movie/frames.tsv | wc -l); p=0; while [ $$p -lt $$n ]; do \
@@ -168,13 +168,19 @@ movie: $(BIN)/ibvalve
 # The run is resumable (run it again after an interruption); T_END=T stops early, THREADS=N.
 # make paper only draws from convergence/data, which this target fills.
 RUNS ?= $(HOME)/runs
-fsi-case: $(BIN)/ibvalve
-	@test -n "$(CASE)" || { echo "usage: make fsi-case CASE=NAME [T_END=T] [THREADS=N] [RUNS=DIR]"; sh convergence/run_case.sh --list; exit 2; }
+fsi-case: fsi-case-args $(BIN)/ibvalve
 	@sh tools/deps.sh h5dump
+	@mkdir -p $(BUILD)/tmp
 	sh convergence/run_case.sh --runs $(RUNS) $(if $(T_END),--t-end $(T_END)) $(if $(THREADS),--threads $(THREADS)) --bin $(BIN)/ibvalve $(CASE); \
 	  rc=$$?; [ $$rc -eq 0 ] || exit $$rc; IBVALVE=$(BIN)/ibvalve sh tools/keep_run.sh $(CASE) $(RUNS)/$(CASE)
 
+# the arguments first, before anything is installed or built
+movie-args:
+	@test -n "$(RUN)" || { echo "usage: make movie RUN=PREFIX (the prefix of PREFIX_frames.h5)"; exit 2; }
+fsi-case-args:
+	@test -n "$(CASE)" || { echo "usage: make fsi-case CASE=NAME [T_END=T] [THREADS=N] [RUNS=DIR]"; sh convergence/run_case.sh --list; exit 2; }
+
 clean:
-	rm -rf build build-asan bin verify/results
+	rm -rf build build-asan bin verify/results paper/build figures/out paper/ibvalve.pdf
 
 -include $(LIB_OBJ:.o=.d)

@@ -36,7 +36,7 @@ done
 echo "ibvalve needs these Debian packages:$missing"
 if [ "$(id -u)" -ne 0 ]; then
   echo "Install them with:"
-  echo "  sudo apt-get update && sudo apt-get install -y$missing"
+  echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends$missing"
   exit 1
 fi
 command -v apt-get >/dev/null 2>&1 || { echo "deps.sh: no apt-get on this machine; install the packages above by hand" >&2; exit 1; }
