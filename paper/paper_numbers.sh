@@ -63,7 +63,7 @@ function texesc(s) { gsub(/\\/, "\\textbackslash ", s); gsub(/[_%#&$]/, "\\\\&",
 FILENAME == ARGV[1] && FNR > 1 && !/^#/ { v[$1] = $2; next }
 FILENAME == ARGV[2] && !/^#/ { v[$1] = $2; next }
 FILENAME == ARGV[3] && FNR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
-FILENAME == ARGV[3] { if ($1 + 0 >= 1) for (c in col) { x = $(col[c]) + 0
+FILENAME == ARGV[3] { if ($1 + 0 >= 1 && $(col["t_end"]) - $(col["t_start"]) >= 0.799) for (c in col) { x = $(col[c]) + 0
                         if (!(c in lo) || x < lo[c]) lo[c] = x; if (!(c in hi) || x > hi[c]) hi[c] = x } ; nb++; next }
 FILENAME == ARGV[4] && /^#/ { next }
 FILENAME == ARGV[4] && $1 == "key" { print "quantity", "paper", "ibvalve", "relative difference", "N", "command",
