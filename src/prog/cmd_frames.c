@@ -100,6 +100,14 @@ static void series_close(frame_series *fs) {
   }
 }
 
+/* Number of elements of an attribute (-1 on error): a read into a fixed array checks it first. */
+static long attr_points(hid_t at) {
+  hid_t sp = H5Aget_space(at);
+  long n = sp >= 0 ? (long)H5Sget_simple_extent_npoints(sp) : -1;
+  if (sp >= 0) H5Sclose(sp);
+  return n;
+}
+
 static double attr_d(hid_t g, const char *name) {
   double v = NAN;
   hid_t a = H5Aopen(g, name, H5P_DEFAULT);
@@ -452,10 +460,16 @@ int cmd_frames(int argc, char **argv) {
     int nc[3] = {0, 0, 0};
     double h = 0, lo[3] = {0, 0, 0};
     hid_t at = H5Aopen(file, "n_cells", H5P_DEFAULT);
-    if (at >= 0) H5Aread(at, H5T_NATIVE_INT, nc), H5Aclose(at);
+    if (at >= 0 && attr_points(at) == 3) H5Aread(at, H5T_NATIVE_INT, nc);
+    if (at >= 0) H5Aclose(at);
     at = H5Aopen(file, "lo_cm", H5P_DEFAULT);
-    if (at >= 0) H5Aread(at, H5T_NATIVE_DOUBLE, lo), H5Aclose(at);
+    if (at >= 0 && attr_points(at) == 3) H5Aread(at, H5T_NATIVE_DOUBLE, lo);
+    if (at >= 0) H5Aclose(at);
     h = attr_d(file, "h_cm");
+    if (nc[0] < 1 || nc[1] < 1 || nc[2] < 1 || !(h > 0)) {
+      fprintf(stderr, "ibvalve frames: %s: no grid (attributes n_cells, three ints, and h_cm)\n", path);
+      status = 2;
+    }
     hsize_t d[3];
     int *quad = ibv_h5_read_dataset(file, "mesh/leaflet/quads", H5T_NATIVE_INT, sizeof(int), 2, d);
     size_t nq = quad ? d[0] : 0, nv = 0;
@@ -489,11 +503,18 @@ int cmd_frames(int argc, char **argv) {
     double wmax = 0;
     for (int p = 0; p < npick && !status; p++) {
       hid_t g = frame_group(&fs, fi, pick[p]);
-      double *sx = g >= 0 ? read_d(g, "slice_x0/velocity", 3, d) : NULL;
-      double *sz = g >= 0 ? read_d(g, "slice_z0/velocity", 3, d) : NULL;
+      hsize_t dx[3] = {0, 0, 0}, dz[3] = {0, 0, 0};
+      double *sx = g >= 0 ? read_d(g, "slice_x0/velocity", 3, dx) : NULL;
+      double *sz = g >= 0 ? read_d(g, "slice_z0/velocity", 3, dz) : NULL;
       double *X = g >= 0 ? read_d(g, "leaflet/X", 2, d) : NULL;
       if (!sx || !sz) {
         fprintf(stderr, "ibvalve frames: %s: frame %06ld has no slices\n", fs.path[fi[pick[p]].src], fi[pick[p]].name);
+        status = 2;
+      } else if (dx[0] != (hsize_t)nc[2] || dx[1] != (hsize_t)nc[1] || dx[2] != 3 || dz[0] != (hsize_t)nc[1] ||
+                 dz[1] != (hsize_t)nc[0] || dz[2] != 3) {
+        fprintf(stderr, "ibvalve frames: %s: frame %06ld: slices of %llux%llu and %llux%llu, expected %dx%d and %dx%d\n",
+                fs.path[fi[pick[p]].src], fi[pick[p]].name, (unsigned long long)dx[0], (unsigned long long)dx[1],
+                (unsigned long long)dz[0], (unsigned long long)dz[1], nc[2], nc[1], nc[1], nc[0]);
         status = 2;
       }
       const char *names[5] = {"side", "top", "side_cut", "top_cut", "top_edge"};
