@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <errno.h>
 #include <string.h>
 
 #include "base/h5util.h"
@@ -266,7 +267,7 @@ static int read_header(hid_t file, const char *path, ibv_checkpoint *ck, ibv_err
 static hid_t open_file(const char *path, ibv_err *err) {
   FILE *probe = fopen(path, "rb");
   if (!probe) {
-    ibv_fail(err, IBV_EINPUT, "checkpoint %s: cannot open", path);
+    ibv_fail(err, IBV_EINPUT, "checkpoint %s: cannot open: %s", path, strerror(errno));
     return -1;
   }
   fclose(probe);
