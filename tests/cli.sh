@@ -47,7 +47,8 @@ expect 2 "unknown command" frobnicate
 expect 0 "usage: ibvalve frames" frames --help
 expect 2 "expected a time > 0" fsi --frame-interval -1
 expect 2 "expected a frames file" frames "$tmp/missing_frames.h5" --out "$tmp/slices"
-if ls "$tmp"/*.h5 "$tmp"/*.tmp >/dev/null 2>&1; then echo "FAIL: bad input wrote files: $(ls "$tmp")"; fails=$((fails+1)); fi
+left=$(find "$tmp" -maxdepth 1 \( -name '*.h5' -o -name '*.tmp' \) | head -n 3)
+if [ -n "$left" ]; then echo "FAIL: bad input wrote files: $left"; fails=$((fails+1)); fi
 expect 0 "free edge" design "$tmp/good.scene" --out "$tmp/good.h5" --no-png
 [ -f "$tmp/good.h5" ] || { echo "FAIL: good.h5 not written"; fails=$((fails+1)); }
 printf 'version = 1;\ndesign = { N = 24; law = "linear"; geometry = "plus2mm_free_edge"; };\n' > "$tmp/variant.scene"
@@ -99,7 +100,7 @@ expect 2 "cannot open scene file" run "$tmp/none.cfg"
 expect 2 "stiffness factor -1" run "$tmp/run_ok.cfg" --stiffness -1
 expect 2 "no scene file" run
 expect 0 "done at t = 0.003" run "$tmp/run_ok.cfg"
-if [ "$(grep -vc '^#' "$tmp/ok_trace.tsv")" -ne 4 ]; then
+if [ "$(grep -vc '^#' "$tmp/ok_trace.tsv" 2>/dev/null || echo 0)" != 4 ]; then
   echo "FAIL: run: ok_trace.tsv should have 4 rows (t = 0 and 3 steps)"; fails=$((fails+1))
 else echo "ok:   ibvalve run writes one trace row a step"; fi
 # frames: none without the key; --frames T writes the frames and XDMF of `ibvalve fsi`

@@ -82,7 +82,7 @@ if [ -s "$v" ]; then
   run 30 2 "output_interval = 0" fsi --structure "$v" --output-interval 0 -q --out "$tmp/bad"
   run 30 2 "more than this machine's" fsi --structure "$v" --nx 100000 -q --out "$tmp/bad"
   if ls "$tmp"/bad* >/dev/null 2>&1; then echo "FAIL: a refused fsi run wrote output"; fails=$((fails+1)); fi
-fi
+else echo "FAIL: no design $v to run the fsi checks with"; fails=$((fails+1)); fi
 run 10 0 "at most; 768\|768 at most" design --help
 run 10 0 "larger than" fsi --help
 

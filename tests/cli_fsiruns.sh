@@ -158,7 +158,8 @@ status 2 sh paper/paper_numbers.sh "$pd/values.tsv" "$pd/none" "$pd/none" 192 "$
 # tools/belly_depth.sh on a hand-made cut: side +1 sags 0.3 cm below a level chord of 1.2 cm,
 # side -1 bulges 0.2 cm above its chord (the points at y = 0 belong to neither side)
 printf '1.2 0.0\n0.6 -0.3\n\n0.6 -0.3\n0.01 0.0\n0 5\n\n-1.2 0.0\n-0.6 0.2\n-0.01 0.0\n' > "$tmp/cut.dat"
-if got=$(sh tools/belly_depth.sh "$tmp/cut.dat" | cut -f2-6 | tail -n 2 | tr '\t\n' ' '); then
+if sh tools/belly_depth.sh "$tmp/cut.dat" > "$tmp/cut.tsv"; then
+  got=$(cut -f2-6 "$tmp/cut.tsv" | tail -n 2 | tr '\t\n' ' ')
   want="+1 1.190 0.300 0.000 0.000 -1 1.190 0.000 0.200 0.000 "
   [ "$got" = "$want" ] && ok "belly_depth: depth below and height above the chord" || fail "belly_depth: got '$got', want '$want'"
 else fail "belly_depth.sh failed on a hand-made cut"; fi

@@ -10,9 +10,9 @@
 #   - a run folder moved elsewhere restarts from the trace beside its checkpoint;
 #   - SIGTERM: the run finishes its step, writes the checkpoint, exits 75; the
 #     restart continues to the same bits;
-#   - SIGKILL at a random moment of a run that checkpoints every 20 steps: the
-#     checkpoint left is readable (a write cut short leaves only the .tmp), the
-#     restart drops the trace rows after its step and again ends on the same bits;
+#   - SIGKILL, after 47 rows, of a run that checkpoints every 20 steps: the
+#     checkpoint left is readable, the restart drops the trace rows after its step
+#     and again ends on the same bits;
 #   - refusals (status 2, nothing written): another grid, dt, kernel or structure,
 #     a t_end before the checkpoint, a foreign, corrupt or truncated file;
 #   - --interp fused (the default) and exact agree to round-off; the record says which
@@ -153,7 +153,7 @@ if grep -q "^interp:    fused (FMA)" "$tmp/A_run.txt"; then
   grep -q "^interp:    exact (the kernel is narrower" "$tmp/K3_run.txt" && echo "ok:   IB_3: the record says exact sums" ||
     fail "K3_run.txt: $(grep '^interp' "$tmp/K3_run.txt")"
 fi
-# the linear-law valve writes lambda = 0 and runs
+# the linear-law valve's design file runs
 expect 0 "done in" fsi --structure "$tmp/lin.h5" --nx 16 --dt 2e-5 --t-end 1e-4 --out "$tmp/lin"
 # progress and the beat summary (an empty 4x4x8 channel past t = 0.8 s)
 out=$("$ib" fsi --nx 4 --dt 4e-3 --t-end 0.808 --out "$tmp/beat" 2>&1)
