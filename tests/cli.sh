@@ -7,6 +7,7 @@ set -u
 ib=$1
 tmp=${IBV_TMP:-build/tmp}/cli
 rm -rf "$tmp"; mkdir -p "$tmp"
+IBV_FFTW_WISDOM=${IBV_FFTW_WISDOM-$(cd "$tmp" && pwd)/fftw.wisdom}; export IBV_FFTW_WISDOM # by hand: not ~/.cache
 fails=0
 expect() { # expect STATUS MESSAGE-FRAGMENT ARGS...
   want=$1; frag=$2; shift 2

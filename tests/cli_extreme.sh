@@ -26,6 +26,7 @@ set -u
 ib=$1
 tmp=${IBV_TMP:-build/tmp}/cli_extreme
 rm -rf "$tmp"; mkdir -p "$tmp"
+IBV_FFTW_WISDOM=${IBV_FFTW_WISDOM-$(cd "$tmp" && pwd)/fftw.wisdom}; export IBV_FFTW_WISDOM # by hand: not ~/.cache
 fails=0
 run() { # run LIMIT_S STATUS FRAGMENT ARGS... ; output in $out
   lim=$1; want=$2; frag=$3; shift 3

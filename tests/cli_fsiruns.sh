@@ -19,6 +19,7 @@ ib=$1
 ib_abs=$(cd "$(dirname "$ib")" && pwd)/$(basename "$ib")
 tmp=${IBV_TMP:-build/tmp}/cli_fsiruns
 rm -rf "$tmp"; mkdir -p "$tmp"
+IBV_FFTW_WISDOM=${IBV_FFTW_WISDOM-$(cd "$tmp" && pwd)/fftw.wisdom}; export IBV_FFTW_WISDOM # by hand: not ~/.cache
 tmp=$(cd "$tmp" && pwd)
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails+1)); }

@@ -24,6 +24,7 @@ set -u
 ib=$1
 tmp=${IBV_TMP:-build/tmp}/cli_restart
 rm -rf "$tmp"; mkdir -p "$tmp"
+IBV_FFTW_WISDOM=${IBV_FFTW_WISDOM-$(cd "$tmp" && pwd)/fftw.wisdom}; export IBV_FFTW_WISDOM # by hand: not ~/.cache
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails+1)); }
 expect() { # expect STATUS MESSAGE-FRAGMENT ARGS...
