@@ -62,7 +62,8 @@ static int lambda_case(FILE *num) {
     ok &= vh_check("lambda-fit", q, rel, "|x| <= 1e-4", fabs(rel) <= 1e-4, wall);
     snprintf(q, sizeof q, "RSS(constant lambda_%s) / RSS(fit) - 1", dir[d]);
     double excess = rss_const / fit[d].rss - 1;
-    ok &= vh_check("lambda-fit", q, excess, "0 <= x <= 1e-6", excess >= -1e-12 && excess <= 1e-6, wall);
+    ok &= vh_check("lambda-fit", q, excess, "-1e-12 <= x <= 1e-6 (0 but for round-off)", excess >= -1e-12 && excess <= 1e-6,
+                   wall);
     fprintf(num, "lambda_%s_fit\t%.12g\t1\tleast-squares rate fitted to May-Newman P35 (%s)\n", dir[d], fit[d].lambda,
             dir[d]);
     fprintf(num, "lambda_%s_fit_A\t%.6e\tPa\tstress scale A of that fit\n", dir[d], fit[d].A);
