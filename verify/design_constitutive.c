@@ -25,7 +25,7 @@
  *
  * Case design-open. The zero-pressure solve with the free edge held (model.md
  * §C7) starts from straight radial rays at strain E_r. We print its Newton
- * history (it must converge, |F| < 1e-3 dyn; the quadratic final phase is printed, not asserted),
+ * history (it must converge, |F| < 1e-3 dyn, the step that crosses 1e-3 at order >= 1.8, as design-loaded's),
  * and compare the iteration count (16 at N = 192, 18 at N = 384), the initial
  * residual (9.17e6 dyn at N = 192) and, at N = 384, the strain statistics and
  * the distance of the leaflets from the axis with the re-computation. Then
@@ -273,6 +273,14 @@ static int open_case(void) {
     snprintf(q, sizeof q, "open_final_residual_N%d_dyn", rf->N);
     ok &= vh_check(cs, q, r->residual[r->iterations], "< 1e-3 (Newton tol)",
                    r->converged && r->residual[r->iterations] < 1e-3, w);
+    /* quadratic convergence, measured as design-loaded does: the step that first crosses the tolerance */
+    int nq = 1;
+    while (nq + 1 <= r->iterations && r->residual[nq + 1] >= 1e-3) nq++;
+    if (nq + 1 <= r->iterations) {
+      double order = log(r->residual[nq + 1] / r->residual[nq]) / log(r->residual[nq] / r->residual[nq - 1]);
+      snprintf(q, sizeof q, "open_newton_order_N%d", rf->N);
+      ok &= vh_check(cs, q, order, ">= 1.8 (design 2)", order >= 1.8, w);
+    }
     snprintf(q, sizeof q, "open_newton_iterations_N%d", rf->N);
     ok &= check_exact(cs, q, r->iterations, rf->open_iterations, w);
     snprintf(q, sizeof q, "open_initial_residual_N%d_dyn", rf->N);
