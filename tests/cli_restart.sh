@@ -46,8 +46,9 @@ rows() { r=$(grep -vc '^#' "$1" 2>/dev/null); echo "${r:-0}"; }
 restart() { # restart CHECKPOINT T_END: must succeed
   "$ib" fsi --restart "$1" --t-end "$2" -q && echo "ok:   ibvalve fsi --restart $1 --t-end $2 -> 0" || fail "restart of $1"
 }
-wait_rows() { # wait_rows FILE N: until FILE holds N data rows (at most 60 s)
+wait_rows() { # wait_rows FILE N: until FILE holds N data rows (at most about 60 s; says so if not)
   k=0; while [ "$(rows "$1")" -lt "$2" ] && [ $k -lt 600 ]; do sleep 0.1; k=$((k+1)); done
+  [ "$(rows "$1")" -ge "$2" ] || fail "$1: $(rows "$1") rows after waiting 60 s for $2 (a loaded machine?)"
 }
 "$ib" design --N 48 --no-png -q --out "$tmp/v48.h5" >/dev/null 2>&1 || fail "design --N 48"
 "$ib" design --N 48 --law linear --no-png -q --out "$tmp/lin.h5" >/dev/null 2>&1 || fail "design --law linear"
