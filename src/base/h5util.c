@@ -108,3 +108,10 @@ void *ibv_h5_read_dataset(hid_t loc, const char *name, hid_t type, size_t elem, 
   H5Dclose(ds);
   return buf;
 }
+
+long ibv_h5_attr_points(hid_t attr) {
+  hid_t sp = H5Aget_space(attr);
+  long n = sp >= 0 ? (long)H5Sget_simple_extent_npoints(sp) : -1;
+  if (sp >= 0) H5Sclose(sp);
+  return n;
+}

@@ -50,6 +50,10 @@ int ibv_h5_write_dataset(hid_t loc, const char *name, hid_t type, int rank, cons
  * and write data (of memory type type). */
 int ibv_h5_write_attr(hid_t obj, const char *name, hid_t type, hsize_t n, const void *data);
 
+/* Number of elements of an open attribute, -1 on error: a reader into a fixed-size
+ * variable checks it before H5Aread (a crafted file's longer attribute would overrun it). */
+long ibv_h5_attr_points(hid_t attr);
+
 /* Read the whole dataset name under loc, which must have the given rank,
  * into a malloc'ed buffer of elements of memory type type (elem bytes each);
  * dims receives its extent. Returns NULL on any failure (missing, wrong

@@ -155,14 +155,6 @@ static int rows_of(hid_t loc, const char *name, int cols, size_t *rows, ibv_err 
 
 static int exists(hid_t loc, const char *name) { return H5Lexists(loc, name, H5P_DEFAULT) > 0; }
 
-/* An attribute of one element (a crafted file's longer one would overrun the scalar read into). */
-static int scalar_attr(hid_t a) {
-  hid_t sp = H5Aget_space(a);
-  int one = sp >= 0 && H5Sget_simple_extent_npoints(sp) == 1;
-  if (sp >= 0) H5Sclose(sp);
-  return one;
-}
-
 static int read_open(hid_t f, ibv_structure *s, ibv_err *err) {
   if (!exists(f, "/structure")) return ibv_fail(err, IBV_EINPUT, "structure file: group /structure missing");
   hid_t g = H5Gopen2(f, "/structure", H5P_DEFAULT);
@@ -171,7 +163,7 @@ static int read_open(hid_t f, ibv_structure *s, ibv_err *err) {
   if (H5Aexists(g, "layout_version") > 0) {
     int ver = 0;
     hid_t at = H5Aopen(g, "layout_version", H5P_DEFAULT);
-    if (at < 0 || !scalar_attr(at) || H5Aread(at, H5T_NATIVE_INT, &ver) < 0)
+    if (at < 0 || ibv_h5_attr_points(at) != 1 || H5Aread(at, H5T_NATIVE_INT, &ver) < 0)
       st = ibv_fail(err, IBV_EIO, "structure file: cannot read layout_version");
     else if (ver != IBV_STRUCTURE_LAYOUT_VERSION)
       st = ibv_fail(err, IBV_EINPUT, "structure file: layout_version %d, this reader knows %d", ver,
@@ -190,7 +182,7 @@ static int read_open(hid_t f, ibv_structure *s, ibv_err *err) {
   for (int q = 0; q < 2 && !st; q++)
     if (H5Aexists(g, rate_name[q]) > 0) {
       hid_t ra = H5Aopen(g, rate_name[q], H5P_DEFAULT);
-      if (ra < 0 || !scalar_attr(ra) || H5Aread(ra, H5T_NATIVE_DOUBLE, rate[q]) < 0 || !(*rate[q] >= 0) ||
+      if (ra < 0 || ibv_h5_attr_points(ra) != 1 || H5Aread(ra, H5T_NATIVE_DOUBLE, rate[q]) < 0 || !(*rate[q] >= 0) ||
           !isfinite(*rate[q]))
         st = ibv_fail(err, IBV_EINPUT, "structure file: attribute %s must be a finite number >= 0", rate_name[q]);
       if (ra >= 0) H5Aclose(ra);

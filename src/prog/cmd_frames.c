@@ -100,14 +100,6 @@ static void series_close(frame_series *fs) {
   }
 }
 
-/* Number of elements of an attribute (-1 on error): a read into a fixed array checks it first. */
-static long attr_points(hid_t at) {
-  hid_t sp = H5Aget_space(at);
-  long n = sp >= 0 ? (long)H5Sget_simple_extent_npoints(sp) : -1;
-  if (sp >= 0) H5Sclose(sp);
-  return n;
-}
-
 static double attr_d(hid_t g, const char *name) {
   double v = NAN;
   hid_t a = H5Aopen(g, name, H5P_DEFAULT);
@@ -460,10 +452,10 @@ int cmd_frames(int argc, char **argv) {
     int nc[3] = {0, 0, 0};
     double h = 0, lo[3] = {0, 0, 0};
     hid_t at = H5Aopen(file, "n_cells", H5P_DEFAULT);
-    if (at >= 0 && attr_points(at) == 3) H5Aread(at, H5T_NATIVE_INT, nc);
+    if (at >= 0 && ibv_h5_attr_points(at) == 3) H5Aread(at, H5T_NATIVE_INT, nc);
     if (at >= 0) H5Aclose(at);
     at = H5Aopen(file, "lo_cm", H5P_DEFAULT);
-    if (at >= 0 && attr_points(at) == 3) H5Aread(at, H5T_NATIVE_DOUBLE, lo);
+    if (at >= 0 && ibv_h5_attr_points(at) == 3) H5Aread(at, H5T_NATIVE_DOUBLE, lo);
     if (at >= 0) H5Aclose(at);
     h = attr_d(file, "h_cm");
     if (nc[0] < 1 || nc[1] < 1 || nc[2] < 1 || !(h > 0)) {
