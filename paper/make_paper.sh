@@ -97,6 +97,8 @@ for c in $fsi_cases; do
         "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-slices.gp)" "$desc" "$(sed -n 's/^slices: *//p' "$prov" | sed 's/_/\\_/g')" "$c" >> "$build/fsi_runs.tex"
     else echo "make_paper: figure fsi-slices for $c failed"; status=1; fi
   fi
+  # each run's figures on their own page(s): LaTeX holds at most 18 floats waiting for a page
+  printf '%s\n' '\clearpage' >> "$build/fsi_runs.tex"
 done
 # the runs side by side (figures/fsi-compare.gp): the loads, the grids, the laws, the shapes;
 # a group is drawn once two of its runs are kept
@@ -146,13 +148,14 @@ diastole_figure fsi-diastole-laws-high 'hypertensive linear_hypertensive' \
   'The standard and linear laws under the hypertensive load in diastole' \
   'The paper reports that its linear valve prolapses at this load (the prolapse column of the metrics table measures it).'
 if [ -n "$fsi_cases" ]; then
+  printf '%s\n' '\clearpage' >> "$build/fsi_runs.tex"  # the comparison figures placed before the table
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
   {
-    printf '%s\n' '{\scriptsize\setlength\tabcolsep{2pt}\begin{longtable}{@{}llllrrrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\bar{\Delta P}$ mean $P_{lv} - P_{ao}$ while forward; $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution); slack the free-edge length over the straight path from commissure to the centre and back, less 1, in mid-diastole (0.1--0.5 s into the beat); prol.\ the largest prolapse depth of the beat, the lowest point of the annulus less the lowest of the leaflets (cm; $> 0$: a belly below the annulus).}\label{tab:fsi-metrics}\\'
+    printf '%s\n' '\begin{landscape}{\scriptsize\setlength\tabcolsep{2pt}\begin{longtable}{@{}llllrrrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\bar{\Delta P}$ mean $P_{lv} - P_{ao}$ while forward; $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution); slack the free-edge length over the straight path from commissure to the centre and back, less 1, in mid-diastole (0.1--0.5 s into the beat); prol.\ the largest prolapse depth of the beat, the lowest point of the annulus less the lowest of the leaflets (cm; $> 0$: a belly below the annulus).}\label{tab:fsi-metrics}\\'
     printf '%s\n' '\toprule case & N & grid & beat & $t_c$ (s) & $V_{rev}$ & $V_{close}$ & $V_{leak}$ (ml) & $Q_{peak}$ (ml/s) & $\bar{\Delta P}$ (mmHg) & net (ml) & $A_o$ (cm$^2$) & open & $A_{min}$ & slack & prol.\\ \midrule\endhead'
     tail -n +2 "$results/fsi_metrics.tsv" | awk -F'\t' '{ c = $1; gsub(/_/, "\\_", c); b = $5 ($6 == 1 ? " (partial)" : "")
       printf "%s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s\\\\\n", c, $2, $3, b, $7, $8, $9, $10, $11, $12, $14, $16, $17, $18, $19, $20 }'
-    printf '%s\n' '\bottomrule\end{longtable}}'
+    printf '%s\n' '\bottomrule\end{longtable}}\end{landscape}'  # 16 columns: the page turned (pdflscape)
   } >> "$build/fsi_runs.tex"
 else
   printf '%s\n' 'No run is kept yet (\texttt{make fsi-case CASE=normal}, then \texttt{make paper}).' >> "$build/fsi_runs.tex"
@@ -160,7 +163,7 @@ fi
 
 # figures: the paper's construction figures first (paper_figures.tex), then the verification figures
 paper_figures="aortic-annulus aortic-closed aortic-valve-tension aortic-valve-tangent-mod setup-schematic lambda-fit construction"
-: > "$build/figures.tex"; : > "$build/paper_figures.tex"
+: > "$build/figures.tex"; : > "$build/paper_figures.tex"; nfig=0
 for gp in figures/*.gp; do
   name=$(basename "$gp" .gp)
   dest="$build/figures.tex"
@@ -171,6 +174,9 @@ for gp in figures/*.gp; do
     caption=$(sed -n '1s/^# caption: //p' "$gp")
     printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/%s.pdf}\\caption{%s}\\label{fig:%s}\\end{figure}\n' \
       "$out" "$name" "$caption" "$name" >> "$dest"
+    # a page break after every sixth verification figure (LaTeX's queue of waiting floats is 18 long)
+    [ "$dest" = "$build/figures.tex" ] && nfig=$((nfig + 1)) && [ $((nfig % 6)) -eq 0 ] &&
+      printf '%s\n' '\clearpage' >> "$dest"
   else
     echo "make_paper: figure $gp failed"; status=1
   fi

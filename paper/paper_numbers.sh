@@ -59,7 +59,9 @@ function case_prov(c,   f, line, st, grid, nn, t) {   # also sets prov_N
   return st "|" c " (" grid ", N = " nn (st == "done" ? ", done" : sprintf(", partial to %.3g s", t)) ")"
 }
 function texesc(s) { gsub(/\\/, "\\textbackslash ", s); gsub(/[_%#&$]/, "\\\\&", s); gsub(/\^/, "\\^{}", s);
-                     gsub(/~/, "\\~{}", s); return s }
+                     gsub(/~/, "\\~{}", s); gsub(/[<>|]/, "\\ensuremath{&}", s); gsub(/\+-/, "\\ensuremath{\\pm}", s)
+                     while (match(s, /"[^"]*"/)) s = substr(s, 1, RSTART - 1) "``" substr(s, RSTART + 1, RLENGTH - 2) "''" substr(s, RSTART + RLENGTH)
+                     return s }  # OT1 would print < > as inverted marks and " as a closing quote
 FILENAME == ARGV[1] && FNR > 1 && !/^#/ { v[$1] = $2; next }
 FILENAME == ARGV[2] && !/^#/ { v[$1] = $2; next }
 FILENAME == ARGV[3] && FNR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
@@ -111,7 +113,7 @@ FILENAME == ARGV[4] {
   rows[++nr] = texesc(q u) " & " texesc(paper) " & " texesc(tours) " & " rel " & " texesc(st) " & " texesc(tnote) " \\\\"
 }
 END {
-  print "\\begin{longtable}{@{}p{4.6cm}llrlp{5.2cm}@{}}\\toprule" > tex
+  print "\\begin{longtable}{@{}p{4.6cm}llrlp{4.4cm}@{}}\\toprule" > tex
   print "\\caption{The paper'"'"'s numbers (as printed) and ours, $N = " N "$.}\\label{tab:numbers}\\\\" > tex
   hdr = "quantity & paper & ibvalve & rel.\\ diff. & status & why it differs / note\\\\ \\midrule"
   print hdr "\\endfirsthead" > tex
