@@ -4,7 +4,7 @@
 #   data   the folder of kept runs: data/CASE/slices/ as tools/keep_run.sh writes it (the
 #          eight panels of `ibvalve frames --out`; panel `peak` is the peak-flow frame)
 #   cases  the runs, separated by spaces; one without slices is skipped and named
-#   peak   the panel to draw (default 4, "peak flow"; 0-7: closed ... just closed)
+#   peak   the panel to draw (default 4, "peak flow"; 0-7: closed ... just closed or end of beat)
 #   out, name, term, title   as in figures/fsi-slices.gp (name default 'fsi-peak')
 if (!exists("data")) data = 'convergence/data'
 # the paper's eight models at peak flow, in its order

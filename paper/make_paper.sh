@@ -39,9 +39,13 @@ else
   make verify SCALE="${SCALE:-ci}" || { echo "make_paper: verification reported failures (see the summary table)"; status=1; }
   make bench || { echo "make_paper: benchmarks failed"; status=1; }
 fi
-cp "$results/summary.tsv" "$build/summary.tsv" 2>/dev/null
+# paper_inputs appends its rows (cases lambda-fit, windkessel-recipe) to summary.tsv: drop those
+# of an earlier build first, so that a second make paper (or PAPER_QUICK=1) lists them once
+awk -F'\t' '$1 != "lambda-fit" && $1 != "windkessel-recipe"' "$results/summary.tsv" > "$build/summary.tmp" &&
+  mv "$build/summary.tmp" "$results/summary.tsv"
 make -s build/verify/paper_inputs && build/verify/paper_inputs > "$build/paper_inputs.txt" ||
   { echo "make_paper: lambda fit / Windkessel recipe failed"; status=1; }
+cp "$results/summary.tsv" "$build/summary.tsv" 2>/dev/null
 bin/ibvalve design --N 384 --out "$build/valve_N384.h5" --png "$out/loaded_N384.png" --data "$build/design384" \
   > "$build/design_N384.txt" ||
   { echo "make_paper: design at N = 384 failed"; status=1; }
@@ -131,13 +135,14 @@ fi
 # side views in diastole (panel 0, "closed", of each run's last kept beat, one colour scale),
 # drawn once two of the cases have slices: diastole_figure NAME 'CASES' CAPTION_START CAPTION_END
 diastole_figure() {
-  name=$1 cases=$2 n=0
-  for c in $cases; do [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1)); done
+  # (its own variable names: $cases is the error-against-time list that the figures below read)
+  dname=$1 dcases=$2 n=0
+  for c in $dcases; do [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1)); done
   [ "$n" -ge 2 ] || return 0
-  if gnuplot -e "data='$fsi_data'; cases='$cases'; peak=0; name='$name'; out='$out'" figures/fsi-peak.gp; then
+  if gnuplot -e "data='$fsi_data'; cases='$dcases'; peak=0; name='$dname'; out='$out'" figures/fsi-peak.gp; then
     printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=0.8\\textwidth]{../../%s/%s.pdf}\\caption{%s, side by side: z-velocity w on the plane x = 0 (side view) at the frame \\emph{closed} (mid-diastole) of each run'"'"'s last kept beat, with the leaflets'"'"' cut by the plane (black); one colour scale. %s}\\label{fig:%s}\\end{figure}\n' \
-      "$out" "$name" "$3" "$4" "$name" >> "$build/fsi_runs.tex"
-  else echo "make_paper: figure $name failed"; status=1; fi
+      "$out" "$dname" "$3" "$4" "$dname" >> "$build/fsi_runs.tex"
+  else echo "make_paper: figure $dname failed"; status=1; fi
 }
 diastole_figure fsi-diastole 'hypotensive normal hypertensive' 'The valve under the three loads in diastole' \
   'The paper shows the same view in the third beat and reports slightly less curvature at low and slightly more at high pressure.'
@@ -151,8 +156,9 @@ if [ -n "$fsi_cases" ]; then
   printf '%s\n' '\clearpage' >> "$build/fsi_runs.tex"  # the comparison figures placed before the table
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
   {
-    printf '%s\n' '\begin{landscape}{\scriptsize\setlength\tabcolsep{2pt}\begin{longtable}{@{}llllrrrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\bar{\Delta P}$ mean $P_{lv} - P_{ao}$ while forward; $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution); slack the free-edge length over the straight path from commissure to the centre and back, less 1, in mid-diastole (0.1--0.5 s into the beat); prol.\ the largest prolapse depth of the beat, the lowest point of the annulus less the lowest of the leaflets (cm; $> 0$: a belly below the annulus).}\label{tab:fsi-metrics}\\'
-    printf '%s\n' '\toprule case & N & grid & beat & $t_c$ (s) & $V_{rev}$ & $V_{close}$ & $V_{leak}$ (ml) & $Q_{peak}$ (ml/s) & $\bar{\Delta P}$ (mmHg) & net (ml) & $A_o$ (cm$^2$) & open & $A_{min}$ & slack & prol.\\ \midrule\endhead'
+    printf '%s\n' '\begin{landscape}{\scriptsize\setlength\tabcolsep{2pt}\setlength\LTcapwidth{\linewidth}\begin{longtable}{@{}llllrrrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\bar{\Delta P}$ mean $P_{lv} - P_{ao}$ while forward; $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution); slack the free-edge length over the straight path from commissure to the centre and back, less 1, in mid-diastole (0.1--0.5 s into the beat); prol.\ the largest prolapse depth of the beat, the lowest point of the annulus less the lowest of the leaflets (cm; $> 0$: a belly below the annulus).}\label{tab:fsi-metrics}\\'
+    hdr='case & N & grid & beat & $t_c$ (s) & $V_{rev}$ (ml) & $V_{close}$ (ml) & $V_{leak}$ (ml) & $Q_{peak}$ (ml/s) & $\bar{\Delta P}$ (mmHg) & net (ml) & $A_o$ (cm$^2$) & open & $A_{min}$ (cm$^2$) & slack & prol.\ (cm)\\ \midrule'
+    printf '%s\n' "\\toprule $hdr\\endfirsthead" "\\caption[]{Sealing and opening metrics of the kept runs (continued).}\\\\" "\\toprule $hdr\\endhead"
     tail -n +2 "$results/fsi_metrics.tsv" | awk -F'\t' '{ c = $1; gsub(/_/, "\\_", c); b = $5 ($6 == 1 ? " (partial)" : "")
       printf "%s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s\\\\\n", c, $2, $3, b, $7, $8, $9, $10, $11, $12, $14, $16, $17, $18, $19, $20 }'
     printf '%s\n' '\bottomrule\end{longtable}}\end{landscape}'  # 16 columns: the page turned (pdflscape)

@@ -60,8 +60,10 @@ function case_prov(c,   f, line, st, grid, nn, t) {   # also sets prov_N
 }
 function texesc(s) { gsub(/\\/, "\\textbackslash ", s); gsub(/[_%#&$]/, "\\\\&", s); gsub(/\^/, "\\^{}", s);
                      gsub(/~/, "\\~{}", s); gsub(/[<>|]/, "\\ensuremath{&}", s); gsub(/\+-/, "\\ensuremath{\\pm}", s)
-                     while (match(s, /"[^"]*"/)) s = substr(s, 1, RSTART - 1) "``" substr(s, RSTART + 1, RLENGTH - 2) "''" substr(s, RSTART + RLENGTH)
-                     return s }  # OT1 would print < > as inverted marks and " as a closing quote
+                     while (match(s, /"[^"]*"/)) s = substr(s, 1, RSTART - 1) "``" substr(s, RSTART + 1, RLENGTH - 2) "\047\047" substr(s, RSTART + RLENGTH)
+                     gsub(/--/, "-{}-", s)  # an option, not an en dash
+                     while (match(s, /\\\^\{\}-?[0-9]+/)) s = substr(s, 1, RSTART - 1) "$^{" substr(s, RSTART + 4, RLENGTH - 4) "}$" substr(s, RSTART + RLENGTH)
+                     return s }  # OT1 would print < > as inverted marks, " as a closing quote; units' powers raised
 FILENAME == ARGV[1] && FNR > 1 && !/^#/ { v[$1] = $2; next }
 FILENAME == ARGV[2] && !/^#/ { v[$1] = $2; next }
 FILENAME == ARGV[3] && FNR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
@@ -114,7 +116,9 @@ FILENAME == ARGV[4] {
 }
 END {
   print "\\begin{longtable}{@{}p{4.6cm}llrlp{4.4cm}@{}}\\toprule" > tex
-  print "\\caption{The paper'"'"'s numbers (as printed) and ours, $N = " N "$.}\\label{tab:numbers}\\\\" > tex
+  print "\\caption{The paper'"'"'s numbers (as printed) and ours: the construction at $N = " N "$" \
+    (fsiN != "" && fsiN != "-" ? "; the fluid--structure rows from the kept runs at $N = " fsiN "$ (Section~\\ref{sec:fsi})" : "") \
+    ".}\\label{tab:numbers}\\\\" > tex
   hdr = "quantity & paper & ibvalve & rel.\\ diff. & status & why it differs / note\\\\ \\midrule"
   print hdr "\\endfirsthead" > tex
   # the label only in the first head: \endhead repeats on every page (a label there is defined twice)

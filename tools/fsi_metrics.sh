@@ -9,6 +9,9 @@
 #                        (a beat shorter than T / 100 is left out: the run's last row, at
 #                        n dt = 1.600008 s for 66667 steps, only just past the beat's end)
 #   t_close_s            closure time (analyze: the end of forward flow); NaN/- if it never opened
+#                        (also - with Q_peak and dP_fwd in a partial beat cut off before its
+#                        systole, where the mean P_lv - P_ao while forward is negative: its
+#                        forward flow is the start-up from rest or ringing, not an opening)
 #   reverse_ml           reverse volume of the beat = closing_ml + leakage_ml (the back-flow of
 #                        the closing jet, then the leak once closed; beats.h)
 #   Q_peak_ml_s          peak forward flow; dP_fwd_mmHg: mean P_lv - P_ao while forward
@@ -73,8 +76,9 @@ awk -F'\t' -v OFS='\t' -v cycle="$cycle" '
           "forward_ml", "net_ml", "t_peak_frame_s", "orifice_peak_cm2", "open_fraction_peak", "orifice_min_cm2",
           "slack_diastole", "prolapse_max_cm"
     for (i = 1; i <= n; i++) { k = nb[i]
-      print k, pa[k], sprintf("%.4f", tc[k]), sprintf("%.3f", rv[k]), sprintf("%.3f", cl[k]), sprintf("%.3f", lk[k]),
-            sprintf("%.1f", Qp[k]), sprintf("%.2f", dp[k]), sprintf("%.3f", fw[k]), sprintf("%.3f", nt[k]),
+      shut = pa[k] == 1 && dp[k] + 0 < 0  # a partial beat that never reached its systole
+      print k, pa[k], shut ? "-" : sprintf("%.4f", tc[k]), sprintf("%.3f", rv[k]), sprintf("%.3f", cl[k]), sprintf("%.3f", lk[k]),
+            shut ? "-" : sprintf("%.1f", Qp[k]), shut ? "-" : sprintf("%.2f", dp[k]), sprintf("%.3f", fw[k]), sprintf("%.3f", nt[k]),
             (k in tf) ? sprintf("%.3f", tf[k]) : "-", (k in af) ? sprintf("%.4f", af[k]) : "-",
             (k in ff) ? sprintf("%.4f", ff[k]) : "-", (k in amin) ? sprintf("%.4f", amin[k]) : "-",
             (k in sn) ? sprintf("%.4f", ss[k] / sn[k]) : "-", (k in pm) ? sprintf("%.4f", pm[k]) : "-" }

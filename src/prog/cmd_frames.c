@@ -37,6 +37,8 @@ static void usage_frames(FILE *out) {
           "  peak flow     t_peak (largest Q)         decelerating (t_peak + t_close) / 2\n"
           "  closing       t_close                    just closed first |Q| < threshold after the\n"
           "                                                       closing back-flow's minimum\n"
+          "                                           (\"end of beat\" where the back-flow, |Q| above\n"
+          "                                           the threshold, outlasts the beat's frames)\n"
           "with t_open the first frame of the run of Q > 5%% of the peak around t_peak and t_close\n"
           "the first frame after it (Q at or below 5%%),\n"
           "t_peak, t0 the beat's start; each time takes the nearest frame. If Q never opens the\n"
@@ -117,7 +119,9 @@ static int nearest(const frame_info *fi, long n, double t) {
   return (int)best;
 }
 
-/* The eight frames of beat [t0, t1) (see usage); returns 1 if the fallback was used. */
+/* The eight frames of beat [t0, t1) (see usage); returns 1 if the fallback was used, 2 if the
+ * closing back-flow outlasts the beat's frames (the last is then the beat's end, not a closed
+ * valve), 0 otherwise. */
 static int pick_eight(const frame_info *fi, long n, double t0, double t1, int *pick) {
   long i0 = -1, i1 = -1, ip = -1;
   for (long i = 0; i < n; i++)
@@ -140,13 +144,14 @@ static int pick_eight(const frame_info *fi, long n, double t0, double t1, int *p
     if (fi[i].Q < fi[imin].Q) imin = i;
   long ij = imin;
   while (ij < i1 && fabs(fi[ij].Q) >= thr) ij++;
+  int unfinished = fabs(fi[ij].Q) >= thr;
   double to = fi[io].t, tp = fi[ip].t, tc = fi[ic].t, t0b = fi[i0].t;
   double when[8] = {0.5 * (t0b + to), to - (to - t0b) / 8, to, 0.5 * (to + tp), tp, 0.5 * (tp + tc), tc, fi[ij].t};
   for (int p = 0; p < 8; p++) {
     pick[p] = nearest(fi, n, when[p]);
     if (p && pick[p] <= pick[p - 1] && pick[p - 1] + 1 < n) pick[p] = pick[p - 1] + 1;
   }
-  return 0;
+  return unfinished ? 2 : 0;
 }
 
 static double *read_d(hid_t loc, const char *name, int rank, hsize_t *d) {
@@ -414,7 +419,7 @@ int cmd_frames(int argc, char **argv) {
   if (!status && orifice) status = print_orifice(&fs, fi, n, peaks ? cycle : 0, olayer);
   static const char *labels[8] = {"closed",    "unloading",    "opening", "just open",
                                   "peak flow", "decelerating", "closing", "just closed"};
-  int named = 0;
+  int named = 0, unfinished = 0;
   if (!status && dir) {
     if (all) {
       for (long i = 0; i < n; i++) pick[npick++] = (int)i;
@@ -440,7 +445,8 @@ int cmd_frames(int argc, char **argv) {
         status = 2;
       } else {
         npick = 8;
-        named = r == 0;
+        named = r != 1;
+        unfinished = r == 2;
         if (r == 1)
           fprintf(stderr, "ibvalve frames: the valve does not open in beat %d of %s: eight evenly spaced frames\n",
                   beat, path);
@@ -550,7 +556,7 @@ int cmd_frames(int argc, char **argv) {
         }
         char lab[64];
         if (named)
-          snprintf(lab, sizeof lab, "%s", labels[p]);
+          snprintf(lab, sizeof lab, "%s", p == 7 && unfinished ? "end of beat" : labels[p]);
         else
           snprintf(lab, sizeof lab, "frame %d", pick[p]);
         fprintf(tsv, "%d\t%s\t%d\t%ld\t%.6f\t%.4f\n", p, lab, pick[p], fi[pick[p]].step, fi[pick[p]].t, fi[pick[p]].Q);

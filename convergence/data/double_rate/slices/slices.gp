@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.499400; q_5 = 368.875
 annulus_z_5 = -0.010806; prolapse_5 = -0.10199
 label_6 = "closing"; time_6 = 1.569372; q_6 = 13.277
 annulus_z_6 = -0.010942; prolapse_6 = -0.10102
-label_7 = "just closed"; time_7 = 1.599360; q_7 = -40.269
+label_7 = "end of beat"; time_7 = 1.599360; q_7 = -40.269
 annulus_z_7 = -0.010725; prolapse_7 = -0.09937
 panels = 8; wmax = 276.34; half_width = 2.25; z_lo = -4; z_hi = 5

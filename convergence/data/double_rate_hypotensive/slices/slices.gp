@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.519392; q_5 = 314.261
 annulus_z_5 = -0.010944; prolapse_5 = -0.10619
 label_6 = "closing"; time_6 = 1.579368; q_6 = -6.218
 annulus_z_6 = -0.010649; prolapse_6 = -0.10447
-label_7 = "just closed"; time_7 = 1.599360; q_7 = -291.314
+label_7 = "end of beat"; time_7 = 1.599360; q_7 = -291.314
 annulus_z_7 = -0.010203; prolapse_7 = -0.10578
 panels = 8; wmax = 289.362; half_width = 2.25; z_lo = -4; z_hi = 5

@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.491192; q_5 = 375.372
 annulus_z_5 = -0.011889; prolapse_5 = -0.09501
 label_6 = "closing"; time_6 = 1.571256; q_6 = -27.167
 annulus_z_6 = -0.011805; prolapse_6 = -0.09389
-label_7 = "just closed"; time_7 = 1.591272; q_7 = 59.323
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = 59.323
 annulus_z_7 = -0.011212; prolapse_7 = -0.07500
 panels = 8; wmax = 247.902; half_width = 2.25; z_lo = -4; z_hi = 5

@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.511208; q_5 = 312.258
 annulus_z_5 = -0.012300; prolapse_5 = -0.09433
 label_6 = "closing"; time_6 = 1.581264; q_6 = -38.745
 annulus_z_6 = -0.012141; prolapse_6 = -0.09235
-label_7 = "just closed"; time_7 = 1.591272; q_7 = -195.585
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = -195.585
 annulus_z_7 = -0.011952; prolapse_7 = -0.09247
 panels = 8; wmax = 212.451; half_width = 2.25; z_lo = -4; z_hi = 5

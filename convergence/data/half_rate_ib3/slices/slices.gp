@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 0.689724; q_5 = 290.026
 annulus_z_5 = -0.010201; prolapse_5 = -0.09721
 label_6 = "closing"; time_6 = 0.769692; q_6 = -69.279
 annulus_z_6 = -0.010279; prolapse_6 = -0.09619
-label_7 = "just closed"; time_7 = 0.799680; q_7 = 47.141
+label_7 = "end of beat"; time_7 = 0.799680; q_7 = 47.141
 annulus_z_7 = -0.010374; prolapse_7 = -0.08502
 panels = 8; wmax = 203.217; half_width = 2.25; z_lo = -4; z_hi = 5

@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.491192; q_5 = 373.179
 annulus_z_5 = -0.011390; prolapse_5 = -0.09895
 label_6 = "closing"; time_6 = 1.571256; q_6 = -23.475
 annulus_z_6 = -0.011381; prolapse_6 = -0.09721
-label_7 = "just closed"; time_7 = 1.591272; q_7 = -61.551
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = -61.551
 annulus_z_7 = -0.009537; prolapse_7 = -0.08893
 panels = 8; wmax = 538.982; half_width = 2.25; z_lo = -4; z_hi = 5

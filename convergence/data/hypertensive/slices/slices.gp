@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 2.289084; q_5 = 445.024
 annulus_z_5 = -0.011138; prolapse_5 = -0.09477
 label_6 = "closing"; time_6 = 2.369052; q_6 = -111.793
 annulus_z_6 = -0.011722; prolapse_6 = -0.09289
-label_7 = "just closed"; time_7 = 2.399040; q_7 = -33.539
+label_7 = "end of beat"; time_7 = 2.399040; q_7 = -33.539
 annulus_z_7 = -0.010764; prolapse_7 = -0.08415
 panels = 8; wmax = 464.325; half_width = 2.25; z_lo = -4; z_hi = 5

@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 2.311848; q_5 = 342.725
 annulus_z_5 = -0.012713; prolapse_5 = -0.09380
 label_6 = "closing"; time_6 = 2.381904; q_6 = -22.548
 annulus_z_6 = -0.012372; prolapse_6 = -0.09243
-label_7 = "just closed"; time_7 = 2.391912; q_7 = -178.870
+label_7 = "end of beat"; time_7 = 2.391912; q_7 = -178.870
 annulus_z_7 = -0.012118; prolapse_7 = -0.09278
 panels = 8; wmax = 227.424; half_width = 2.25; z_lo = -4; z_hi = 5

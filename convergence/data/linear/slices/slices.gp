@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.511208; q_5 = 257.803
 annulus_z_5 = -0.012754; prolapse_5 = -0.07841
 label_6 = "closing"; time_6 = 1.571256; q_6 = 6.923
 annulus_z_6 = -0.012926; prolapse_6 = -0.07486
-label_7 = "just closed"; time_7 = 1.591272; q_7 = -182.725
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = -182.725
 annulus_z_7 = -0.012638; prolapse_7 = -0.07078
 panels = 8; wmax = 295.829; half_width = 2.25; z_lo = -4; z_hi = 5

@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.489404; q_5 = 402.350
 annulus_z_5 = -0.014757; prolapse_5 = -0.06293
 label_6 = "closing"; time_6 = 1.569372; q_6 = -121.962
 annulus_z_6 = -0.015029; prolapse_6 = -0.05973
-label_7 = "just closed"; time_7 = 1.599360; q_7 = -80.033
+label_7 = "end of beat"; time_7 = 1.599360; q_7 = -80.033
 annulus_z_7 = -0.016545; prolapse_7 = 0.01798
 panels = 8; wmax = 515.549; half_width = 2.25; z_lo = -4; z_hi = 5

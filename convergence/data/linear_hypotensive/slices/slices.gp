@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.511208; q_5 = 297.419
 annulus_z_5 = -0.013349; prolapse_5 = -0.07565
 label_6 = "closing"; time_6 = 1.581264; q_6 = -27.142
 annulus_z_6 = -0.013146; prolapse_6 = -0.07513
-label_7 = "just closed"; time_7 = 1.591272; q_7 = -167.753
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = -167.753
 annulus_z_7 = -0.012912; prolapse_7 = -0.07528
 panels = 8; wmax = 285.688; half_width = 2.25; z_lo = -4; z_hi = 5

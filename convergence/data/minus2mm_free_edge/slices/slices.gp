@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.501200; q_5 = 367.324
 annulus_z_5 = -0.010729; prolapse_5 = -0.08654
 label_6 = "closing"; time_6 = 1.571256; q_6 = -23.110
 annulus_z_6 = -0.010668; prolapse_6 = -0.08602
-label_7 = "just closed"; time_7 = 1.591272; q_7 = 72.961
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = 72.961
 annulus_z_7 = -0.010306; prolapse_7 = -0.08496
 panels = 8; wmax = 277.379; half_width = 2.25; z_lo = -4; z_hi = 5

@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.499400; q_5 = 374.966
 annulus_z_5 = -0.010796; prolapse_5 = -0.08926
 label_6 = "closing"; time_6 = 1.579368; q_6 = -142.719
 annulus_z_6 = -0.009705; prolapse_6 = -0.08931
-label_7 = "just closed"; time_7 = 1.599360; q_7 = -129.126
+label_7 = "end of beat"; time_7 = 1.599360; q_7 = -129.126
 annulus_z_7 = -0.009481; prolapse_7 = -0.08933
 panels = 8; wmax = 491.052; half_width = 2.25; z_lo = -4; z_hi = 5

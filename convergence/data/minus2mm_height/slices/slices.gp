@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.501200; q_5 = 378.728
 annulus_z_5 = -0.011914; prolapse_5 = -0.08568
 label_6 = "closing"; time_6 = 1.571256; q_6 = -26.481
 annulus_z_6 = -0.012189; prolapse_6 = -0.08465
-label_7 = "just closed"; time_7 = 1.591272; q_7 = -118.138
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = -118.138
 annulus_z_7 = -0.010057; prolapse_7 = -0.08224
 panels = 8; wmax = 535.051; half_width = 2.25; z_lo = -4; z_hi = 5

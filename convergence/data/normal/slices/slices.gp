@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 2.301840; q_5 = 396.667
 annulus_z_5 = -0.011973; prolapse_5 = -0.09582
 label_6 = "closing"; time_6 = 2.371896; q_6 = -11.315
 annulus_z_6 = -0.011954; prolapse_6 = -0.09551
-label_7 = "just closed"; time_7 = 2.391912; q_7 = 60.433
+label_7 = "end of beat"; time_7 = 2.391912; q_7 = 60.433
 annulus_z_7 = -0.010671; prolapse_7 = -0.08979
 panels = 8; wmax = 474.108; half_width = 2.25; z_lo = -4; z_hi = 5

@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.511208; q_5 = 369.198
 annulus_z_5 = -0.011220; prolapse_5 = -0.09740
 label_6 = "closing"; time_6 = 1.571256; q_6 = -23.532
 annulus_z_6 = -0.011365; prolapse_6 = -0.09627
-label_7 = "just closed"; time_7 = 1.591272; q_7 = -257.959
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = -257.959
 annulus_z_7 = -0.010326; prolapse_7 = -0.09532
 panels = 8; wmax = 544.734; half_width = 2.25; z_lo = -4; z_hi = 5

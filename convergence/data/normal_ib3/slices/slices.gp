@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.489404; q_5 = 360.585
 annulus_z_5 = -0.008854; prolapse_5 = -0.10236
 label_6 = "closing"; time_6 = 1.569372; q_6 = 14.392
 annulus_z_6 = -0.008936; prolapse_6 = -0.10172
-label_7 = "just closed"; time_7 = 1.599360; q_7 = -53.934
+label_7 = "end of beat"; time_7 = 1.599360; q_7 = -53.934
 annulus_z_7 = -0.008772; prolapse_7 = -0.09602
 panels = 8; wmax = 285.074; half_width = 2.25; z_lo = -4; z_hi = 5

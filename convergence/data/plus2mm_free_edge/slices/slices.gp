@@ -12,6 +12,6 @@ label_5 = "decelerating"; time_5 = 1.491192; q_5 = 370.950
 annulus_z_5 = -0.011030; prolapse_5 = -0.09892
 label_6 = "closing"; time_6 = 1.571256; q_6 = -18.520
 annulus_z_6 = -0.011223; prolapse_6 = -0.09560
-label_7 = "just closed"; time_7 = 1.591272; q_7 = -307.908
+label_7 = "end of beat"; time_7 = 1.591272; q_7 = -307.908
 annulus_z_7 = -0.010833; prolapse_7 = -0.09111
 panels = 8; wmax = 399.527; half_width = 2.25; z_lo = -4; z_hi = 5
