@@ -9,14 +9,16 @@ unset border; unset xtics; unset ytics; unset ztics; unset key; unset colorbox
 set pm3d depthorder border retrace corners2color c1 lighting primary 0.5 specular 0.2
 set style fill solid 1.0 noborder
 col(mesh) = mesh > 0.5 ? 0 : 0x9ab8d8
-set multiplot layout 1,3 margins 0.0,1.0,0.0,0.93 spacing 0.02
+# (no multiplot margins: with fixed margins gnuplot fills each panel and ignores the view's scale)
+set multiplot layout 1,3
+set lmargin 0; set rmargin 0; set tmargin 1.5; set bmargin 0
 set title 'from above'
-set view 0, 0, 1.3
+set view 0, 0, 1.5
 splot L u 3:4:5:(col($6)) w pm3d fc rgb variable
 set title 'at an angle'
-set view 55, 35, 0.85
+set view 55, 35, 1.45
 splot L u 3:4:5:(col($6)) w pm3d fc rgb variable
 set title 'one leaflet'
-set view 80, 330, 0.8
+set view 80, 330, 1.45
 splot L0 u 3:4:5:(col($11)) w pm3d fc rgb variable
 unset multiplot

@@ -58,10 +58,21 @@ if (strlen(ttl) > 0) { set multiplot layout 2,1 margins 0.1, 0.97, 0.09, 0.93 sp
 set grid ytics lc rgb '#dddddd'
 set key top left horizontal Left reverse samplen 2 width 1 opaque noenhanced
 set ylabel 'pressure (mmHg)'
+# headroom above the highest pressure of all runs for the key (it would hide the systolic peaks)
+p_lo = 1e30; p_hi = -1e30
+do for [c in kept] {
+  stats trace(c) using 2 nooutput name 'PA'
+  stats trace(c) using 5 nooutput name 'PL'
+  p_lo = PA_min < p_lo ? PA_min : p_lo; p_lo = PL_min < p_lo ? PL_min : p_lo
+  p_hi = PA_max > p_hi ? PA_max : p_hi; p_hi = PL_max > p_hi ? PL_max : p_hi
+}
+p_span = p_hi > p_lo ? p_hi - p_lo : 1
+set yrange [p_lo - 0.05 * p_span : p_hi + 0.25 * p_span]
 plot for [i = 1:words(kept)] trace(word(kept, i)) using 1:2 with lines lw 2 lc rgb colour(i) title word(kept, i), \
      for [i = 1:words(kept)] trace(word(kept, i)) using 1:5 with lines lw 0.8 dt 2 lc rgb colour(i) notitle
 set xlabel 't (s)'
 set ylabel 'Q (ml/s)'
+set autoscale y
 unset key
 plot for [i = 1:words(kept)] trace(word(kept, i)) using 1:3 with lines lw 1.2 lc rgb colour(i) title word(kept, i)
 unset multiplot

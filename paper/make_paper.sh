@@ -84,11 +84,13 @@ fsi_cases=
 for d in "$fsi_data"/*/; do  # a kept FSI run has a trace (static_load, the runs without fluid, has none)
   [ -f "$d/PROVENANCE" ] && ls "$d"/*_bc.dat > /dev/null 2>&1 && fsi_cases="$fsi_cases $(basename "$d")"
 done
+# the paper's case first, the others in alphabetical order
+case " $fsi_cases " in *" normal "*) fsi_cases="normal $(printf '%s\n' $fsi_cases | grep -v -x normal | tr '\n' ' ')" ;; esac
 for c in $fsi_cases; do
   d=$fsi_data/$c; prov=$d/PROVENANCE
   valve=$(sed -n 's/^valve: *//p' "$prov"); st=$(sed -n 's/^status: *//p' "$prov")
-  note=$(sed -n 's/^note: *//p' "$prov")
-  desc=$(printf '%s' "Kept run \\texttt{$c}: $valve; $st. $note" | sed -e 's/_/\\_/g' -e 's/\^/\\^{}/g' -e 's/%/\\%/g')
+  note=$(sed -n 's/^note: *//p' "$prov" | sed 's/\.$//')
+  desc=$(printf '%s' "Kept run \\texttt{$c}: $valve; $st.${note:+ Note: $note.}" | sed -e 's/_/\\_/g' -e 's/\^/\\^{}/g' -e 's/%/\\%/g')
   bc=$(ls "$d"/*_bc.dat | head -n 1)
   ttl=$(printf '%s' "$c: $valve; $st" | tr -d "'")
   if gnuplot -e "bc='$bc'; out='$out'; name='fsi-trace-$c'; title='$ttl'" figures/fsi-trace.gp; then
@@ -98,7 +100,7 @@ for c in $fsi_cases; do
   if [ -f "$d/slices/slices.gp" ]; then
     if gnuplot -e "data='$d/slices'; out='$out'; name='fsi-slices-$c'; title='$ttl'" figures/fsi-slices.gp; then
       printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-slices-%s.pdf}\\caption{%s %s %s}\\label{fig:fsi-slices-%s}\\end{figure}\n' \
-        "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-slices.gp)" "$desc" "$(sed -n 's/^slices: *//p' "$prov" | sed 's/_/\\_/g')" "$c" >> "$build/fsi_runs.tex"
+        "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-slices.gp)" "$desc" "$(sed -n 's/^slices: *\(.*\)/Frames: \1./p' "$prov" | sed 's/_/\\_/g')" "$c" >> "$build/fsi_runs.tex"
     else echo "make_paper: figure fsi-slices for $c failed"; status=1; fi
   fi
   # each run's figures on their own page(s): LaTeX holds at most 18 floats waiting for a page
@@ -116,9 +118,17 @@ for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
   g=${group%%:*} members=${group#*:} n=0
   for c in $members; do [ -f "$fsi_data/$c/PROVENANCE" ] && n=$((n + 1)); done
   [ "$n" -ge 2 ] || continue
+  # each run drawn: its N, grid and how far it got (as in the runs' own captions)
+  runs=
+  for c in $members; do
+    [ -f "$fsi_data/$c/PROVENANCE" ] || continue
+    runs="$runs${runs:+; }$c: $(sed -n 's/^valve: *N = \([0-9?]*\); grid \([0-9x?]*\) cells.*/N = \1, \2/p' "$fsi_data/$c/PROVENANCE"), $(sed -n \
+      's/^status: *\([a-z]*\), t reached \([0-9]*\.[0-9]\{0,3\}\)[0-9]* s.*/\1 to t = \2 s/p' "$fsi_data/$c/PROVENANCE")"
+  done
+  case $g in roundoff) runs="$runs. The two runs differ only in the rounding of the interpolation sums and lie on top of each other (the second hides the first)" ;; esac
   if gnuplot -e "data='$fsi_data'; cases='$members'; out='$out'; name='fsi-compare-$g'; title='$g: $members'" figures/fsi-compare.gp; then
     printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-compare-%s.pdf}\\caption{%s (%s: %s.)}\\label{fig:fsi-compare-%s}\\end{figure}\n' \
-      "$out" "$g" "$(sed -n '1s/^# caption: //p' figures/fsi-compare.gp)" "$g" "$(printf '%s' "$members" | sed 's/_/\\_/g')" "$g" >> "$build/fsi_runs.tex"
+      "$out" "$g" "$(sed -n '1s/^# caption: //p' figures/fsi-compare.gp)" "$g" "$(printf '%s' "$runs" | sed 's/_/\\_/g')" "$g" >> "$build/fsi_runs.tex"
   else echo "make_paper: figure fsi-compare for $g failed"; status=1; fi
 done
 # the paper's eight models at peak flow (figures/fsi-peak.gp), once two have slices kept

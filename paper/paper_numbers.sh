@@ -63,7 +63,7 @@ function texesc(s) { gsub(/\\/, "\\textbackslash ", s); gsub(/[_%#&$]/, "\\\\&",
                      while (match(s, /"[^"]*"/)) s = substr(s, 1, RSTART - 1) "``" substr(s, RSTART + 1, RLENGTH - 2) "\047\047" substr(s, RSTART + RLENGTH)
                      gsub(/--/, "-{}-", s)  # an option, not an en dash
                      while (match(s, /\\\^\{\}-?[0-9]+/)) s = substr(s, 1, RSTART - 1) "$^{" substr(s, RSTART + 4, RLENGTH - 4) "}$" substr(s, RSTART + RLENGTH)
-                     return s }  # OT1 would print < > as inverted marks, " as a closing quote; units' powers raised
+                     return s }  # OT1 would print < > as inverted marks, " as a closing quote; powers of units raised
 FILENAME == ARGV[1] && FNR > 1 && !/^#/ { v[$1] = $2; next }
 FILENAME == ARGV[2] && !/^#/ { v[$1] = $2; next }
 FILENAME == ARGV[3] && FNR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
