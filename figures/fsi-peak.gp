@@ -1,4 +1,4 @@
-# caption: The kept runs at peak flow, side by side: z-velocity w on the plane x = 0 (side view, y across, z up) at the frame of peak forward flow of each run's last kept beat, with the leaflets' cut by the plane (black) and the level of the annulus's lowest point (dashed: a leaflet below it prolapses). One colour scale for all panels. The paper's figure of its eight models at peak flow compares the same views.
+# caption: The kept runs at peak flow, side by side: z-velocity w on the plane x = 0 (side view, y across, z up) at the frame of peak forward flow of each run's last kept beat, with the leaflets' cut by the plane (black) and the level of the annulus's lowest point (dashed: a leaflet below it prolapses). One colour scale for all panels. A run's last kept beat is its third where it ran three (normal) and its second where it ran two (the variants), and the beats differ (the standard valve's peak flow rises from its second beat to its third, Table~\ref{tab:fsi-metrics}): compare a variant with the standard valve's second beat there. The paper's figure of its eight models at peak flow compares the same views.
 #
 # gnuplot -e "data='convergence/data'; cases='normal linear half_rate'; out='DIR'" figures/fsi-peak.gp
 #   data   the folder of kept runs: data/CASE/slices/ as tools/keep_run.sh writes it (the
@@ -25,11 +25,13 @@ missing = ''
 do for [c in cases] { if (have(c)) { kept = kept.' '.c } else { missing = missing.' '.c } }
 n = words(kept)
 
+# the canvas, width over height (the colour bar is sized to the panels that 'size ratio -1' draws)
+canvas_aspect = term eq 'png' ? (n > 0 ? 380.0 * n + 200 : 800) / 1000.0 : (n > 4 ? 10 / 3.2 : 6.5 / 4.5)
 if (term eq 'png') {
   set terminal pngcairo size (n > 0 ? 380 * n + 200 : 800),1000 font ',14' enhanced
   set output out.'/'.name.'.png'
 } else {
-  set terminal pdfcairo size (n > 4 ? 10 : 6.5)in,4.5in font ',9' enhanced
+  set terminal pdfcairo size (n > 4 ? 10 : 6.5)in,(n > 4 ? 3.2 : 4.5)in font ',9' enhanced
   set output out.'/'.name.'.pdf'
 }
 if (n == 0) {
@@ -67,10 +69,12 @@ do for [i = 1:n] {
   set xtics L; set ytics 2
   set format x (i == 1 ? '%g' : ''); set format y (i == 1 ? '%g' : '')
   set ylabel (i == 1 ? 'z (cm)' : '') offset 1.5,0
-  set xlabel (i == 1 ? 'y (cm)' : '') offset 0,0.8
+  set xlabel (i == 1 ? 'y (cm)' : '') offset 0,0.2
   set title sprintf("%s\n%s, t = %.3f s\nQ = %.0f ml/s", c, label(c, peak), val(c, sprintf("time_%d", peak)), val(c, sprintf("q_%d", peak))) noenhanced offset 0,-0.4
-  if (i == n) {
-    set colorbox user origin screen rm + 0.015, 0.08 size screen 0.012, 0.78
+  if (i == n) {  # the bar as tall as a panel: its width times the box's aspect, from the panels' foot
+    ph = (cw - 0.016) * canvas_aspect * (val(c, 'z_hi') - val(c, 'z_lo')) / (2 * L)
+    ph = ph > 0.78 ? 0.78 : ph
+    set colorbox user origin screen rm + 0.015, 0.08 size screen 0.012, ph
     set cblabel 'w (cm/s)'
   } else { unset colorbox }
   # the annulus's lowest point (slices kept before 2026-12-17 have none)

@@ -55,7 +55,7 @@ do for [p = first:last] {
   set xtics L; set ytics 2
   set format x (c == 0 ? '%g' : ''); set format y (c == 0 ? '%g' : '')
   set ylabel (c == 0 ? 'z (cm)' : '') offset 1.5,0
-  set xlabel (c == 0 ? 'y (cm)' : '') offset 0,0.8
+  set xlabel (c == 0 ? 'y (cm)' : '') offset 0,0.2
   set title sprintf("{/:Bold %s}\nt = %.3f s\nQ = %.0f ml/s", value(sprintf('label_%d', p)), value(sprintf('time_%d', p)), value(sprintf('q_%d', p))) offset 0,-0.4
   if (p == last) {
     set colorbox user origin screen rm + 0.015, 0.38 size screen 0.012, 0.48
@@ -74,7 +74,7 @@ do for [p = first:last] {
   set tmargin at screen 0.31; set bmargin at screen 0.07
   set yrange [-L:L]; set ytics L
   set ylabel (c == 0 ? 'y (cm)' : '') offset 1.5,0
-  set xlabel (c == 0 ? 'x (cm)' : '') offset 0,0.8
+  set xlabel (c == 0 ? 'x (cm)' : '') offset 0,0.2
   unset colorbox
   plot sprintf('%s/top_%d.dat', data, p) using 1:2:3 with image, \
        sprintf('%s/top_edge_%d.dat', data, p) using 1:2 with lines lw 1.5 lc rgb '#555555', \

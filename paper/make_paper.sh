@@ -97,9 +97,9 @@ for c in $fsi_cases; do
     printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-trace-%s.pdf}\\caption{%s %s}\\label{fig:fsi-trace-%s}\\end{figure}\n' \
       "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-trace.gp)" "$desc" "$c" >> "$build/fsi_runs.tex"
   else echo "make_paper: figure fsi-trace for $c failed"; status=1; fi
-  if [ -f "$d/slices/slices.gp" ]; then
+  if [ -f "$d/slices/slices.gp" ]; then  # on a page turned: 16 panels drawn 10 in wide at their own size
     if gnuplot -e "data='$d/slices'; out='$out'; name='fsi-slices-$c'; title='$ttl'" figures/fsi-slices.gp; then
-      printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/fsi-slices-%s.pdf}\\caption{%s %s %s}\\label{fig:fsi-slices-%s}\\end{figure}\n' \
+      printf '\\begin{landscape}\\begin{figure}[htbp]\\centering\\includegraphics[width=\\linewidth]{../../%s/fsi-slices-%s.pdf}\\caption{%s %s %s}\\label{fig:fsi-slices-%s}\\end{figure}\\end{landscape}\n' \
         "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-slices.gp)" "$desc" "$(sed -n 's/^slices: *\(.*\)/Frames: \1./p' "$prov" | sed 's/_/\\_/g')" "$c" >> "$build/fsi_runs.tex"
     else echo "make_paper: figure fsi-slices for $c failed"; status=1; fi
   fi
