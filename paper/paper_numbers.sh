@@ -112,6 +112,8 @@ FILENAME == ARGV[4] {
   print q u, paper, ours, rel, n, how, st, note > out
   tours = ours; tnote = note                 # a figure row: the cases go to the wide note column
   if (key ~ /^fig:/ && data != "") { tours = fc[1]; tnote = substr(ours, length(fc[1]) + 3) (note != "" ? "; " note : "") }
+  # a note longer than a few lines goes below the table (a longtable row cannot break across pages)
+  if (length(tnote) > 300) { long[++nl] = texesc(tnote); tnote = "see note " nl " below the table" }
   rows[++nr] = texesc(q u) " & " texesc(paper) " & " texesc(tours) " & " rel " & " texesc(st) " & " texesc(tnote) " \\\\"
 }
 END {
@@ -126,4 +128,8 @@ END {
   print hdr "\\endhead" > tex
   for (i = 1; i <= nr; i++) print rows[i] > tex
   print "\\bottomrule\\end{longtable}" > tex
+  if (nl) {
+    print "\\paragraph{Notes to Table~\\ref{tab:numbers}.}" > tex
+    for (i = 1; i <= nl; i++) print "\\textbf{" i ".} " long[i] "\\par\\smallskip" > tex
+  }
 }' "$numbers" "$inputs" "${beats:-/dev/null}" "$values"
