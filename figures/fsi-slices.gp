@@ -1,4 +1,4 @@
-# caption: Slice views of a run of the valve in fluid at eight times of a beat picked from the flow (closed, unloading, opening, just open, peak flow, decelerating, closing, just closed; \emph{end of beat} instead where the closing back-flow, or the ringing of the closed valve, still exceeds 5\% of the peak flow at the beat's last frame). Top row: z-velocity w on the plane x = 0 (side view, y across, z up); bottom row: w on the plane z = 0 (top view) with the free edge of the middle leaflet layer seen from above (grey). Black: the leaflets' cut by the plane; dashed: the level of the annulus's lowest point (a leaflet below it prolapses). One colour scale for all frames.
+# caption: Slice views of a run of the valve in fluid at eight times of a beat picked from the flow (closed, unloading, opening, just open, peak flow, decelerating, closing, just closed; \emph{end of beat} instead where the closing back-flow, or the ringing of the closed valve, still exceeds 5\% of the peak flow at the beat's last frame). Top row: z-velocity w on the plane x = 0 (side view, y across, z up); bottom row: w on the plane z = 0 (top view) with the free edge of the middle leaflet layer seen from above (grey). Black: the leaflets' cut by the plane; dashed: the level of the annulus's lowest point (a leaflet below it prolapses). One colour scale for all frames, to the largest |w| of the peak-flow frame (the closing back-flow, faster near the leaflets, saturates it).
 #
 #   bin/ibvalve frames PREFIX_frames.h5 --out DIR [--beat K]     (the plain data, see --help)
 #   gnuplot -e "data='DIR'; out='FOLDER'" figures/fsi-slices.gp
@@ -34,7 +34,16 @@ load data.'/slices.gp'
 L = half_width
 # a diverging palette: blue (backward) - white - red (forward), symmetric about w = 0
 set palette defined (-1 '#2166ac', -0.5 '#92c5de', 0 '#f7f7f7', 0.5 '#f4a582', 1 '#b2182b')
-set cbrange [-wmax:wmax]
+# the colour scale: the peak-flow frame's largest |w| (side and top view), so that the jet is
+# drawn at full strength; the faster, local back-flow of the closing saturates it. Frames not
+# picked from the flow (no "peak flow" panel) take the largest |w| of all (wmax, slices.gp).
+wscale = wmax
+if (panels == 8 && label_4 eq "peak flow") {
+  stats data.'/side_4.dat' using (abs($3)) nooutput name 'WS'
+  stats data.'/top_4.dat' using (abs($3)) nooutput name 'WT'
+  wscale = WS_max > WT_max ? WS_max : WT_max
+}
+set cbrange [-wscale:wscale]
 unset key
 set tics out nomirror scale 0.5
 set size ratio -1
