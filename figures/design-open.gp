@@ -1,9 +1,9 @@
 # caption: Left: Newton history of the zero-pressure open-configuration solve with the exponential law (case design-open). Right: misfit of the automatic tuning's iterates (loaded free edge and height against their targets), coarse to fine, for the standard valve and the +2 mm height valve (case design-tuning).
-set terminal pdfcairo size 6.5in,2.8in font ',9' noenhanced
+set terminal pdfcairo size 6.5in,2.8in font ',9'
 set output out.'/design-open.pdf'
 set multiplot layout 1,2
 set logscale y
-set format y '1e%T'
+set format y '10^{%T}'
 set xlabel 'Newton iteration'
 set ylabel '|F|_2 (dyn)'
 f = results.'/design-open.dat'
@@ -13,5 +13,5 @@ set xlabel 'tuning iterate (all levels in sequence)'
 set ylabel 'misfit (cm)'
 g = results.'/design-tuning.dat'
 stats g u 2 nooutput
-plot for [i=0:STATS_blocks-1] g index i u 0:8 w lp pt 7 ps 0.5 t word('standard plus2mm_height standard_published_N384', i + 1)
+plot for [i=0:STATS_blocks-1] g index i u 0:8 w lp pt 7 ps 0.5 t word('standard plus2mm_height standard_published_N384', i + 1) noenhanced  # case names, literal
 unset multiplot

@@ -14,5 +14,5 @@ set xlabel 'dt (s)'
 set ylabel 'relative error'
 plot results.'/windkessel-decay.dat' index 0 using 2:3 with linespoints pt 7 title 'decay, Q = 0', \
      results.'/windkessel-sine.dat' using 1:2 with linespoints pt 5 title 'sinusoidal Q (P_{ao})', \
-     0.04*x with lines dt 2 title 'first order'
+     0.15*x with lines dt 2 lc rgb 'black' title 'first order'  # slope guide only: set between the two series (through the decay one, it was hidden)
 unset multiplot

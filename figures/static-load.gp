@@ -11,7 +11,7 @@ kept(list) = system("for l in ".list."; do test -s '".static."'/$l.dat && printf
 group1 = kept('standard linear half_rate double_rate low_strain high_strain')
 group2 = kept('standard minus2mm_free_edge plus2mm_free_edge minus2mm_height plus2mm_height')
 if (words(group1) + words(group2) == 0) {
-  set label 1 'no data: run sh convergence/static_load.sh' at graph 0.5, graph 0.5 center
+  set label 1 'no data: run sh convergence/static_load.sh' at graph 0.5, graph 0.5 center noenhanced
   plot [0:1][0:1] NaN notitle
   exit
 }
@@ -24,21 +24,28 @@ load(i) = system(sprintf("awk '!/^#/ && ++n == %d { sub(/tensive/, \"\", $1); pr
 set style rect fc rgb '#e8e8e8' fs solid 1.0 noborder
 do for [i = 1:nloads] {
   set object i rect from lo(i), graph 0 to hi(i), graph 1 behind
-  set label 10 + i load(i) at first (lo(i) + hi(i)) / 2, graph 0.96 center font ',7' tc rgb 'gray30'
+  # the band's name just above the frame, where no curve runs
+  set label 10 + i load(i) at first (lo(i) + hi(i)) / 2, graph 1 center offset 0, 0.6 font ',7' tc rgb 'gray30'
 }
 set arrow 1 from 60, graph 0 to 60, graph 1 nohead dt 3 lc rgb 'gray40' back
 set xrange [0:210]
 set xlabel 'p (mmHg)'
 set multiplot layout 2,3
+set tmargin 3.5   # room above each frame for the band names and the row's title
 do for [g = 1:2] {
   laws = g == 1 ? group1 : group2
-  set label 1 (g == 1 ? 'the laws' : 'the shapes (standard law)') at graph 0.03, graph 0.88 left font ',8'
+  # the row's name as the first panel's title (inside the frame, curves ran through it)
+  set title (g == 1 ? 'the laws' : 'the shapes (standard law)') offset 0, 0.9 font ',8'
   set key bottom right samplen 2 font ',7'
+  # the shapes' curves lie (all but a first point) above the dashed zero line: room below
+  # it for the key, which the line would otherwise strike through
+  if (g == 2) { set offsets 0, 0, 0, graph 0.45 }
   set ylabel 'free edge past the axis (cm)'
   plot for [l in laws] f(l) using 1:7 with linespoints pt 7 ps 0.3 lw 1.5 title name(l), \
        0 with lines lc rgb 'black' dt 2 notitle
   unset key
-  unset label 1
+  unset title
+  set offsets 0, 0, 0, 0
   set ylabel 'prolapse depth (cm)'
   plot for [l in laws] f(l) using 1:8 with linespoints pt 7 ps 0.3 lw 1.5 notitle, \
        0 with lines lc rgb 'black' dt 2 notitle
