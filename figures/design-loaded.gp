@@ -7,8 +7,10 @@ set format y '10^{%T}'
 set xlabel 'Newton iteration'
 set ylabel '|F|_2 (dyn)'
 f = results.'/design-loaded-newton.dat'
-stats f nooutput
-plot for [b=0:STATS_blocks-1] f index b using 2:3 with linespoints pt 7 ps 0.5 title sprintf('N = %d', 48*2**b), \
+# the data blocks (two blank lines apart) that hold data: gnuplot's STATS_blocks also counts the
+# empty one after the file's last separator
+blocks(file) = int(system("awk 'BEGIN { b = 0; blank = 2 } /^[ \\t]*$/ { blank++; next } /^#/ { next } { if (blank >= 2) b++; blank = 0 } END { print b }' '".file."'"))
+plot for [b=0:blocks(f)-1] f index b using 2:3 with linespoints pt 7 ps 0.5 title sprintf('N = %d', 48*2**b), \
      1e-3 with lines dt 3 lc 'gray' title 'tolerance'
 set logscale xy
 set format x '%g'
