@@ -88,7 +88,10 @@ done
 case " $fsi_cases " in *" normal "*) fsi_cases="normal $(printf '%s\n' $fsi_cases | grep -v -x normal | tr '\n' ' ')" ;; esac
 for c in $fsi_cases; do
   d=$fsi_data/$c; prov=$d/PROVENANCE
-  valve=$(sed -n 's/^valve: *//p' "$prov"); st=$(sed -n 's/^status: *//p' "$prov")
+  valve=$(sed -n 's/^valve: *//p' "$prov")  # the status with its time to the millisecond
+  st=$(sed -n 's/^status: *//p' "$prov" | awk '{ if (match($0, /t reached [0-9.]+ s/)) {
+          t = substr($0, RSTART + 10, RLENGTH - 12) + 0
+          $0 = substr($0, 1, RSTART - 1) sprintf("t reached %.3f s", t) substr($0, RSTART + RLENGTH) } print }')
   note=$(sed -n 's/^note: *//p' "$prov" | sed 's/\.$//')
   desc=$(printf '%s' "Kept run \\texttt{$c}: $valve; $st.${note:+ Note: $note.}" | sed -e 's/_/\\_/g' -e 's/\^/\\^{}/g' -e 's/%/\\%/g')
   bc=$(ls "$d"/*_bc.dat | head -n 1)
@@ -100,7 +103,7 @@ for c in $fsi_cases; do
   if [ -f "$d/slices/slices.gp" ]; then  # on a page turned: 16 panels drawn 10 in wide at their own size
     if gnuplot -e "data='$d/slices'; out='$out'; name='fsi-slices-$c'; title='$ttl'" figures/fsi-slices.gp; then
       printf '\\begin{landscape}\\begin{figure}[htbp]\\centering\\includegraphics[width=\\linewidth]{../../%s/fsi-slices-%s.pdf}\\caption{%s %s %s}\\label{fig:fsi-slices-%s}\\end{figure}\\end{landscape}\n' \
-        "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-slices.gp)" "$desc" "$(sed -n 's/^slices: *\(.*\)/Frames: \1./p' "$prov" | sed 's/_/\\_/g')" "$c" >> "$build/fsi_runs.tex"
+        "$out" "$c" "$(sed -n '1s/^# caption: //p' figures/fsi-slices.gp)" "$desc" "$(sed -n 's/^slices: *\(.*\)/Frames: \1./p' "$prov" | sed -e 's/^Frames: beat \([0-9]*\)/Frames: beat \1 (counted from 0)/' -e 's/_/\\_/g')" "$c" >> "$build/fsi_runs.tex"
     else echo "make_paper: figure fsi-slices for $c failed"; status=1; fi
   fi
   # each run's figures on their own page(s): LaTeX holds at most 18 floats waiting for a page
