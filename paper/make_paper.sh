@@ -84,14 +84,17 @@ fsi_cases=
 for d in "$fsi_data"/*/; do  # a kept FSI run has a trace (static_load, the runs without fluid, has none)
   [ -f "$d/PROVENANCE" ] && ls "$d"/*_bc.dat > /dev/null 2>&1 && fsi_cases="$fsi_cases $(basename "$d")"
 done
+# a kept run's status line (PROVENANCE), the time it reached rounded to the millisecond
+run_status() {
+  sed -n 's/^status: *//p' "$1" | awk '{ if (match($0, /t reached [0-9.]+ s/)) {
+      t = substr($0, RSTART + 10, RLENGTH - 12) + 0
+      $0 = substr($0, 1, RSTART - 1) sprintf("t reached %.3f s", t) substr($0, RSTART + RLENGTH) } print }'
+}
 # the paper's case first, the others in alphabetical order
 case " $fsi_cases " in *" normal "*) fsi_cases="normal $(printf '%s\n' $fsi_cases | grep -v -x normal | tr '\n' ' ')" ;; esac
 for c in $fsi_cases; do
   d=$fsi_data/$c; prov=$d/PROVENANCE
-  valve=$(sed -n 's/^valve: *//p' "$prov")  # the status with its time to the millisecond
-  st=$(sed -n 's/^status: *//p' "$prov" | awk '{ if (match($0, /t reached [0-9.]+ s/)) {
-          t = substr($0, RSTART + 10, RLENGTH - 12) + 0
-          $0 = substr($0, 1, RSTART - 1) sprintf("t reached %.3f s", t) substr($0, RSTART + RLENGTH) } print }')
+  valve=$(sed -n 's/^valve: *//p' "$prov"); st=$(run_status "$prov")
   note=$(sed -n 's/^note: *//p' "$prov" | sed 's/\.$//')
   desc=$(printf '%s' "Kept run \\texttt{$c}: $valve; $st.${note:+ Note: $note.}" | sed -e 's/_/\\_/g' -e 's/\^/\\^{}/g' -e 's/%/\\%/g')
   bc=$(ls "$d"/*_bc.dat | head -n 1)
@@ -125,8 +128,8 @@ for group in "loads:normal hypotensive hypertensive" "grids:normal fine" \
   runs=
   for c in $members; do
     [ -f "$fsi_data/$c/PROVENANCE" ] || continue
-    runs="$runs${runs:+; }$c: $(sed -n 's/^valve: *N = \([0-9?]*\); grid \([0-9x?]*\) cells.*/N = \1, \2/p' "$fsi_data/$c/PROVENANCE"), $(sed -n \
-      's/^status: *\([a-z]*\), t reached \([0-9]*\.[0-9]\{0,3\}\)[0-9]* s.*/\1 to t = \2 s/p' "$fsi_data/$c/PROVENANCE")"
+    runs="$runs${runs:+; }$c: $(sed -n 's/^valve: *N = \([0-9?]*\); grid \([0-9x?]*\) cells.*/N = \1, \2/p' "$fsi_data/$c/PROVENANCE"), $(run_status \
+      "$fsi_data/$c/PROVENANCE" | sed 's/^\([a-z]*\), t reached \([0-9.]*\) s.*/\1 to t = \2 s/')"
   done
   case $g in roundoff) runs="$runs. The two runs differ only in the rounding of the interpolation sums and lie on top of each other (the second hides the first)" ;; esac
   if gnuplot -e "data='$fsi_data'; cases='$members'; out='$out'; name='fsi-compare-$g'; title='$g: $members'" figures/fsi-compare.gp; then

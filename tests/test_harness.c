@@ -18,11 +18,10 @@
 #include "../verify/harness.c"
 #include "check_main.h"
 
-static char dir[512];
-
-/* A fresh results directory; returns its path. */
-static const char *fresh(const char *name) {
-  snprintf(dir, sizeof dir, "%s/harness_%s", ibv_test_tmpdir(), name);
+/* A fresh results directory, its path written to dir (nd bytes); returns dir.
+ * Each test keeps its own dir and hands it to the helpers below. */
+static const char *fresh(const char *name, char *dir, size_t nd) {
+  snprintf(dir, nd, "%s/harness_%s", ibv_test_tmpdir(), name);
   mkdir(ibv_test_tmpdir(), 0777);
   char cmd[1100];
   snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", dir, dir);
@@ -31,8 +30,8 @@ static const char *fresh(const char *name) {
   return dir;
 }
 
-/* Count the lines of summary.tsv with this status. */
-static int count_status(const char *status) {
+/* Count the lines of dir/summary.tsv with this status. */
+static int count_status(const char *dir, const char *status) {
   char path[600], line[1024], pat[32];
   snprintf(path, sizeof path, "%s/summary.tsv", dir);
   snprintf(pat, sizeof pat, "\t%s\t", status);
@@ -58,20 +57,21 @@ START_TEST(max_propagates_nan) {
 END_TEST
 
 START_TEST(check_fails_non_finite) {
-  fresh("nan");
+  char dir[512];
+  fresh("nan", dir, sizeof dir);
   ck_assert_int_eq(vh_check("t", "nan, caller says pass", NAN, "<= 1", 1, 0), 0);
   ck_assert_int_eq(vh_check("t", "inf, caller says pass", INFINITY, "<= 1", 1, 0), 0);
   ck_assert_int_eq(vh_check("t", "nan, info", NAN, "reported", 1, 0), 0);
   ck_assert_int_eq(vh_check("t", "finite pass", 0.5, "<= 1", 0.5 <= 1, 0), 1);
   ck_assert_int_eq(vh_check("t", "finite info", 0.5, "reported", 1, 0), 1);
-  ck_assert_int_eq(count_status("FAIL"), 3);
-  ck_assert_int_eq(count_status("PASS"), 1);
-  ck_assert_int_eq(count_status("INFO"), 1);
+  ck_assert_int_eq(count_status(dir, "FAIL"), 3);
+  ck_assert_int_eq(count_status(dir, "PASS"), 1);
+  ck_assert_int_eq(count_status(dir, "INFO"), 1);
 }
 END_TEST
 
 /* Write an executable shell script `name` in dir with the body; returns its path. */
-static void script(const char *name, const char *body, char *path, size_t np) {
+static void script(const char *dir, const char *name, const char *body, char *path, size_t np) {
   snprintf(path, np, "%s/%s", dir, name);
   FILE *f = fopen(path, "w");
   ck_assert_ptr_nonnull(f);
@@ -80,8 +80,8 @@ static void script(const char *name, const char *body, char *path, size_t np) {
   chmod(path, 0755);
 }
 
-/* Run run_verify.sh on one program with a 2-second limit; returns its exit status. */
-static int run_suite(const char *prog) {
+/* Run run_verify.sh on one program with a 2-second limit, its output in dir; returns its exit status. */
+static int run_suite(const char *dir, const char *prog) {
   char cmd[1400];
   snprintf(cmd, sizeof cmd, "IBV_TIME_LIMIT=2 SCALE=ci sh verify/run_verify.sh '%s' > '%s/out.txt' 2>&1", prog, dir);
   int st = system(cmd);
@@ -91,33 +91,36 @@ static int run_suite(const char *prog) {
 static const char *pass_line = "printf 'c\\tq\\t1\\t<= 2\\tPASS\\t0\\n' >> \"$IBV_RESULTS/summary.tsv\"";
 
 START_TEST(suite_passes_honest_program) {
-  fresh("honest");
+  char dir[512];
+  fresh("honest", dir, sizeof dir);
   char p[700];
-  script("honest", pass_line, p, sizeof p);
-  ck_assert_int_eq(run_suite(p), 0);
+  script(dir, "honest", pass_line, p, sizeof p);
+  ck_assert_int_eq(run_suite(dir, p), 0);
 }
 END_TEST
 
 START_TEST(suite_fails_program_without_checks) {
-  fresh("silent");
+  char dir[512];
+  fresh("silent", dir, sizeof dir);
   char p[700];
-  script("silent", "echo 'I verified everything'; exit 0", p, sizeof p);
-  ck_assert_int_ne(run_suite(p), 0);
-  ck_assert_int_eq(count_status("FAIL"), 1);
+  script(dir, "silent", "echo 'I verified everything'; exit 0", p, sizeof p);
+  ck_assert_int_ne(run_suite(dir, p), 0);
+  ck_assert_int_eq(count_status(dir, "FAIL"), 1);
   /* INFO lines alone assert nothing either */
-  fresh("infoonly");
-  script("infoonly", "printf 'c\\tq\\t1\\treported\\tINFO\\t0\\n' >> \"$IBV_RESULTS/summary.tsv\"", p, sizeof p);
-  ck_assert_int_ne(run_suite(p), 0);
+  fresh("infoonly", dir, sizeof dir);
+  script(dir, "infoonly", "printf 'c\\tq\\t1\\treported\\tINFO\\t0\\n' >> \"$IBV_RESULTS/summary.tsv\"", p, sizeof p);
+  ck_assert_int_ne(run_suite(dir, p), 0);
 }
 END_TEST
 
 START_TEST(suite_fails_program_past_limit) {
-  fresh("slow");
+  char dir[512];
+  fresh("slow", dir, sizeof dir);
   char p[700], body[400];
   snprintf(body, sizeof body, "%s\nexec sleep 30", pass_line);
-  script("slow", body, p, sizeof p);
-  ck_assert_int_ne(run_suite(p), 0);
-  ck_assert_int_eq(count_status("FAIL"), 1);
+  script(dir, "slow", body, p, sizeof p);
+  ck_assert_int_ne(run_suite(dir, p), 0);
+  ck_assert_int_eq(count_status(dir, "FAIL"), 1);
 }
 END_TEST
 

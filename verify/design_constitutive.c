@@ -141,10 +141,9 @@ static int check_exact(const char *cs, const char *what, long got, long want, do
 /* N = 96, 192 and 384 at every scale: the N = 384 design costs seconds, and it is the
  * resolution of the paper's headline numbers. */
 static int nN(void) { return 3; }
-static ibv_valve valves[3];
-static double valve_wall[3];
 
-static int build_valves(void) {
+/* Design the valve at each N into valves[i], its wall time into valve_wall[i]. */
+static int build_valves(ibv_valve valves[3], double valve_wall[3]) {
   for (int i = 0; i < nN(); i++) {
     ibv_valve_params p;
     ibv_valve_params_default(&p);
@@ -166,7 +165,7 @@ static void stats3(const ibv_stats *s, double out[3]) {
   out[2] = s->mean;
 }
 
-static int constitutive_case(void) {
+static int constitutive_case(const ibv_valve valves[3], const double valve_wall[3]) {
   const char *cs = "design-constitutive";
   int ok = 1;
   FILE *tab =
@@ -249,7 +248,7 @@ static int constitutive_case(void) {
   return ok;
 }
 
-static int open_case(void) {
+static int open_case(const ibv_valve valves[3]) {
   const char *cs = "design-open";
   int ok = 1;
   FILE *tab = vh_table_open(cs, "N iteration residual_dyn step");
@@ -390,7 +389,7 @@ static int tune(FILE *tab, const char *label, int N, double a_fe, double b, doub
   return 1;
 }
 
-static int tuning_case(void) {
+static int tuning_case(const ibv_valve valves[3]) {
   const char *cs = "design-tuning";
   int ok = 1;
   FILE *tab = vh_table_open(cs, "label N iteration a_free_edge b free_edge height misfit_cm");
@@ -444,10 +443,12 @@ static int tuning_case(void) {
 
 int main(void) {
   ibv_keep_freed_memory(); /* the factorisations reuse freed memory (ibv.h) */
-  if (!build_valves()) return 1;
-  int ok = constitutive_case();
-  ok &= open_case();
-  ok &= tuning_case();
+  ibv_valve valves[3]; /* N = 96, 192, 384 (refs[]) */
+  double valve_wall[3];
+  if (!build_valves(valves, valve_wall)) return 1;
+  int ok = constitutive_case(valves, valve_wall);
+  ok &= open_case(valves);
+  ok &= tuning_case(valves);
   for (int i = 0; i < nN(); i++) ibv_valve_free(&valves[i]);
   return ok ? 0 : 1;
 }

@@ -163,9 +163,8 @@ static int relaxed_get(relaxed *cache, int N, double R, const double c[3]) {
   return 0;
 }
 
-static relaxed cache;
-
-static int run(const char *kname, int N, result *r) {
+/* One kernel on grid N; cache holds the relaxed icosphere between runs. */
+static int run(relaxed *cache, const char *kname, int N, result *r) {
   double t0 = vh_now(), h = 1.0 / N, dt = 2e-3, tend = 0.1, R = 0.3;
   ibv_grid g;
   int n[3] = {N, N, N}, per[3] = {1, 1, 1};
@@ -176,11 +175,11 @@ static int run(const char *kname, int N, result *r) {
   if (!fl) return 1;
   /* the centre is off the grid lines and the same in physical space for every h */
   sphere sp = {{0.5 + 0.01, 0.5 + 0.003, 0.5 + 0.007}, R};
-  if (relaxed_get(&cache, N, R, sp.c)) return 1;
-  ibv_structure s = cache.s; /* a shallow copy: the IB step only reads it */
-  const int *faces = cache.faces;
-  size_t nf = cache.nf;
-  r->resid = cache.resid;
+  if (relaxed_get(cache, N, R, sp.c)) return 1;
+  ibv_structure s = cache->s; /* a shallow copy: the IB step only reads it */
+  const int *faces = cache->faces;
+  size_t nf = cache->nf;
+  r->resid = cache->resid;
   ibv_ib *ib = ibc_ib(fl, &s, kname);
   if (!ib) return 1;
   double V0 = ibv_shape_volume(s.X, faces, nf);
@@ -195,7 +194,7 @@ static int run(const char *kname, int N, result *r) {
   r->dp = ibc_pressure_jump(fl, sphere_sdf, &sp, 3 * h);
   r->umax = ibc_umax(fl);
   r->drift = (V - V0) / (V0 * tend);
-  r->level = cache.level;
+  r->level = cache->level;
   r->markers = s.n;
   ibv_ib_free(ib);
   ibv_fluid_free(fl);
@@ -215,9 +214,10 @@ int main(void) {
          "rel_err", "umax", "drift/s", "wall_s");
   double hs[5], um[2][5], dr[2][5], re[2][5], wall[2] = {0, 0}, rworst = 0;
   result res[2][5];
+  relaxed cache = {0}; /* N = 0: nothing built yet */
   for (int q = 0; q < nN; q++) /* grids outer: the relaxed membrane is shared */
     for (int kk = 0; kk < 2; kk++) {
-      if (run(kernels[kk], Ns[q], &res[kk][q])) return 1;
+      if (run(&cache, kernels[kk], Ns[q], &res[kk][q])) return 1;
       hs[q] = 1.0 / Ns[q];
     }
   for (int kk = 0; kk < 2; kk++) {

@@ -43,9 +43,8 @@
 #include "harness.h"
 #include "ibcase.h"
 
-static FILE *tab;
-
-static void row(const char *scene, const char *q, double v, double wall) {
+/* One line of the table scenes.dat (tab may be NULL: no table). */
+static void row(FILE *tab, const char *scene, const char *q, double v, double wall) {
   if (tab) fprintf(tab, "%s\t%s\t%.10g\t%.3f\n", scene, q, v, wall);
 }
 
@@ -108,7 +107,7 @@ static void ell_each(void *ctx, ibv_ibrun *r, const double *v) { /* t area ax ay
   e->dlast = d;
 }
 
-static int ellipse(int full) {
+static int ellipse(FILE *tab, int full) {
   double t0 = vh_now();
   ibv_ibscene sc;
   if (load("ellipse", &sc)) return 0;
@@ -131,9 +130,9 @@ static int ellipse(int full) {
                  Pm / Pest >= 1 && Pm / Pest <= 1.3, wall);
   ok &= vh_check("scenes", "ellipse |a-b|(t_end) / |a-b|(0)", fabs(e.dlast / e.d0), "<= 0.5",
                  fabs(e.dlast / e.d0) <= 0.5, wall);
-  row("ellipse", "period_measured", Pm, wall);
-  row("ellipse", "period_estimate", Pest, wall);
-  row("ellipse", "area_drift_max", e.amax_drift, wall);
+  row(tab, "ellipse", "period_measured", Pm, wall);
+  row(tab, "ellipse", "period_estimate", Pest, wall);
+  row(tab, "ellipse", "area_drift_max", e.amax_drift, wall);
   return ok;
 }
 
@@ -154,7 +153,7 @@ static void axes_each(void *ctx, ibv_ibrun *r, const double *v) {
 
 static int col(const ibv_ibscene *sc, const char *name);
 
-static int cylinder(int full) {
+static int cylinder(FILE *tab, int full) {
   double t0 = vh_now();
   static axes x[2];
   const char *name[2] = {"ellipse", "cylinder"};
@@ -176,8 +175,8 @@ static int cylinder(int full) {
   double wall = vh_now() - t0;
   int ok = vh_check("scenes", "cylinder max |semi-axes - ellipse's| (cm)", d, "<= 1e-12", d <= 1e-12, wall);
   ok &= vh_check("scenes", "cylinder |A/A0 - 1| max", x[1].drift, "<= 2e-3", x[1].drift <= 2e-3, wall);
-  row("cylinder", "axes_vs_ellipse_max", d, wall);
-  row("cylinder", "area_drift_max", x[1].drift, wall);
+  row(tab, "cylinder", "axes_vs_ellipse_max", d, wall);
+  row(tab, "cylinder", "area_drift_max", x[1].drift, wall);
   return ok;
 }
 
@@ -203,7 +202,7 @@ static int col(const ibv_ibscene *sc, const char *name) { /* column of a trace n
   return c;
 }
 
-static int pressure(int full) {
+static int pressure(FILE *tab, int full) {
   double t0 = vh_now();
   ibv_ibscene sc;
   char msg[1024];
@@ -217,8 +216,8 @@ static int pressure(int full) {
   }
   double ref = sc.shape[0].tension / sc.shape[0].radius, err = fabs(l.v[cdp] - ref) / ref;
   int ok = vh_check("scenes", "circle |dp - T/R| / (T/R)", err, "<= 1e-3", err <= 1e-3, vh_now() - t0);
-  row("circle", "dp", l.v[cdp], vh_now() - t0);
-  row("circle", "umax", l.v[cu], vh_now() - t0);
+  row(tab, "circle", "dp", l.v[cdp], vh_now() - t0);
+  row(tab, "circle", "umax", l.v[cu], vh_now() - t0);
   t0 = vh_now();
   if (load("sphere", &sc)) return 0;
   if (!full) sc.t_end = 0.05;
@@ -241,8 +240,8 @@ static int pressure(int full) {
   ref = 2 * T / R;
   err = fabs(l.v[cdp] - ref) / ref;
   ok &= vh_check("scenes", "sphere |dp - 2T/R| / (2T/R)", err, "<= 0.05", err <= 0.05, vh_now() - t0);
-  row("sphere", "dp", l.v[cdp], vh_now() - t0);
-  row("sphere", "2T/R", ref, vh_now() - t0);
+  row(tab, "sphere", "dp", l.v[cdp], vh_now() - t0);
+  row(tab, "sphere", "2T/R", ref, vh_now() - t0);
   return ok;
 }
 
@@ -260,7 +259,7 @@ static int stiff(void) {
   return ok;
 }
 
-static int flap(int full) {
+static int flap(FILE *tab, int full) {
   double t0 = vh_now();
   ibv_ibscene sc;
   char msg[1024];
@@ -276,12 +275,12 @@ static int flap(int full) {
   double wall = vh_now() - t0;
   int ok = vh_check("scenes", "flap tip displacement downstream / h", dx, ">= 2", dx >= 2, wall);
   ok &= vh_check("scenes", "flap flux / Poiseuille flux", l.v[cq] / QP, "in (0, 1)", l.v[cq] > 0 && l.v[cq] < QP, wall);
-  row("flap", "tip_dx_over_h", dx, wall);
-  row("flap", "flux_over_poiseuille", l.v[cq] / QP, wall);
+  row(tab, "flap", "tip_dx_over_h", dx, wall);
+  row(tab, "flap", "flux_over_poiseuille", l.v[cq] / QP, wall);
   return ok;
 }
 
-static int duct(void) {
+static int duct(FILE *tab) {
   double t0 = vh_now(), leak[2] = {0, 0}, QP = 0;
   for (int i = 0; i < 2; i++) {
     ibv_ibscene sc;
@@ -300,8 +299,8 @@ static int duct(void) {
   int ok = vh_check("scenes", "duct leak 3 layers / 1 layer", leak[1] / leak[0], "< 1, both > 0",
                     leak[1] > 0 && leak[1] < leak[0], wall);
   ok &= vh_check("scenes", "duct leak 1 layer / Poiseuille flux", leak[0] / QP, "< 1e-2", leak[0] / QP < 1e-2, wall);
-  row("duct", "leak1", leak[0], wall);
-  row("duct", "leak3", leak[1], wall);
+  row(tab, "duct", "leak1", leak[0], wall);
+  row(tab, "duct", "leak3", leak[1], wall);
   return ok;
 }
 
@@ -315,7 +314,7 @@ static void flux_each(void *ctx, ibv_ibrun *r, const double *v) {
   if (f->n < 4096) f->q[f->n++] = v[f->c];
 }
 
-static int drive(void) {
+static int drive(FILE *tab) {
   double t0 = vh_now();
   static fluxes f[2];
   for (int i = 0; i < 2; i++) {
@@ -336,7 +335,7 @@ static int drive(void) {
   }
   if (f[0].n != f[1].n || m == 0) d = NAN;
   double wall = vh_now() - t0;
-  row("drive", "flux_final", f[0].q[f[0].n - 1], wall);
+  row(tab, "drive", "flux_final", f[0].q[f[0].n - 1], wall);
   return vh_check("scenes", "drive max |Q_body - Q_jump| / max |Q|", d / m, "<= 1e-10", d / m <= 1e-10, wall);
 }
 
@@ -354,14 +353,14 @@ static int valve(void) {
 int main(void) {
   ibc_threads();
   int full = vh_full_scale();
-  tab = vh_table_open("scenes", "scene quantity value wall_s");
-  int ok = ellipse(full);
-  ok &= cylinder(full);
-  ok &= pressure(full);
+  FILE *tab = vh_table_open("scenes", "scene quantity value wall_s");
+  int ok = ellipse(tab, full);
+  ok &= cylinder(tab, full);
+  ok &= pressure(tab, full);
   ok &= stiff();
-  ok &= flap(full);
-  ok &= duct();
-  ok &= drive();
+  ok &= flap(tab, full);
+  ok &= duct(tab);
+  ok &= drive(tab);
   ok &= valve();
   if (tab) fclose(tab);
   return ok ? 0 : 1;
