@@ -35,6 +35,7 @@
  * Output: verify/results/scenes.dat  scene quantity value wall_s */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cardio/ibrun.h"
@@ -155,17 +156,24 @@ static int col(const ibv_ibscene *sc, const char *name);
 
 static int cylinder(FILE *tab, int full) {
   double t0 = vh_now();
-  static axes x[2];
+  axes *x = calloc(2, sizeof *x); /* the two runs' traces (large: on the heap) */
+  if (!x) {
+    fprintf(stderr, "cylinder: out of memory\n");
+    return 0;
+  }
   const char *name[2] = {"ellipse", "cylinder"};
   for (int i = 0; i < 2; i++) {
     ibv_ibscene sc;
     char msg[1024];
-    if (load(name[i], &sc)) return 0;
+    if (load(name[i], &sc)) {
+      free(x);
+      return 0;
+    }
     if (!full) sc.t_end = 0.3;
-    memset(&x[i], 0, sizeof x[i]);
     x[i].ca = col(&sc, "area_0"), x[i].cax = col(&sc, "ax_0"), x[i].cay = col(&sc, "ay_0");
     if (x[i].ca < 0 || x[i].cax < 0 || x[i].cay < 0 || run(&sc, axes_each, &x[i], msg)) {
       fprintf(stderr, "cylinder: %s: %s\n", name[i], x[i].ca < 0 ? "no area_0, ax_0, ay_0 in the trace" : msg);
+      free(x);
       return 0;
     }
   }
@@ -177,6 +185,7 @@ static int cylinder(FILE *tab, int full) {
   ok &= vh_check("scenes", "cylinder |A/A0 - 1| max", x[1].drift, "<= 2e-3", x[1].drift <= 2e-3, wall);
   row(tab, "cylinder", "axes_vs_ellipse_max", d, wall);
   row(tab, "cylinder", "area_drift_max", x[1].drift, wall);
+  free(x);
   return ok;
 }
 
@@ -316,15 +325,22 @@ static void flux_each(void *ctx, ibv_ibrun *r, const double *v) {
 
 static int drive(FILE *tab) {
   double t0 = vh_now();
-  static fluxes f[2];
+  fluxes *f = calloc(2, sizeof *f); /* the two runs' flux series (large: on the heap) */
+  if (!f) {
+    fprintf(stderr, "drive: out of memory\n");
+    return 0;
+  }
   for (int i = 0; i < 2; i++) {
     ibv_ibscene sc;
     char msg[1024];
-    if (load(i ? "pjump" : "bodyforce", &sc)) return 0;
-    f[i].n = 0;
+    if (load(i ? "pjump" : "bodyforce", &sc)) {
+      free(f);
+      return 0;
+    }
     f[i].c = col(&sc, "flux");
     if (run(&sc, flux_each, &f[i], msg)) {
       fprintf(stderr, "drive: %s\n", msg);
+      free(f);
       return 0;
     }
   }
@@ -335,8 +351,10 @@ static int drive(FILE *tab) {
   }
   if (f[0].n != f[1].n || m == 0) d = NAN;
   double wall = vh_now() - t0;
-  row(tab, "drive", "flux_final", f[0].q[f[0].n - 1], wall);
-  return vh_check("scenes", "drive max |Q_body - Q_jump| / max |Q|", d / m, "<= 1e-10", d / m <= 1e-10, wall);
+  row(tab, "drive", "flux_final", f[0].n > 0 ? f[0].q[f[0].n - 1] : NAN, wall);
+  int ok = vh_check("scenes", "drive max |Q_body - Q_jump| / max |Q|", d / m, "<= 1e-10", d / m <= 1e-10, wall);
+  free(f);
+  return ok;
 }
 
 static int valve(void) {
