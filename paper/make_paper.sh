@@ -96,7 +96,8 @@ for c in $fsi_cases; do
   d=$fsi_data/$c; prov=$d/PROVENANCE
   valve=$(sed -n 's/^valve: *//p' "$prov"); st=$(run_status "$prov")
   note=$(sed -n 's/^note: *//p' "$prov" | sed 's/\.$//')
-  desc=$(printf '%s' "Kept run \\texttt{$c}: $valve; $st.${note:+ Note: $note.}" | sed -e 's/_/\\_/g' -e 's/\^/\\^{}/g' -e 's/%/\\%/g')
+  desc="Kept run \\texttt{$(printf '%s' "$c" | sed 's/_/\\_/g')}: $(printf '%s' "$valve; $st.${note:+ Note: $note.}" | sed -e 's/[$&#_%]/\\&/g' \
+      -e 's/\^/\\^{}/g' -e 's/~/$\\sim$/g' -e 's/[<>|]/$&$/g')"  # the run's own words, as text
   bc=$(ls "$d"/*_bc.dat | head -n 1)
   ttl=$(printf '%s' "$c: $valve; $st" | tr -d "'")
   if gnuplot -e "bc='$bc'; out='$out'; name='fsi-trace-$c'; title='$ttl'" figures/fsi-trace.gp; then
