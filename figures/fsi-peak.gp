@@ -70,7 +70,7 @@ do for [i = 1:n] {
   set format x (i == 1 ? '%g' : ''); set format y (i == 1 ? '%g' : '')
   set ylabel (i == 1 ? 'z (cm)' : '') offset 1.5,0
   set xlabel (i == 1 ? 'y (cm)' : '') offset 0,0.2
-  set title sprintf("%s\n%s, t = %.3f s\nQ = %.0f ml/s", c, label(c, peak), val(c, sprintf("time_%d", peak)), val(c, sprintf("q_%d", peak))) noenhanced offset 0,-0.4
+  set title sprintf("%s\n%s, t = %.3f s\nQ = %.0f ml/s", c, label(c, peak), val(c, sprintf("time_%d", peak)), (abs(val(c, sprintf("q_%d", peak))) < 0.5 ? 0 : val(c, sprintf("q_%d", peak)))) noenhanced offset 0,-0.4  # no "-0"
   if (i == n) {  # the bar as tall as a panel: its width times the box's aspect, from the panels' foot
     ph = (cw - 0.016) * canvas_aspect * (val(c, 'z_hi') - val(c, 'z_lo')) / (2 * L)
     ph = ph > 0.78 ? 0.78 : ph

@@ -65,7 +65,7 @@ do for [p = first:last] {
   set format x (c == 0 ? '%g' : ''); set format y (c == 0 ? '%g' : '')
   set ylabel (c == 0 ? 'z (cm)' : '') offset 1.5,0
   set xlabel (c == 0 ? 'y (cm)' : '') offset 0,0.2
-  set title sprintf("{/:Bold %s}\nt = %.3f s\nQ = %.0f ml/s", value(sprintf('label_%d', p)), value(sprintf('time_%d', p)), value(sprintf('q_%d', p))) offset 0,-0.4
+  set title sprintf("{/:Bold %s}\nt = %.3f s\nQ = %.0f ml/s", value(sprintf('label_%d', p)), value(sprintf('time_%d', p)), (abs(value(sprintf('q_%d', p))) < 0.5 ? 0 : value(sprintf('q_%d', p)))) offset 0,-0.4  # no "-0"
   if (p == last) {
     set colorbox user origin screen rm + 0.015, 0.38 size screen 0.012, 0.48
     set cblabel 'w (cm/s)'

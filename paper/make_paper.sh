@@ -63,19 +63,20 @@ sh paper/paper_numbers.sh paper/paper_values.tsv "$build/design384/numbers.tsv" 
   "$results/paper_numbers.tsv" "$build/paper_numbers.tex" "${FSI_BEATS:-}" "${FSI_N:--}" "$fsi_data" ||
   { echo "make_paper: side-by-side table failed"; status=1; }
 
-# error against run time: one block per case, for figures/error-vs-time.gp; a case that runs two
-# series (two schemes or kernels) gets a blank line where the resolution turns back, so that the
-# figure does not join them. Left out: the rows that are not errors (stiff-stability records the
+# error against run time: one block per series, for figures/error-vs-time.gp; a case that runs two
+# series (two schemes or kernels, in the order its table lists them) gets a new block where the
+# resolution turns back, titled CASE#1, CASE#2. Left out: the rows that are not errors (stiff-stability records the
 # ratio of its measured to its estimated step limit, valve-closure a regurgitation ratio).
 cases=$(tail -n +2 "$results/error_time.tsv" 2>/dev/null | cut -f1 | awk '!seen[$0]++' |
   grep -v -x -e stiff-stability -e valve-closure | tr '\n' ' ')
 : > "$results/error_time_blocks.dat"
+series=  # one title per block: the case, or CASE#1, CASE#2 for the series of a case that has two
 for c in $cases; do
-  awk -F'\t' -v c="$c" '$1 == c { r = $2 + 0
-      if (n >= 2 && (r - p) * dir <= 0) { print ""; n = 0 }
-      else if (n == 1) { if (r == p) { print ""; n = 0 } else dir = r > p ? 1 : -1 }
-      print $2, $3, $4; p = r; n++ }' "$results/error_time.tsv" >> "$results/error_time_blocks.dat"
-  printf '\n\n' >> "$results/error_time_blocks.dat"
+  k=$(awk -F'\t' -v c="$c" -v out="$results/error_time_blocks.dat" '$1 == c { r = $2 + 0
+      if (n >= 2 && (r - p) * dir <= 0) { printf "\n\n" >> out; n = 0; s++ }
+      else if (n == 1) { if (r == p) { printf "\n\n" >> out; n = 0; s++ } else dir = r > p ? 1 : -1 }
+      print $2, $3, $4 >> out; p = r; n++ } END { printf "\n\n" >> out; print s + 1 }' "$results/error_time.tsv")
+  if [ "$k" -eq 1 ]; then series="$series $c"; else j=1; while [ "$j" -le "$k" ]; do series="$series $c#$j"; j=$((j + 1)); done; fi
 done
 
 # the kept FSI runs: figures and the metrics table (fsi_runs.tex); nothing is simulated here
@@ -88,7 +89,8 @@ done
 run_status() {
   sed -n 's/^status: *//p' "$1" | awk '{ if (match($0, /t reached [0-9.]+ s/)) {
       t = substr($0, RSTART + 10, RLENGTH - 12) + 0
-      $0 = substr($0, 1, RSTART - 1) sprintf("t reached %.3f s", t) substr($0, RSTART + RLENGTH) } print }'
+      $0 = substr($0, 1, RSTART - 1) sprintf("t reached %.3f s", t) substr($0, RSTART + RLENGTH) }
+    sub(/ of \? s/, " (its end time not recorded)"); print }'
 }
 # the paper's case first, the others in alphabetical order
 case " $fsi_cases " in *" normal "*) fsi_cases="normal $(printf '%s\n' $fsi_cases | grep -v -x normal | tr '\n' ' ')" ;; esac
@@ -152,7 +154,7 @@ fi
 # side views in diastole (panel 0, "closed", of each run's last kept beat, one colour scale),
 # drawn once two of the cases have slices: diastole_figure NAME 'CASES' CAPTION_START CAPTION_END
 diastole_figure() {
-  # (its own variable names: $cases is the error-against-time list that the figures below read)
+  # (its own variable names: $cases and $series are the error-against-time lists of the figures below)
   dname=$1 dcases=$2 n=0
   for c in $dcases; do [ -f "$fsi_data/$c/slices/slices.gp" ] && n=$((n + 1)); done
   [ "$n" -ge 2 ] || return 0
@@ -173,8 +175,8 @@ if [ -n "$fsi_cases" ]; then
   printf '%s\n' '\clearpage' >> "$build/fsi_runs.tex"  # the comparison figures placed before the table
   sh tools/fsi_metrics.sh --all "$fsi_data" > "$results/fsi_metrics.tsv"
   {
-    printf '%s\n' '\begin{landscape}{\scriptsize\setlength\tabcolsep{2pt}\setlength\LTcapwidth{\linewidth}\begin{longtable}{@{}llllrrrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\bar{\Delta P}$ mean $P_{lv} - P_{ao}$ while forward; $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution); slack the free-edge length over the straight path from commissure to the centre and back, less 1, in mid-diastole (0.1--0.5 s into the beat); prol.\ the largest prolapse depth of the beat, the lowest point of the annulus less the lowest of the leaflets (cm; $> 0$: a belly below the annulus).}\label{tab:fsi-metrics}\\'
-    hdr='case & N & grid & beat & $t_c$ (s) & $V_{rev}$ (ml) & $V_{close}$ (ml) & $V_{leak}$ (ml) & $Q_{peak}$ (ml/s) & $\bar{\Delta P}$ (mmHg) & net (ml) & $A_o$ (cm$^2$) & open & $A_{min}$ (cm$^2$) & slack & prol.\ (cm)\\ \midrule'
+    printf '%s\n' '\begin{landscape}{\scriptsize\setlength\tabcolsep{2pt}\setlength\LTcapwidth{\linewidth}\begin{longtable}{@{}llllrrrrrrrrrrrr@{}}\caption{Sealing and opening metrics of the kept runs, per beat (tools/fsi\_metrics.sh; partial: the beat was cut short). $t_c$ closure time; $V_{rev} = V_{close} + V_{leak}$ reverse volume split into the closing jet and the leak after closure; $\overline{\Delta P}$ the mean $P_{lv} - P_{ao}$ over the ejection (the stretch around the peak where $Q$ exceeds 5\,\% of it; it can be negative where the bellies of a prolapsed valve, springing back, push fluid forward before the valve opens); $A_o$ the geometric orifice area at the frame of peak flow and its open fraction; $A_{min}$ the smallest over the beat (the coaptation gap the IB method keeps, a measure of resolution); slack the free-edge length over the straight path from commissure to the centre and back, less 1, in mid-diastole (0.1--0.5 s into the beat); prol.\ the largest prolapse depth of the beat, the lowest point of the annulus less the lowest of the leaflets (cm; $> 0$: a belly below the annulus).}\label{tab:fsi-metrics}\\'
+    hdr='case & N & grid & beat & $t_c$ (s) & $V_{rev}$ (ml) & $V_{close}$ (ml) & $V_{leak}$ (ml) & $Q_{peak}$ (ml/s) & $\overline{\Delta P}$ (mmHg) & net (ml) & $A_o$ (cm$^2$) & open & $A_{min}$ (cm$^2$) & slack & prol.\ (cm)\\ \midrule'
     printf '%s\n' "\\toprule $hdr\\endfirsthead" "\\caption[]{Sealing and opening metrics of the kept runs (continued).}\\\\" "\\toprule $hdr\\endhead"
     tail -n +2 "$results/fsi_metrics.tsv" | awk -F'\t' '{ c = $1; gsub(/_/, "\\_", c); b = $5 ($6 == 1 ? " (partial)" : "")
       printf "%s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s\\\\\n", c, $2, $3, b, $7, $8, $9, $10, $11, $12, $14, $16, $17, $18, $19, $20 }'
@@ -193,7 +195,7 @@ for gp in figures/*.gp; do
   # the FSI figures are drawn per kept run above; here only while none is kept (their "no data" page)
   case $name in fsi-trace|fsi-slices) [ -z "$fsi_cases" ] || continue ;; fsi-compare|fsi-peak) continue ;; esac
   case " $paper_figures " in *" $name "*) dest="$build/paper_figures.tex" ;; esac
-  if gnuplot -e "results='$results'; out='$out'; cases='$cases'; design='$build/design384'" "$gp"; then
+  if gnuplot -e "results='$results'; out='$out'; cases='$series'; design='$build/design384'" "$gp"; then
     caption=$(sed -n '1s/^# caption: //p' "$gp")
     printf '\\begin{figure}[htbp]\\centering\\includegraphics[width=\\textwidth]{../../%s/%s.pdf}\\caption{%s}\\label{fig:%s}\\end{figure}\n' \
       "$out" "$name" "$caption" "$name" >> "$dest"
