@@ -10,11 +10,12 @@
 #                        n dt = 1.600008 s for 66667 steps, only just past the beat's end)
 #   t_close_s            closure time (analyze: the end of forward flow); NaN/- if it never opened
 #                        (also - with Q_peak and dP_fwd in a partial beat cut off before its
-#                        systole, where the mean P_lv - P_ao while forward is negative: its
+#                        systole, where the mean P_lv - P_ao over the ejection is negative: its
 #                        forward flow is the start-up from rest or ringing, not an opening)
 #   reverse_ml           reverse volume of the beat = closing_ml + leakage_ml (the back-flow of
 #                        the closing jet, then the leak once closed; beats.h)
-#   Q_peak_ml_s          peak forward flow; dP_fwd_mmHg: mean P_lv - P_ao while forward
+#   Q_peak_ml_s          peak forward flow; dP_fwd_mmHg: mean P_lv - P_ao over the ejection
+#                        (analyze: the stretch around the peak where Q >= 5% of it; beats.h)
 #   forward_ml, net_ml
 #   t_peak_frame_s       the frame of largest Q in the beat (frames every frame_interval, so up
 #                        to half an interval from the trace's peak)
