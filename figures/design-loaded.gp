@@ -1,4 +1,4 @@
-# caption: Loaded-configuration solve. Left: Newton residual history at each N, all full steps, quadratic at the end. Right: self-convergence of the loaded configuration between $N$ and $2N$ (first order, limited by the one-sided free-edge stencil and the commissure kinks) (case design-loaded).
+# caption: Loaded-configuration solve. Left: Newton residual history at each N, all full steps, quadratic at the end. Right: self-convergence of the loaded configuration between $N$ and $2N$, the coordinates' differences at the shared points, $(j,k)$ of $N$ against $(2j,2k)$ of $2N$, summed with the weight $du^2$ (L1), as a root of the sum of squares times $du$ (L2) and at their largest (L$\infty$), $du$ the parameter spacing (first order, limited by the one-sided free-edge stencil and the commissure kinks) (case design-loaded).
 set terminal pdfcairo size 6.5in,2.8in font ',9'
 set output out.'/design-loaded.pdf'
 set multiplot layout 1,2
