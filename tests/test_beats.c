@@ -389,6 +389,45 @@ START_TEST(tsv_columns) {
 }
 END_TEST
 
+/* The frame picker of the slice views on a hand-made beat of 80 frames, 10 ms apart (frame i at
+ * t = i / 100 s): no flow to 0.5 s, a forward half-sine of 300 ml/s over 0.5-0.7 s (peak at
+ * frame 60), a closing back-flow half-sine of -200 ml/s over 0.70-0.74 s (minimum at frame 72),
+ * then none. The threshold is 5% of 300 = 15 ml/s, so by hand: opening = frame 51 (Q = 46.9, the
+ * first of the run above 15), closing = frame 70 (the first at or below 15), just closed = frame
+ * 74 (the first after the minimum with |Q| < 15). */
+static double hand_beat_q(int i) {
+  if (i >= 50 && i < 70) return 300 * sin(IBV_PI * (i - 50) / 20.0);
+  if (i >= 70 && i < 74) return -200 * sin(IBV_PI * (i - 70) / 4.0);
+  return 0;
+}
+
+START_TEST(pick_frames_by_hand) {
+  double t[80], Q[80];
+  int pick[8];
+  for (int i = 0; i < 80; i++) t[i] = i / 100.0, Q[i] = hand_beat_q(i);
+  ck_assert_int_eq(ibv_beats_pick_frames(t, Q, 80, 0, 0.8, pick), IBV_PICK_FLOW);
+  ck_assert_int_eq(pick[2], 51); /* opening */
+  ck_assert_int_eq(pick[4], 60); /* peak flow */
+  ck_assert_int_eq(pick[6], 70); /* closing */
+  ck_assert_int_eq(pick[7], 74); /* just closed */
+  for (int p = 1; p < 8; p++) ck_assert_int_gt(pick[p], pick[p - 1]);
+  /* the beat ends at frame 72, inside the back-flow (Q = -200): the last frame is the beat's end */
+  ck_assert_int_eq(ibv_beats_pick_frames(t, Q, 80, 0, 0.725, pick), IBV_PICK_UNFINISHED);
+  ck_assert_int_eq(pick[7], 72);
+  /* the closed valve ringing at +-20 ml/s (above the threshold) to the end of the beat */
+  for (int i = 74; i < 80; i++) Q[i] = i % 2 ? 20 : -20;
+  ck_assert_int_eq(ibv_beats_pick_frames(t, Q, 80, 0, 0.8, pick), IBV_PICK_UNFINISHED);
+  ck_assert_int_eq(pick[7], 79);
+  /* the valve never opens: eight evenly spaced frames, first and last of the beat included */
+  for (int i = 0; i < 80; i++) Q[i] = -1;
+  ck_assert_int_eq(ibv_beats_pick_frames(t, Q, 80, 0, 0.8, pick), IBV_PICK_EVEN);
+  ck_assert_int_eq(pick[0], 0);
+  ck_assert_int_eq(pick[7], 79);
+  /* no frame in the beat */
+  ck_assert_int_eq(ibv_beats_pick_frames(t, Q, 80, 1.6, 2.4, pick), -1);
+}
+END_TEST
+
 static Suite *beats_suite(void) {
   Suite *s = suite_create("beats");
   TCase *tc = tcase_create("core");
@@ -402,6 +441,7 @@ static Suite *beats_suite(void) {
   tcase_add_test(tc, bad_options);
   tcase_add_test(tc, read_trace_and_errors);
   tcase_add_test(tc, tsv_columns);
+  tcase_add_test(tc, pick_frames_by_hand);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -1,5 +1,6 @@
 /* beats.c -- per-beat volumes, pressures and valve events of a _bc.dat trace
- * (exact integrals of the piecewise-linear trace; see beats.h). */
+ * (exact integrals of the piecewise-linear trace; see beats.h), and the frame
+ * picker of the slice views. */
 #include "cardio/beats.h"
 
 #include <errno.h>
@@ -325,6 +326,45 @@ int ibv_beats_compute(const ibv_trace *tr, const ibv_beats_opts *o, ibv_beat **b
   *beats = b;
   *n_beats = nb;
   return IBV_OK;
+}
+
+static long nearest_frame(const double *t, long n, double when) {
+  long best = 0;
+  for (long i = 1; i < n; i++)
+    if (fabs(t[i] - when) < fabs(t[best] - when)) best = i;
+  return best;
+}
+
+int ibv_beats_pick_frames(const double *t, const double *Q, long n, double t0, double t1, int pick[8]) {
+  long i0 = -1, i1 = -1, ip = -1; /* the beat's first and last frame, its peak */
+  for (long i = 0; i < n; i++)
+    if (t[i] >= t0 - 1e-9 && t[i] < t1 - 1e-9) {
+      if (i0 < 0) i0 = i;
+      i1 = i;
+      if (ip < 0 || Q[i] > Q[ip]) ip = i;
+    }
+  if (i0 < 0) return -1;
+  if (!(Q[ip] > 0) || ip == i0 || ip == i1) {
+    for (int p = 0; p < 8; p++) pick[p] = (int)(i0 + (i1 - i0) * p / 7);
+    return IBV_PICK_EVEN;
+  }
+  double thr = 0.05 * Q[ip];
+  long io = ip, ic = ip;
+  while (io > i0 && Q[io - 1] > thr) io--;
+  while (ic < i1 && Q[ic] > thr) ic++;
+  long imin = ic; /* the closing back-flow's minimum */
+  for (long i = ic; i <= i1 && t[i] <= t[ic] + 0.15; i++)
+    if (Q[i] < Q[imin]) imin = i;
+  long ij = imin;
+  while (ij < i1 && fabs(Q[ij]) >= thr) ij++;
+  int unfinished = fabs(Q[ij]) >= thr;
+  double to = t[io], tp = t[ip], tc = t[ic], tb = t[i0];
+  double when[8] = {0.5 * (tb + to), to - (to - tb) / 8, to, 0.5 * (to + tp), tp, 0.5 * (tp + tc), tc, t[ij]};
+  for (int p = 0; p < 8; p++) {
+    pick[p] = (int)nearest_frame(t, n, when[p]);
+    if (p && pick[p] <= pick[p - 1] && pick[p - 1] + 1 < n) pick[p] = pick[p - 1] + 1;
+  }
+  return unfinished ? IBV_PICK_UNFINISHED : IBV_PICK_FLOW;
 }
 
 int ibv_beats_write_tsv(const char *path, const ibv_beat *b, size_t n, ibv_err *err) {

@@ -7,7 +7,9 @@
  * beats per minute). For each beat this computes what the paper reports per
  * cycle (aortic pressure range, volume per beat) and what a reader of a valve
  * simulation asks next (regurgitation, opening and closing times, the forward
- * pressure difference, closing volume against leakage).
+ * pressure difference, closing volume against leakage). It also picks, from the
+ * times and flux of a run's frames, the eight frames of a beat that the slice
+ * views show (ibv_beats_pick_frames, below).
  *
  * The trace is read as the piecewise-linear curve through its rows, and every
  * quantity is the exact value of that curve:
@@ -131,6 +133,36 @@ void ibv_beats_trace_free(ibv_trace *tr);
  * (a last row exactly at a boundary k T opens no empty beat). IBV_EINPUT for
  * bad options or a trace that is not increasing, IBV_ENOMEM. */
 int ibv_beats_compute(const ibv_trace *tr, const ibv_beats_opts *o, ibv_beat **beats, size_t *n_beats, ibv_err *err);
+
+/* ---- the eight frames of a beat (the slice views of ibvalve frames) ---- */
+
+/* How ibv_beats_pick_frames picked. */
+enum {
+  IBV_PICK_FLOW = 0,       /* from the flow, the last frame "just closed" */
+  IBV_PICK_EVEN = 1,       /* the valve does not open in the beat: eight evenly spaced frames */
+  IBV_PICK_UNFINISHED = 2  /* from the flow, but the closing back-flow (or the closed valve's
+                              ringing) still has |Q| >= the threshold at the beat's last frame:
+                              the last frame is the end of the beat, not a closed valve */
+};
+
+/* The eight frames of beat [t0, t1) that the slice views show, picked from the frames' times t
+ * (s, increasing) and flux Q (ml/s), n frames in all. With Q_pk the largest Q in the beat, at
+ * frame i_pk, and the threshold q = 0.05 Q_pk: t_open the first frame of the run of Q > q around
+ * i_pk, t_close the first frame after it with Q <= q, and the closing back-flow's minimum the
+ * smallest Q within 0.15 s after t_close (in the beat); then
+ *   pick[0] closed        (t_b + t_open) / 2, t_b the beat's first frame
+ *   pick[1] unloading     t_open - (t_open - t_b) / 8
+ *   pick[2] opening       t_open
+ *   pick[3] just open     (t_open + t_peak) / 2
+ *   pick[4] peak flow     t_peak
+ *   pick[5] decelerating  (t_peak + t_close) / 2
+ *   pick[6] closing       t_close
+ *   pick[7] just closed   the first frame after the back-flow's minimum with |Q| < q (the
+ *                         beat's last frame if none: IBV_PICK_UNFINISHED)
+ * each the nearest frame, made increasing. If Q_pk <= 0 or the peak is the beat's first or last
+ * frame, eight evenly spaced frames of the beat (IBV_PICK_EVEN). Returns the IBV_PICK_ value, or
+ * -1 if no frame lies in the beat. */
+int ibv_beats_pick_frames(const double *t, const double *Q, long n, double t0, double t1, int pick[8]);
 
 /* ---- output ---- */
 

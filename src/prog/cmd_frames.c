@@ -22,6 +22,7 @@
 
 #include "args.h"
 #include "base/h5util.h"
+#include "cardio/beats.h"
 #include "cardio/orifice.h"
 #include "commands.h"
 
@@ -112,47 +113,6 @@ static double attr_d(hid_t g, const char *name) {
   return v;
 }
 
-static int nearest(const frame_info *fi, long n, double t) {
-  long best = 0;
-  for (long i = 1; i < n; i++)
-    if (fabs(fi[i].t - t) < fabs(fi[best].t - t)) best = i;
-  return (int)best;
-}
-
-/* The eight frames of beat [t0, t1) (see usage); returns 1 if the fallback was used, 2 if the
- * closing back-flow outlasts the beat's frames (the last is then the beat's end, not a closed
- * valve), 0 otherwise. */
-static int pick_eight(const frame_info *fi, long n, double t0, double t1, int *pick) {
-  long i0 = -1, i1 = -1, ip = -1;
-  for (long i = 0; i < n; i++)
-    if (fi[i].t >= t0 - 1e-9 && fi[i].t < t1 - 1e-9) {
-      if (i0 < 0) i0 = i;
-      i1 = i;
-      if (ip < 0 || fi[i].Q > fi[ip].Q) ip = i;
-    }
-  if (i0 < 0) return -1;
-  double thr = ip >= 0 ? 0.05 * fi[ip].Q : 0;
-  if (ip < 0 || !(fi[ip].Q > 0) || ip == i0 || ip == i1) {
-    for (int p = 0; p < 8; p++) pick[p] = (int)(i0 + (i1 - i0) * p / 7);
-    return 1;
-  }
-  long io = ip, ic = ip;
-  while (io > i0 && fi[io - 1].Q > thr) io--;
-  while (ic < i1 && fi[ic].Q > thr) ic++;
-  long imin = ic;
-  for (long i = ic; i <= i1 && fi[i].t <= fi[ic].t + 0.15; i++)
-    if (fi[i].Q < fi[imin].Q) imin = i;
-  long ij = imin;
-  while (ij < i1 && fabs(fi[ij].Q) >= thr) ij++;
-  int unfinished = fabs(fi[ij].Q) >= thr;
-  double to = fi[io].t, tp = fi[ip].t, tc = fi[ic].t, t0b = fi[i0].t;
-  double when[8] = {0.5 * (t0b + to), to - (to - t0b) / 8, to, 0.5 * (to + tp), tp, 0.5 * (tp + tc), tc, fi[ij].t};
-  for (int p = 0; p < 8; p++) {
-    pick[p] = nearest(fi, n, when[p]);
-    if (p && pick[p] <= pick[p - 1] && pick[p - 1] + 1 < n) pick[p] = pick[p - 1] + 1;
-  }
-  return unfinished ? 2 : 0;
-}
 
 static double *read_d(hid_t loc, const char *name, int rank, hsize_t *d) {
   return ibv_h5_read_dataset(loc, name, H5T_NATIVE_DOUBLE, sizeof(double), rank, d);
@@ -438,16 +398,27 @@ int cmd_frames(int argc, char **argv) {
         s = *end == ',' ? end + 1 : end;
       }
     } else {
-      int r = pick_eight(fi, n, beat * cycle, (beat + 1) * cycle, pick);
-      if (r < 0) {
+      /* the frames' times and flux, for the picker (cardio/beats.h) */
+      double *ft = malloc((size_t)n * sizeof *ft), *fq = malloc((size_t)n * sizeof *fq);
+      int nomem = !ft || !fq, r = -1;
+      if (!nomem) {
+        for (long i = 0; i < n; i++) ft[i] = fi[i].t, fq[i] = fi[i].Q;
+        r = ibv_beats_pick_frames(ft, fq, n, beat * cycle, (beat + 1) * cycle, pick);
+      }
+      free(ft);
+      free(fq);
+      if (nomem) {
+        fprintf(stderr, "ibvalve frames: out of memory\n");
+        status = 1;
+      } else if (r < 0) {
         fprintf(stderr, "ibvalve frames: %s: no frames in beat %d [%g, %g) s\n", path, beat, beat * cycle,
                 (beat + 1) * cycle);
         status = 2;
       } else {
         npick = 8;
-        named = r != 1;
-        unfinished = r == 2;
-        if (r == 1)
+        named = r != IBV_PICK_EVEN;
+        unfinished = r == IBV_PICK_UNFINISHED;
+        if (r == IBV_PICK_EVEN)
           fprintf(stderr, "ibvalve frames: the valve does not open in beat %d of %s: eight evenly spaced frames\n",
                   beat, path);
       }
