@@ -1,4 +1,4 @@
-# caption: Spread of results under fractional shifts of the structure for each kernel (integer shifts agree to round-off; case translation-invariance). The largest stable time step in the valve's stiffness regime is in the stiff-stability figure.
+# caption: Spread of results under fractional shifts of the structure for each kernel (integer shifts agree to round-off; case translation-invariance). The largest stable time step in the valve's stiffness regime is in Figure~\ref{fig:stiff-stability}.
 set terminal pdfcairo size 4in,2.8in font ',9' noenhanced
 set output out.'/ib-stability.pdf'
 set style data histograms

@@ -1,4 +1,4 @@
-# caption: Pressurised sphere in 3-D (case membrane-sphere; its Laplace-law error is in the membrane figure). Left: the spurious velocity as a capillary number $\max|u|\,\mu/T$ against $h$, asserted $\le 10^{-3}$ on every grid and to decay. Right: the enclosed-volume drift per second, $|\dot V|/V$, against $h$, with the asserted first-order bound $0.025\,h$, for the IB\_4 and IB\_5 kernels.
+# caption: Pressurised sphere in 3-D (case membrane-sphere; its Laplace-law error is in Figure~\ref{fig:membrane}). Left: the spurious velocity as a capillary number $\max|u|\,\mu/T$ against $h$, asserted $\le 10^{-3}$ on every grid and to decay. Right: the enclosed-volume drift per second, $|\dot V|/V$, against $h$, with the asserted first-order bound $0.025\,h$, for the IB\_4 and IB\_5 kernels.
 #
 # gnuplot -e "results='DIR'; out='DIR'" figures/membrane-sphere.gp   (term='png' for a PNG)
 if (!exists("results")) results = 'verify/results'

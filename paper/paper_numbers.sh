@@ -114,7 +114,9 @@ FILENAME == ARGV[4] {
   if (key ~ /^fig:/ && data != "") { tours = fc[1]; tnote = substr(ours, length(fc[1]) + 3) (note != "" ? "; " note : "") }
   # a note longer than a few lines goes below the table (a longtable row cannot break across pages)
   if (length(tnote) > 300) { long[++nl] = texesc(tnote); tnote = "see note " nl " below the table" }
-  rows[++nr] = texesc(q u) " & " texesc(paper) " & " texesc(tours) " & " rel " & " texesc(st) " & " texesc(tnote) " \\\\"
+  # a figure row names our figure by its number where the report has it (\figref, ibvalve.tex)
+  ttex = key ~ /^fig:/ && data != "" ? "\\figref{" fc[1] "}" : texesc(tours)
+  rows[++nr] = texesc(q u) " & " texesc(paper) " & " ttex " & " rel " & " texesc(st) " & " texesc(tnote) " \\\\"
 }
 END {
   print "\\begin{longtable}{@{}p{4.6cm}llrlp{4.4cm}@{}}\\toprule" > tex
