@@ -90,11 +90,12 @@ FILENAME == ARGV[4] {
     } else if (key ~ /^fig:/ && data != "") { # our figure and the cases it draws
       nf = split($7, fc, " "); ours = fc[1] ":"; nk = 0; ndone = 0
       slices = fc[1] ~ /^fsi-(slices|diastole|peak)/  # these draw the kept slice frames, the rest the traces
-      for (i = 2; i <= nf; i++) { r = case_prov(fc[i]); if (r == "") { ours = ours " " fc[i] " (not run)"; continue }
+      for (i = 2; i <= nf; i++) { sep = i > 2 ? "; " : " "  # the cases, one after another
+        r = case_prov(fc[i]); if (r == "") { ours = ours sep fc[i] " (not run)"; continue }
         split(r, b, "|")
-        if (slices && (getline line < (data "/" fc[i] "/slices/slices.gp")) <= 0) { ours = ours " " b[2] " without slices"; continue }
+        if (slices && (getline line < (data "/" fc[i] "/slices/slices.gp")) <= 0) { ours = ours sep b[2] " without slices"; continue }
         close(data "/" fc[i] "/slices/slices.gp")
-        ours = ours " " b[2]; nk++; if (b[1] == "done") ndone++ }
+        ours = ours sep b[2]; nk++; if (b[1] == "done") ndone++ }
       st = nk == 0 ? "not yet run" : nk < nf - 1 ? "partly run" : ndone == nk ? "drawn" : "drawn, partial runs"
       rel = "-"; n = "-"; how = "make paper (convergence/data)"
     } else if (key ~ /^fsi:/ && beats != "" && (c in lo)) {

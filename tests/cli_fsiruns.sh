@@ -151,8 +151,8 @@ printf 'fig:f3\tf3\tfigure\t-\tfsi\t\tfsi-slices-a a\nfig:f4\tf4\tfigure\t-\tfsi
 if sh paper/paper_numbers.sh "$pd/values.tsv" "$pd/none" "$pd/none" 192 "$pd/out.tsv" "$pd/out.tex" "" - "$pd/data"; then
   got=$(awk -F'\t' 'NR > 1 { printf "%s|%s|%s|%s|%s;", $1, $3, $4, $5, $7 }' "$pd/out.tsv")
   want='qa mmHg|60.2-61|+3.33e-03|192|as printed;qb mmHg|not yet run|-|384|not yet run;qc mmHg|not yet run|-|-|not yet run;qd mmHg|41-42|+5.00e-02|192|differs;'
-  want=$want'f1|fsi-trace-x: a (48x48x96, N = 192, done) c (not run)|-|-|partly run;f2|fsi-trace-a: a (48x48x96, N = 192, done)|-|-|drawn;'
-  want=$want'f3|fsi-slices-a: a (48x48x96, N = 192, done) without slices|-|-|not yet run;f4|fsi-trace-b: a (48x48x96, N = 192, done) b (96x96x192, N = 384, partial to 1 s)|-|-|drawn, partial runs;'
+  want=$want'f1|fsi-trace-x: a (48x48x96, N = 192, done); c (not run)|-|-|partly run;f2|fsi-trace-a: a (48x48x96, N = 192, done)|-|-|drawn;'
+  want=$want'f3|fsi-slices-a: a (48x48x96, N = 192, done) without slices|-|-|not yet run;f4|fsi-trace-b: a (48x48x96, N = 192, done); b (96x96x192, N = 384, partial to 1 s)|-|-|drawn, partial runs;'
   [ "$got" = "$want" ] && ok "paper_numbers: fsi@ and fig: rows from a data folder" || fail "paper_numbers: got '$got'"
 else fail "paper_numbers.sh failed on the hand-made data folder"; fi
 status 2 sh paper/paper_numbers.sh "$pd/values.tsv" "$pd/none" "$pd/none" 192 "$pd/out.tsv" "$pd/out.tex" "" - "$pd/nosuch"
