@@ -181,6 +181,20 @@ if [ -n "$fsi_cases" ]; then
     tail -n +2 "$results/fsi_metrics.tsv" | awk -F'\t' '{ c = $1; gsub(/_/, "\\_", c); b = $5 ($6 == 1 ? " (partial)" : "")
       printf "%s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s & %s\\\\\n", c, $2, $3, b, $7, $8, $9, $10, $11, $12, $14, $16, $17, $18, $19, $20 }'
     printf '%s\n' '\bottomrule\end{longtable}}\end{landscape}'  # 16 columns: the page turned (pdflscape)
+    # the per-beat table of every kept run (ibvalve analyze: CASE_beats.tsv, partial from _beats_detail.tsv)
+    hdr='case & beat & from & to & $P_{ao}^{min}$ & $P_{ao}^{max}$ & $\overline{P}_{ao}$ & $P_{lv}^{max}$ & $Q_{peak}$ & fwd & rev & net & RF\\ \midrule'
+    printf '%s\n' '{\footnotesize\setlength\tabcolsep{3pt}\begin{longtable}{@{}llrrrrrrrrrrr@{}}\caption{Pressures and volumes of the kept runs, per beat, as \texttt{ibvalve analyze} writes them (\texttt{CASE\_beats.tsv}; partial: the run covers only part of the beat): the beat from and to (s), the aortic pressure'"'"'s minimum, maximum and mean and the ventricular maximum (mmHg), the peak flow (ml/s), the forward, reverse and net volumes (ml) and the regurgitant fraction RF, reverse over forward.}\label{tab:fsi-beats}\\' \
+      "\\toprule $hdr\\endfirsthead" "\\caption[]{Pressures and volumes of the kept runs (continued).}\\\\" "\\toprule $hdr\\endhead"
+    for c in $fsi_cases; do
+      bt=$fsi_data/$c/${c}_beats.tsv bd=$fsi_data/$c/${c}_beats_detail.tsv
+      [ -f "$bt" ] || continue
+      awk -F'\t' -v c="$c" 'FILENAME == ARGV[1] && FNR > 1 { part[$1] = $2; next }
+        FILENAME == ARGV[2] && FNR > 1 && $3 - $2 >= 0.008 {  # not the sliver of a last row past k T
+          n = c; gsub(/_/, "\\_", n)
+          printf "%s & %s%s & %.3f & %.3f & %.1f & %.1f & %.1f & %.1f & %.1f & %.2f & %.2f & %.2f & %.3f\\\\\n", n, $1,
+            part[$1] == 1 ? " (partial)" : "", $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12 }' "$bd" "$bt"
+    done
+    printf '%s\n' '\bottomrule\end{longtable}}'
   } >> "$build/fsi_runs.tex"
 else
   printf '%s\n' 'No run is kept yet (\texttt{make fsi-case CASE=normal}, then \texttt{make paper}).' >> "$build/fsi_runs.tex"
