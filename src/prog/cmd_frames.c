@@ -8,9 +8,10 @@
  *   top_cut_P.dat   the same cut by z = 0: "x y"
  *   top_edge_P.dat  the free edge (middle layer, row K-1) seen from above: "x y" per column
  *   slices.gp       gnuplot variables: panels, wmax (the largest |w| of all panels; the figure
- *                   scales its colours to the peak-flow panel's), half_width, z_lo, z_hi, label_P, time_P, q_P, and where the middle
- *                   layer is a grid of N columns annulus_z_P (the annulus's lowest z, cm) and
- *                   prolapse_P (the prolapse depth, cm: cardio/orifice.h)
+ *                   scales its colours to the peak-flow panel's), half_width, z_lo, z_hi,
+ *                   label_P, time_P, q_P, and where the middle layer is a grid of N columns
+ *                   annulus_z_P (the annulus's lowest z, cm) and prolapse_P (the prolapse
+ *                   depth, cm: cardio/orifice.h)
  * The panels are eight times of one beat picked from the frames' Q (ibv_beats_pick_frames,
  * cardio/beats.h; usage_frames says the same), or the frames named with --frames, or every
  * frame (--all, for a movie). */
